@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Installs every dependency of casadyn (Debian packages, a project Python environment in .venv/
+# with CasADi and the peer libraries from PyPI), then configures and builds into build/.
+# Idempotent: a rerun with nothing to do takes seconds. Works as root (CI) or with sudo.
+#   CMAKE_BUILD_TYPE  build type of a first configure (default Release)
+#   PYTHON            interpreter that creates .venv (default python3)
+set -euo pipefail
+cd "$(dirname "$0")"
+
+DEB_PACKAGES=(build-essential cmake pkg-config python3-venv ca-certificates
+  libtinyxml2-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libeigen3-dev liborocos-kdl-dev libkdl-parser-dev libtinyxml-dev liburdfdom-dev
+  clang libclang-rt-14-dev)
+# cmeel-urdfdom-headers: the headers Pinocchio's C++ API needs (the pin wheel does not bring
+# them); its version matches the urdfdom_headers libpinocchio was built against.
+PY_PACKAGES=(casadi==3.8.2 pin==4.1.0 cmeel-urdfdom-headers==3.0.0 example-robot-data==6.0.0
+  pybullet==3.2.7 urdf2casadi==1.0.0 numpy matplotlib)
+
+log=build/setup.log
+mkdir -p build
+run_logged() {  # runs "$@" with its output in $log; shows the end of it if it fails
+  if ! "$@" >>"$log" 2>&1; then
+    echo "setup: failed: $*" >&2
+    tail -n 40 "$log" >&2
+    exit 1
+  fi
+}
+
+missing=()
+for p in "${DEB_PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing Debian packages: ${missing[*]} (log: $log)" >&2
+  SUDO=()
+  if [ "$(id -u)" -ne 0 ]; then SUDO=(sudo); fi
+  run_logged "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -q
+  run_logged "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive \
+    apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+PY=${PYTHON:-python3}
+if [ ! -x .venv/bin/python ]; then
+  echo "setup: creating .venv" >&2
+  run_logged "$PY" -m venv .venv
+fi
+stamp=.venv/.casadyn-packages
+want="${PY_PACKAGES[*]}"
+if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
+  echo "setup: installing Python packages: $want (log: $log)" >&2
+  run_logged .venv/bin/python -m pip install --disable-pip-version-check -q --upgrade pip
+  run_logged .venv/bin/python -m pip install --disable-pip-version-check -q "${PY_PACKAGES[@]}"
+  echo "$want" > "$stamp"
+fi
+
+if [ ! -f build/CMakeCache.txt ]; then
+  echo "setup: configuring build/" >&2
+  cmake -S . -B build -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-Release}" \
+    -DPython3_EXECUTABLE="$PWD/.venv/bin/python" >>"$log"
+fi
+echo "setup: building build/" >&2
+cmake --build build -j "$(nproc)" >&2
+echo "setup: done; the tool is build/casadyn" >&2
