@@ -18,10 +18,11 @@ PY_PACKAGES=(casadi==3.8.2 pin==4.1.0 cmeel-urdfdom-headers==3.0.0 example-robot
 
 log=build/setup.log
 mkdir -p build
+: >"$log"
 run_logged() {  # runs "$@" with its output in $log; shows the end of it if it fails
   if ! "$@" >>"$log" 2>&1; then
     echo "setup: failed: $*" >&2
-    tail -n 40 "$log" >&2
+    tail -n 30 "$log" >&2
     exit 1
   fi
 }
