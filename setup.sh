@@ -54,7 +54,9 @@ if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
   echo "$want" > "$stamp"
 fi
 
-if [ ! -f build/CMakeCache.txt ]; then
+# Configure once; later builds re-run CMake themselves when a CMakeLists or a globbed folder
+# changes. A configure that failed (cache but no build system) is redone.
+if [ ! -f build/CMakeCache.txt ] || { [ ! -f build/Makefile ] && [ ! -f build/build.ninja ]; }; then
   echo "setup: configuring build/" >&2
   cmake -S . -B build -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-Release}" \
     -DPython3_EXECUTABLE="$PWD/.venv/bin/python" >>"$log"
