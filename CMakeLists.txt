@@ -1,0 +1,78 @@
+cmake_minimum_required(VERSION 3.22)
+project(casadyn VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CASADYN_BUILD_TESTS "Build the tests" ON)
+option(CASADYN_BUILD_PEER_TESTS "Build the cross-checks that link Pinocchio and KDL" ON)
+option(CASADYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(CASADYN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+include(cmake/FindCasadiFromPython.cmake)
+
+find_package(tinyxml2 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+# Layers 1-4: the URDF reader, spatial algebra, model and algorithms on double. No CasADi.
+file(GLOB CASADYN_CORE_SOURCES CONFIGURE_DEPENDS
+  src/urdf/*.cpp src/model/*.cpp src/algorithms/*.cpp)
+add_library(casadyn_core ${CASADYN_CORE_SOURCES})
+add_library(casadyn::core ALIAS casadyn_core)
+set_target_properties(casadyn_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
+target_compile_features(casadyn_core PUBLIC cxx_std_17)
+target_include_directories(casadyn_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(casadyn_core PRIVATE tinyxml2::tinyxml2)
+target_compile_options(casadyn_core PRIVATE -Wall -Wextra)
+
+# Layers 5-6: the symbolic functions and code generation, on CasADi.
+file(GLOB CASADYN_SOURCES CONFIGURE_DEPENDS src/symbolic/*.cpp src/codegen/*.cpp)
+add_library(casadyn ${CASADYN_SOURCES})
+add_library(casadyn::casadyn ALIAS casadyn)
+set_target_properties(casadyn PROPERTIES EXPORT_NAME casadyn POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(casadyn PUBLIC casadyn_core casadi::casadi)
+target_compile_options(casadyn PRIVATE -Wall -Wextra)
+
+# Layer 7: the command-line tool.
+file(GLOB CASADYN_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
+add_executable(casadyn_cli ${CASADYN_CLI_SOURCES})
+set_target_properties(casadyn_cli PROPERTIES OUTPUT_NAME casadyn
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+  INSTALL_RPATH "${CASADI_LIBRARY_DIR}" BUILD_RPATH "${CASADI_LIBRARY_DIR}")
+target_link_libraries(casadyn_cli PRIVATE casadyn nlohmann_json::nlohmann_json CLI11::CLI11)
+target_compile_options(casadyn_cli PRIVATE -Wall -Wextra)
+
+install(TARGETS casadyn_core casadyn EXPORT casadynTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS casadyn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/casadyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT casadynTargets NAMESPACE casadyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/casadyn)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/casadynConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/casadynConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/casadyn)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/casadynConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/casadynConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/casadynConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/casadyn)
+
+if(CASADYN_BUILD_TESTS)
+  # The generated mixed-axis chains of the tests and benchmarks (not kept in git).
+  execute_process(COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/generate_chains.py"
+    --out "${PROJECT_BINARY_DIR}/models/chains" COMMAND_ERROR_IS_FATAL ANY)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

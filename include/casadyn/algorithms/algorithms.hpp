@@ -1,0 +1,86 @@
+// Layer 4: the rigid-body algorithms, templated on the scalar (double, casadi::SX).
+// Each writes its result into `data` and returns a reference to it. Vectors are std::vector
+// of size nq or nv; matrices are column-major; f_ext is 6 x nb column-major (column j is the
+// wrench [f; n] on body j, in body j's frame about its origin), or null for none.
+// Sizes are checked at entry (std::invalid_argument naming the argument).
+#pragma once
+
+#include <vector>
+
+#include "casadyn/algorithms/data.hpp"
+
+namespace casadyn {
+
+template <class Scalar>
+using Vector = std::vector<Scalar>;
+
+// Poses of every body: data.X_parent_body, data.X_world_body.
+template <class Scalar>
+void forward_kinematics(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q);
+
+// Inverse dynamics by RNEA (RBDA table 5.1): tau = M(q) a + C(q, v) v + g(q) - sum_j J_j^T f_j.
+template <class Scalar>
+const Vector<Scalar>& rnea(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
+                           const Vector<Scalar>& v, const Vector<Scalar>& a,
+                           const Vector<Scalar>* f_ext = nullptr);
+
+// C(q, v) v: RNEA with a = 0 and gravity off.
+template <class Scalar>
+const Vector<Scalar>& coriolis(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
+                               const Vector<Scalar>& v);
+
+// g(q): RNEA with v = a = 0.
+template <class Scalar>
+const Vector<Scalar>& gravity(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q);
+
+// The joint-space inertia matrix M(q) by CRBA (RBDA table 6.2), dense and symmetric.
+template <class Scalar>
+const Vector<Scalar>& crba(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q);
+
+// Forward dynamics by ABA (RBDA table 7.1): a = M^-1 (tau - C v - g + sum J^T f_ext).
+// On double, throws NumericError naming the joint where a pivot d = S^T IA S is not positive.
+template <class Scalar>
+const Vector<Scalar>& aba(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
+                          const Vector<Scalar>& v, const Vector<Scalar>& tau,
+                          const Vector<Scalar>* f_ext = nullptr);
+
+// Forward dynamics by CRBA and the tree-sparse L^T D L factorisation (RBDA table 6.3).
+template <class Scalar>
+const Vector<Scalar>& forward_dynamics_crba(const Model& model, Data<Scalar>& data,
+                                            const Vector<Scalar>& q, const Vector<Scalar>& v,
+                                            const Vector<Scalar>& tau);
+
+// The Coriolis matrix with dM/dt = C + C^T and C v = coriolis(q, v) (Christoffel symbols
+// for a fixed base), as Pinocchio's computeCoriolisMatrix.
+template <class Scalar>
+const Vector<Scalar>& coriolis_matrix(const Model& model, Data<Scalar>& data,
+                                      const Vector<Scalar>& q, const Vector<Scalar>& v);
+
+// 1/2 v^T M v
+template <class Scalar>
+Scalar kinetic_energy(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
+                      const Vector<Scalar>& v);
+
+// -m_total g^T com (moving bodies only)
+template <class Scalar>
+Scalar potential_energy(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q);
+
+// The centre of mass of the moving bodies, world frame.
+template <class Scalar>
+Vec3<Scalar> center_of_mass(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q);
+
+// The pose of a frame in the world (after forward_kinematics).
+template <class Scalar>
+Transform<Scalar> frame_pose(const Model& model, const Data<Scalar>& data, int frame);
+
+enum class JacobianFrame { world, local };
+
+// The 6 x nv frame Jacobian, rows [linear; angular], at the frame origin, in world axes or in
+// the frame's axes: data.J (column-major). Runs forward_kinematics.
+template <class Scalar>
+const Vector<Scalar>& frame_jacobian(const Model& model, Data<Scalar>& data,
+                                     const Vector<Scalar>& q, int frame, JacobianFrame axes);
+
+}  // namespace casadyn
+
+#include "casadyn/algorithms/instantiate.hpp"

@@ -1,0 +1,10 @@
+// All algorithm definitions, for instantiating them on a scalar other than double
+// (the symbolic layer does so for casadi::SX).
+#pragma once
+
+#include "casadyn/algorithms/aba.hxx"
+#include "casadyn/algorithms/coriolis_matrix.hxx"
+#include "casadyn/algorithms/crba.hxx"
+#include "casadyn/algorithms/data.hxx"
+#include "casadyn/algorithms/kinematics.hxx"
+#include "casadyn/algorithms/rnea.hxx"

@@ -1,0 +1,82 @@
+// CRBA: the joint-space inertia matrix from composite rigid-body inertias.
+#pragma once
+
+#include "casadyn/algorithms/algorithms.hpp"
+#include "casadyn/algorithms/jcalc.hxx"
+#include "casadyn/algorithms/rnea.hxx"
+
+namespace casadyn {
+
+// RBDA table 6.2: IC_i = I_i + sum of the children's IC; F = IC_i S_i; M_ii = S_i^T F, and
+// walking up the ancestors j with F in their frame, M_ji = S_j^T F.
+template <class Scalar>
+const Vector<Scalar>& crba(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q) {
+  detail::check_size("q", q.size(), model.nq);
+  const int nv = model.nv;
+  for (int i = 0; i < model.nb(); ++i) {
+    data.X_parent_body[i] = data.X_parent_joint[i] * jcalc(model.bodies[i].joint, q);
+    data.Ic[i] = data.I[i];
+  }
+  std::fill(data.M.begin(), data.M.end(), Scalar(0.0));
+  for (int i = model.nb() - 1; i >= 0; --i) {
+    const JointModel& joint = model.bodies[i].joint;
+    for (int k = 0; k < joint.nv; ++k) {
+      const int col = joint.idx_v + k;
+      Force<Scalar> F = data.Ic[i] * data.S[i][k];
+      for (int l = 0; l <= k; ++l) {
+        const Scalar m = dot(data.S[i][l], F);
+        data.M[std::size_t(col) * nv + joint.idx_v + l] = m;
+        data.M[std::size_t(joint.idx_v + l) * nv + col] = m;
+      }
+      for (int j = i; model.bodies[j].parent >= 0;) {
+        F = data.X_parent_body[j].act(F);
+        j = model.bodies[j].parent;
+        const JointModel& up = model.bodies[j].joint;
+        for (int l = 0; l < up.nv; ++l) {
+          const Scalar m = dot(data.S[j][l], F);
+          data.M[std::size_t(col) * nv + up.idx_v + l] = m;
+          data.M[std::size_t(up.idx_v + l) * nv + col] = m;
+        }
+      }
+    }
+    const int parent = model.bodies[i].parent;
+    if (parent >= 0) data.Ic[parent] += data.X_parent_body[i].act(data.Ic[i]);
+  }
+  return data.M;
+}
+
+// RBDA table 6.3: M = L^T D L with L following the tree (no fill-in), then
+// a = L^-1 D^-1 L^-T (tau - C v - g). The factor overwrites a copy of M held in data.C.
+template <class Scalar>
+const Vector<Scalar>& forward_dynamics_crba(const Model& model, Data<Scalar>& data,
+                                            const Vector<Scalar>& q, const Vector<Scalar>& v,
+                                            const Vector<Scalar>& tau) {
+  detail::check_size("tau", tau.size(), model.nv);
+  const int n = model.nv;
+  const std::vector<int>& lambda = data.parent_dof;
+  data.bias = detail::rnea<Scalar>(model, data, q, &v, nullptr, nullptr, data.a_gravity);
+  crba(model, data, q);
+  Vector<Scalar>& H = data.C;  // H(r, c) at H[c * n + r]; only entries on tree paths are used
+  H = data.M;
+  auto h = [&](int r, int c) -> Scalar& { return H[std::size_t(c) * n + r]; };
+  for (int k = n - 1; k >= 0; --k) {
+    ScalarTraits<Scalar>::check_positive(
+        h(k, k), [k] { return "mass matrix is not positive definite at dof " + std::to_string(k); });
+    const Scalar inv_d = Scalar(1.0) / h(k, k);
+    for (int i = lambda[k]; i >= 0; i = lambda[i]) {
+      const Scalar l = h(k, i) * inv_d;
+      for (int j = i; j >= 0; j = lambda[j]) h(i, j) = h(i, j) - l * h(k, j);
+      h(k, i) = l;
+    }
+  }
+  Vector<Scalar>& x = data.ddq;
+  for (int i = 0; i < n; ++i) x[i] = tau[i] - data.bias[i];
+  for (int i = n - 1; i >= 0; --i)  // L^-T
+    for (int j = lambda[i]; j >= 0; j = lambda[j]) x[j] = x[j] - h(i, j) * x[i];
+  for (int i = 0; i < n; ++i) x[i] = x[i] / h(i, i);  // D^-1
+  for (int i = 0; i < n; ++i)  // L^-1
+    for (int j = lambda[i]; j >= 0; j = lambda[j]) x[i] = x[i] - h(i, j) * x[j];
+  return x;
+}
+
+}  // namespace casadyn

@@ -1,0 +1,41 @@
+#pragma once
+
+#include "casadyn/algorithms/data.hpp"
+
+namespace casadyn {
+
+template <class Scalar>
+Data<Scalar>::Data(const Model& model) {
+  const int nb = model.nb(), nv = model.nv;
+  X_parent_joint.reserve(nb), I.reserve(nb), S.resize(nb);
+  parent_dof.assign(nv, -1);
+  for (int i = 0; i < nb; ++i) {
+    const Body& body = model.bodies[i];
+    X_parent_joint.push_back(Transform<Scalar>::cast(body.X_parent_joint));
+    I.push_back(Inertia<Scalar>::cast(body.inertia));
+    for (int k = 0; k < body.joint.nv; ++k) S[i][k] = Motion<Scalar>::cast(body.joint.S[k]);
+    // lambda: within a joint the previous dof; the first dof's is the parent joint's last
+    const int first = body.joint.idx_v;
+    parent_dof[first] = body.parent < 0 ? -1
+                                        : model.bodies[body.parent].joint.idx_v +
+                                              model.bodies[body.parent].joint.nv - 1;
+    for (int k = 1; k < body.joint.nv; ++k) parent_dof[first + k] = first + k - 1;
+  }
+  for (const Frame& frame : model.frames) X_body_frame.push_back(Transform<Scalar>::cast(frame.X_body_frame));
+  a_gravity.lin = Scalar(-1.0) * Vec3<Scalar>::cast(model.gravity);
+
+  X_parent_body.resize(nb), X_world_body.resize(nb);
+  v.resize(nb), a.resize(nb), f.resize(nb);
+  IA.resize(nb), pA.resize(nb), c.resize(nb), U.resize(nb);
+  Dinv.resize(nb), u.resize(nb);
+  for (auto& d : Dinv) d.fill(Scalar(0.0));
+  for (auto& x : u) x.fill(Scalar(0.0));
+  Ic.resize(nb), Bc.resize(nb);
+  for (auto& b : Bc) b.fill(Scalar(0.0));
+  Jw.resize(nv), dJw.resize(nv);
+  tau.assign(nv, Scalar(0.0)), ddq.assign(nv, Scalar(0.0)), bias.assign(nv, Scalar(0.0));
+  M.assign(std::size_t(nv) * nv, Scalar(0.0)), C.assign(std::size_t(nv) * nv, Scalar(0.0));
+  J.assign(std::size_t(6) * nv, Scalar(0.0));
+}
+
+}  // namespace casadyn

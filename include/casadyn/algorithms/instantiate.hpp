@@ -1,0 +1,35 @@
+// The algorithms are compiled once for double (src/algorithms/instantiate.cpp); other scalars
+// include the .hxx definitions (see algorithms_impl.hpp) and instantiate them where used.
+#pragma once
+
+#define CASADYN_ALGORITHMS(EXTERN, Scalar)                                                      \
+  EXTERN template struct Data<Scalar>;                                                          \
+  EXTERN template void forward_kinematics(const Model&, Data<Scalar>&, const Vector<Scalar>&);  \
+  EXTERN template const Vector<Scalar>& rnea(const Model&, Data<Scalar>&, const Vector<Scalar>&, \
+                                             const Vector<Scalar>&, const Vector<Scalar>&,     \
+                                             const Vector<Scalar>*);                           \
+  EXTERN template const Vector<Scalar>& coriolis(const Model&, Data<Scalar>&,                  \
+                                                 const Vector<Scalar>&, const Vector<Scalar>&); \
+  EXTERN template const Vector<Scalar>& gravity(const Model&, Data<Scalar>&,                   \
+                                                const Vector<Scalar>&);                        \
+  EXTERN template const Vector<Scalar>& crba(const Model&, Data<Scalar>&, const Vector<Scalar>&); \
+  EXTERN template const Vector<Scalar>& aba(const Model&, Data<Scalar>&, const Vector<Scalar>&, \
+                                            const Vector<Scalar>&, const Vector<Scalar>&,      \
+                                            const Vector<Scalar>*);                            \
+  EXTERN template const Vector<Scalar>& forward_dynamics_crba(                                 \
+      const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&,               \
+      const Vector<Scalar>&);                                                                  \
+  EXTERN template const Vector<Scalar>& coriolis_matrix(                                       \
+      const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&);              \
+  EXTERN template Scalar kinetic_energy(const Model&, Data<Scalar>&, const Vector<Scalar>&,    \
+                                        const Vector<Scalar>&);                                \
+  EXTERN template Scalar potential_energy(const Model&, Data<Scalar>&, const Vector<Scalar>&); \
+  EXTERN template Vec3<Scalar> center_of_mass(const Model&, Data<Scalar>&,                     \
+                                              const Vector<Scalar>&);                          \
+  EXTERN template Transform<Scalar> frame_pose(const Model&, const Data<Scalar>&, int);        \
+  EXTERN template const Vector<Scalar>& frame_jacobian(const Model&, Data<Scalar>&,            \
+                                                       const Vector<Scalar>&, int, JacobianFrame);
+
+namespace casadyn {
+CASADYN_ALGORITHMS(extern, double)
+}  // namespace casadyn

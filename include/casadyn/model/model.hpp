@@ -1,0 +1,105 @@
+// Layer 3: the kinematic tree the algorithms run on, built from a URDF description.
+// Bodies are in topological order (parent index < own index), fixed joints are merged
+// (the child link stays a frame), and every moving joint owns a slice of q and v.
+// Immutable after construction; the mutable scratch space is algorithms' Data.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "casadyn/spatial/spatial.hpp"
+#include "casadyn/urdf/urdf.hpp"
+
+namespace casadyn {
+
+// The model's closed set of joint kinds (continuous is revolute without limits).
+enum class JointKind { revolute, prismatic, floating, planar };
+
+struct JointModel {
+  std::string name;
+  JointKind kind = JointKind::revolute;
+  urdf::JointType urdf_type = urdf::JointType::revolute;
+  Vec3<double> axis{1.0, 0.0, 0.0};  // unit; the plane normal for planar joints
+  Vec3<double> e1, e2;               // planar: in-plane basis (DESIGN.md)
+  int idx_q = 0, nq = 1, idx_v = 0, nv = 1;
+  // Motion subspace S (6 x nv) in the child frame; constant for every joint kind here.
+  Motion<double> S[6];
+  urdf::Limit limit;
+  double damping = 0, friction = 0;
+};
+
+// A moving body: the links rigidly attached to one moving joint's child, merged.
+struct Body {
+  std::string name;  // the child link of its joint
+  int parent = -1;   // index in Model::bodies, -1 for the world
+  JointModel joint;
+  Transform<double> X_parent_joint;  // joint frame in the parent body's frame
+  Inertia<double> inertia;           // merged inertia about the body origin, body axes
+  double mass = 0;
+};
+
+// Every URDF link is a frame, rigidly attached to a body (or to the world: body -1).
+struct Frame {
+  std::string name;
+  int body = -1;
+  Transform<double> X_body_frame;
+};
+
+struct ModelOptions {
+  bool floating_base = false;  // a floating joint "root_joint" between the world and the root
+  Vec3<double> gravity{0.0, 0.0, -9.81};
+  bool strict = false;  // model warnings become errors
+};
+
+// An error in building or using a model (names the joint or the body at fault).
+class ModelError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Model {
+ public:
+  // Builds the tree. Throws urdf::ParseError where the description cannot be a model, or
+  // (strict) where it has warnings.
+  static Model from_urdf(const urdf::Robot& robot, const ModelOptions& options = {});
+  static Model from_file(const std::string& path, const ModelOptions& options = {});
+
+  std::string name;
+  std::string urdf_file;
+  bool floating_base = false;
+  Vec3<double> gravity;
+  int nq = 0, nv = 0;
+  std::vector<Body> bodies;
+  std::vector<Frame> frames;   // one per URDF link, in file order
+  Inertia<double> world_inertia;  // links fixed to the world (no effect on the dynamics)
+  std::vector<urdf::Diagnostic> warnings;  // the reader's and the model's
+
+  int nb() const { return static_cast<int>(bodies.size()); }
+  // -1 where there is none
+  int frame_index(const std::string& frame_name) const;
+  int body_of_joint(const std::string& joint_name) const;
+  // Whether body j is in the subtree of body i (i is an ancestor of j, or j itself).
+  bool supports(int i, int j) const;
+
+  // Throws ModelError naming the joint where forward dynamics is structurally singular
+  // (d = S^T IA S vanishes at every configuration).
+  void require_forward_dynamics() const;
+  // Joint names with that problem, and why, for `info`.
+  const std::vector<std::string>& singular_joints() const { return singular_; }
+
+ private:
+  std::vector<std::string> singular_;
+  std::vector<int> subtree_end_;  // bodies i..subtree_end_[i]-1 form the subtree of i
+  friend class ModelBuilder;
+};
+
+// URDF rpy of a rotation matrix (R = Rz(yaw) Ry(pitch) Rx(roll)), and back.
+urdf::Vec3 rpy_of(const Mat3<double>& R);
+Mat3<double> rotation_of_rpy(const urdf::Vec3& rpy);
+Transform<double> transform_of(const urdf::Origin& origin);
+
+// A C identifier for a name: characters other than letters, digits and '_' become '_'.
+std::string c_identifier(const std::string& name);
+
+}  // namespace casadyn

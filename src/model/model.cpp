@@ -1,0 +1,289 @@
+#include "casadyn/model/model.hpp"
+
+#include <cmath>
+#include <unordered_map>
+
+namespace casadyn {
+
+Mat3<double> rotation_of_rpy(const urdf::Vec3& rpy) {
+  const double cr = std::cos(rpy[0]), sr = std::sin(rpy[0]);
+  const double cp = std::cos(rpy[1]), sp = std::sin(rpy[1]);
+  const double cy = std::cos(rpy[2]), sy = std::sin(rpy[2]);
+  Mat3<double> R;
+  // Rz(yaw) Ry(pitch) Rx(roll)
+  R(0, 0) = cy * cp, R(0, 1) = cy * sp * sr - sy * cr, R(0, 2) = cy * sp * cr + sy * sr;
+  R(1, 0) = sy * cp, R(1, 1) = sy * sp * sr + cy * cr, R(1, 2) = sy * sp * cr - cy * sr;
+  R(2, 0) = -sp, R(2, 1) = cp * sr, R(2, 2) = cp * cr;
+  return R;
+}
+
+urdf::Vec3 rpy_of(const Mat3<double>& R) {
+  const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
+  if (std::abs(std::cos(pitch)) < 1e-12) {  // gimbal lock: put everything into yaw
+    return {0.0, pitch, std::atan2(-R(0, 1), R(1, 1))};
+  }
+  return {std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0))};
+}
+
+Transform<double> transform_of(const urdf::Origin& origin) {
+  // rpy = 0 gives the exact identity (no 1 - 1e-17 entries), so zero offsets fold away.
+  Transform<double> X;
+  if (origin.rpy != urdf::Vec3{0, 0, 0}) X.R = rotation_of_rpy(origin.rpy);
+  X.p = {origin.xyz[0], origin.xyz[1], origin.xyz[2]};
+  return X;
+}
+
+std::string c_identifier(const std::string& name) {
+  std::string id = name;
+  for (char& ch : id) {
+    const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
+                    (ch >= '0' && ch <= '9') || ch == '_';
+    if (!ok) ch = '_';
+  }
+  if (id.empty() || (id[0] >= '0' && id[0] <= '9')) id = "_" + id;
+  return id;
+}
+
+int Model::frame_index(const std::string& frame_name) const {
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    if (frames[i].name == frame_name) return static_cast<int>(i);
+  return -1;
+}
+
+int Model::body_of_joint(const std::string& joint_name) const {
+  for (std::size_t i = 0; i < bodies.size(); ++i)
+    if (bodies[i].joint.name == joint_name) return static_cast<int>(i);
+  return -1;
+}
+
+bool Model::supports(int i, int j) const { return j >= i && j < subtree_end_[i]; }
+
+void Model::require_forward_dynamics() const {
+  if (!singular_.empty())
+    throw ModelError("forward dynamics is singular: " + singular_.front());
+}
+
+// Builds a Model from a URDF description: one depth-first pass (iterative, so a chain of
+// tens of thousands of links cannot overflow the stack) that merges fixed joints.
+class ModelBuilder {
+ public:
+  ModelBuilder(const urdf::Robot& robot, const ModelOptions& options)
+      : robot_(robot), options_(options) {}
+
+  Model build() {
+    model_.name = robot_.name;
+    model_.urdf_file = robot_.file;
+    model_.floating_base = options_.floating_base;
+    model_.gravity = options_.gravity;
+    model_.warnings = robot_.warnings;
+    index_links();
+    model_.frames.resize(robot_.links.size());
+    for (std::size_t i = 0; i < robot_.links.size(); ++i) model_.frames[i].name = robot_.links[i].name;
+
+    const int root = link_index_.at(robot_.root);
+    if (options_.floating_base) {
+      urdf::Joint root_joint;
+      root_joint.name = "root_joint";
+      root_joint.type = urdf::JointType::floating;
+      root_joint.child = robot_.root;
+      add_body(root_joint, -1, Transform<double>());
+      attach_link(root, model_.nb() - 1, Transform<double>());
+    } else {
+      attach_link(root, -1, Transform<double>());
+    }
+    // Depth-first, children in the order their joints appear in the file.
+    std::vector<int> stack;
+    push_children(root, stack);
+    while (!stack.empty()) {
+      const urdf::Joint& joint = robot_.joints[stack.back()];
+      stack.pop_back();
+      const int parent_link = link_index_.at(joint.parent);
+      const int child_link = link_index_.at(joint.child);
+      const Frame& parent_frame = model_.frames[parent_link];
+      const Transform<double> X_body_joint = parent_frame.X_body_frame * transform_of(joint.origin);
+      if (joint.type == urdf::JointType::fixed) {
+        attach_link(child_link, parent_frame.body, X_body_joint);
+      } else {
+        add_body(joint, parent_frame.body, X_body_joint);
+        attach_link(child_link, model_.nb() - 1, Transform<double>());
+      }
+      push_children(child_link, stack);
+    }
+    finish();
+    return std::move(model_);
+  }
+
+ private:
+  void index_links() {
+    for (std::size_t i = 0; i < robot_.links.size(); ++i) link_index_[robot_.links[i].name] = int(i);
+    children_.resize(robot_.links.size());
+    for (std::size_t j = 0; j < robot_.joints.size(); ++j)
+      children_[link_index_.at(robot_.joints[j].parent)].push_back(int(j));
+  }
+
+  void push_children(int link, std::vector<int>& stack) const {
+    const auto& joints = children_[link];
+    for (auto it = joints.rbegin(); it != joints.rend(); ++it) stack.push_back(*it);
+  }
+
+  // The link's frame sits at X_body_link in `body`; its inertia joins that body's.
+  void attach_link(int link, int body, const Transform<double>& X_body_link) {
+    Frame& frame = model_.frames[link];
+    frame.body = body;
+    frame.X_body_frame = X_body_link;
+    const urdf::Link& l = robot_.links[link];
+    if (!l.inertial) return;
+    const urdf::Inertial& in = *l.inertial;
+    const Transform<double> X_link_com = transform_of(in.origin);
+    const Sym3<double> I_com(in.ixx, in.iyy, in.izz, in.ixy, in.ixz, in.iyz);
+    // About the COM in link axes: R I R^T (the inertial frame's rpy counts).
+    const Inertia<double> Y_link =
+        Inertia<double>::from_com(in.mass, X_link_com.p, I_com.rotated(X_link_com.R));
+    const Inertia<double> Y_body = X_body_link.act(Y_link);
+    if (body < 0) {
+      model_.world_inertia += Y_body;
+    } else {
+      model_.bodies[body].inertia += Y_body;
+      model_.bodies[body].mass += in.mass;
+    }
+  }
+
+  void add_body(const urdf::Joint& joint, int parent, const Transform<double>& X_parent_joint) {
+    Body body;
+    body.name = joint.child;
+    body.parent = parent;
+    body.X_parent_joint = X_parent_joint;
+    JointModel& jm = body.joint;
+    jm.name = joint.name;
+    jm.urdf_type = joint.type;
+    jm.axis = {joint.axis[0], joint.axis[1], joint.axis[2]};
+    jm.limit = joint.limit;
+    jm.damping = joint.damping;
+    jm.friction = joint.friction;
+    jm.idx_q = model_.nq;
+    jm.idx_v = model_.nv;
+    switch (joint.type) {
+      case urdf::JointType::revolute:
+      case urdf::JointType::continuous:
+        jm.kind = JointKind::revolute, jm.nq = jm.nv = 1;
+        jm.S[0].ang = jm.axis;
+        break;
+      case urdf::JointType::prismatic:
+        jm.kind = JointKind::prismatic, jm.nq = jm.nv = 1;
+        jm.S[0].lin = jm.axis;
+        break;
+      case urdf::JointType::floating:
+        jm.kind = JointKind::floating, jm.nq = 7, jm.nv = 6;
+        for (int k = 0; k < 6; ++k) jm.S[k][k] = 1.0;
+        break;
+      case urdf::JointType::planar: {
+        jm.kind = JointKind::planar, jm.nq = jm.nv = 3;
+        const Vec3<double>& n = jm.axis;
+        // e1: the joint frame's x axis projected onto the plane (its y axis if x is parallel to n)
+        Vec3<double> x{1.0, 0.0, 0.0};
+        Vec3<double> e1 = x - dot(x, n) * n;
+        if (std::sqrt(dot(e1, e1)) < 1e-9) {
+          x = {0.0, 1.0, 0.0};
+          e1 = x - dot(x, n) * n;
+        }
+        jm.e1 = (1.0 / std::sqrt(dot(e1, e1))) * e1;
+        jm.e2 = cross(n, jm.e1);
+        jm.S[0].lin = jm.e1, jm.S[1].lin = jm.e2, jm.S[2].ang = n;
+        break;
+      }
+      case urdf::JointType::fixed:
+        break;
+    }
+    model_.nq += jm.nq;
+    model_.nv += jm.nv;
+    model_.bodies.push_back(std::move(body));
+    body_line_.push_back(joint.line);
+  }
+
+  // Subtree ranges, massless-body warnings, and the structurally singular joints.
+  void finish() {
+    const int nb = model_.nb();
+    model_.subtree_end_.assign(nb, 0);
+    for (int i = nb - 1; i >= 0; --i) {
+      if (model_.subtree_end_[i] == 0) model_.subtree_end_[i] = i + 1;
+      const int p = model_.bodies[i].parent;
+      if (p >= 0 && model_.subtree_end_[p] < model_.subtree_end_[i])
+        model_.subtree_end_[p] = model_.subtree_end_[i];
+    }
+    for (int i = 0; i < nb; ++i) {
+      if (model_.subtree_end_[i] == 0) model_.subtree_end_[i] = i + 1;
+    }
+    // Composite rigid inertia of each subtree at q = 0, expressed in its body frame.
+    std::vector<Inertia<double>> composite(nb);
+    std::vector<bool> leaf(nb, true);
+    for (int i = nb - 1; i >= 0; --i) {
+      composite[i] += model_.bodies[i].inertia;
+      const int p = model_.bodies[i].parent;
+      if (p >= 0) {
+        composite[p] += model_.bodies[i].X_parent_joint.act(composite[i]);
+        leaf[p] = false;
+      }
+    }
+    for (int i = 0; i < nb; ++i) {
+      const Body& b = model_.bodies[i];
+      const Inertia<double>& Y = b.inertia;
+      const double scale = std::abs(Y.mass) + std::abs(Y.I.xx) + std::abs(Y.I.yy) + std::abs(Y.I.zz);
+      if (scale == 0.0) {
+        warn(i, "body '" + b.name + "' of joint '" + b.joint.name + "' has no mass and no inertia");
+      }
+      const std::string why = singular_reason(b, composite[i], leaf[i]);
+      if (!why.empty())
+        model_.singular_.push_back("joint '" + b.joint.name + "': " + why);
+    }
+  }
+
+  // Why d = S^T IA S vanishes at every configuration, or "".
+  static std::string singular_reason(const Body& b, const Inertia<double>& Yc, bool leaf) {
+    const ArticulatedInertia<double> I = ArticulatedInertia<double>::from(Yc);
+    const double scale = 1.0 + std::abs(Yc.mass) + std::abs(Yc.I.xx) + std::abs(Yc.I.yy) +
+                         std::abs(Yc.I.zz);
+    const double tol = 1e-12 * scale;
+    if (std::abs(Yc.mass) <= tol && std::abs(Yc.I.xx) + std::abs(Yc.I.yy) + std::abs(Yc.I.zz) <= tol)
+      return "its subtree has no mass and no inertia";
+    if (!leaf) return "";
+    // A leaf is one rigid body: its d is S^T I S, the same at every configuration.
+    for (int k = 0; k < b.joint.nv; ++k) {
+      const double d = dot(b.joint.S[k], I * b.joint.S[k]);
+      if (d <= tol) {
+        return b.joint.kind == JointKind::revolute
+                   ? "body '" + b.name + "' has no inertia about the joint axis (a point mass on the axis)"
+                   : "body '" + b.name + "' has no inertia along joint direction " + std::to_string(k);
+      }
+    }
+    return "";
+  }
+
+  void warn(int body, std::string message) {
+    urdf::Diagnostic d;
+    d.file = robot_.file;
+    d.line = body_line_[body];
+    d.element = "joint '" + model_.bodies[body].joint.name + "'";
+    d.message = std::move(message);
+    if (options_.strict) throw urdf::ParseError(d);
+    model_.warnings.push_back(std::move(d));
+  }
+
+  const urdf::Robot& robot_;
+  const ModelOptions& options_;
+  Model model_;
+  std::unordered_map<std::string, int> link_index_;
+  std::vector<std::vector<int>> children_;  // joint indices per parent link, file order
+  std::vector<int> body_line_;
+};
+
+Model Model::from_urdf(const urdf::Robot& robot, const ModelOptions& options) {
+  return ModelBuilder(robot, options).build();
+}
+
+Model Model::from_file(const std::string& path, const ModelOptions& options) {
+  urdf::ReadOptions read;
+  read.strict = options.strict;
+  return from_urdf(urdf::read_file(path, read), options);
+}
+
+}  // namespace casadyn

@@ -1,0 +1,130 @@
+// Shared helpers of the C++ tests: model paths, seeded random states, q-velocity maps.
+#pragma once
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "casadyn/algorithms/algorithms.hpp"
+
+namespace casadyn::test {
+
+inline std::string source_path(const std::string& rel) { return std::string(CASADYN_SOURCE_DIR) + "/" + rel; }
+
+// example-robot-data, installed into the project's .venv by setup.sh
+inline std::string robot_data(const std::string& rel) {
+  return source_path(".venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/" + rel);
+}
+
+struct RobotCase {
+  std::string label, path;
+  bool floating = false;
+};
+
+// The robots the issue names (plus casadyn's own mixed-joint tree and generated chains).
+inline std::vector<RobotCase> robot_cases() {
+  return {
+      {"pantilt", source_path("models/paper/pantilt.urdf")},
+      {"ur5_mod", source_path("models/paper/ur5_mod.urdf")},
+      {"snake", source_path("models/paper/snake_robot.urdf")},
+      {"ur5", robot_data("ur_description/urdf/ur5_robot.urdf")},
+      {"panda", robot_data("panda_description/urdf/panda.urdf")},
+      {"talos", robot_data("talos_data/robots/talos_reduced.urdf"), true},
+      {"baxter", robot_data("baxter_description/urdf/baxter.urdf")},
+      {"double_pendulum", robot_data("double_pendulum_description/urdf/double_pendulum.urdf")},
+      {"solo12", robot_data("solo_description/robots/solo12.urdf"), true},
+      {"anymal", robot_data("anymal_b_simple_description/robots/anymal.urdf"), true},
+      {"mixed_joints", source_path("tests/models/mixed_joints.urdf")},
+      {"mixed_joints_floating", source_path("tests/models/mixed_joints.urdf"), true},
+      {"chain7", std::string(CASADYN_BINARY_DIR) + "/models/chains/chain_7dof.urdf"},
+      {"chain30", std::string(CASADYN_BINARY_DIR) + "/models/chains/chain_30dof.urdf"},
+  };
+}
+
+class Sampler {
+ public:
+  explicit Sampler(const Model& model, unsigned seed = 42) : model_(model), rng_(seed) {}
+
+  // q within the joint limits (or [-pi, pi]); a random unit quaternion for floating joints.
+  std::vector<double> q() {
+    std::vector<double> q(model_.nq);
+    for (const Body& b : model_.bodies) {
+      const JointModel& j = b.joint;
+      double* x = q.data() + j.idx_q;
+      if (j.kind == JointKind::floating) {
+        for (int k = 0; k < 3; ++k) x[k] = uniform(-1, 1);
+        double n = 0;
+        for (int k = 3; k < 7; ++k) x[k] = normal(), n += x[k] * x[k];
+        for (int k = 3; k < 7; ++k) x[k] /= std::sqrt(n);
+      } else {
+        for (int k = 0; k < j.nq; ++k) {
+          const bool limited = j.nq == 1 && j.limit.lower && j.limit.upper && *j.limit.lower < *j.limit.upper;
+          x[k] = limited ? uniform(*j.limit.lower, *j.limit.upper) : uniform(-M_PI, M_PI);
+        }
+      }
+    }
+    return q;
+  }
+  std::vector<double> v() { return vector(model_.nv); }
+  std::vector<double> vector(int n) {
+    std::vector<double> x(n);
+    for (double& e : x) e = normal();
+    return x;
+  }
+
+ private:
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  double normal() { return std::normal_distribution<double>(0, 1)(rng_); }
+  const Model& model_;
+  std::mt19937 rng_;
+};
+
+// dq/dt for velocity v (v is not qdot for floating and planar joints).
+inline std::vector<double> q_rate(const Model& model, const std::vector<double>& q, const std::vector<double>& v) {
+  std::vector<double> qd(model.nq);
+  for (const Body& b : model.bodies) {
+    const JointModel& j = b.joint;
+    const double* x = q.data() + j.idx_q;
+    const double* w = v.data() + j.idx_v;
+    double* d = qd.data() + j.idx_q;
+    if (j.kind == JointKind::floating) {
+      // position rate R v_lin; quaternion rate 1/2 quat (x) (omega, 0)
+      const Vec3<double> vl{w[0], w[1], w[2]};
+      const Mat3<double> R = detail::rotation_of_quaternion(x[3], x[4], x[5], x[6]);
+      const Vec3<double> pd = R * vl;
+      for (int k = 0; k < 3; ++k) d[k] = pd[k];
+      const double qx = x[3], qy = x[4], qz = x[5], qw = x[6], ox = w[3], oy = w[4], oz = w[5];
+      d[3] = 0.5 * (qw * ox + qy * oz - qz * oy);
+      d[4] = 0.5 * (qw * oy + qz * ox - qx * oz);
+      d[5] = 0.5 * (qw * oz + qx * oy - qy * ox);
+      d[6] = -0.5 * (qx * ox + qy * oy + qz * oz);
+    } else if (j.kind == JointKind::planar) {
+      const double c = std::cos(x[2]), s = std::sin(x[2]);
+      d[0] = c * w[0] - s * w[1], d[1] = s * w[0] + c * w[1], d[2] = w[2];
+    } else {
+      d[0] = w[0];
+    }
+  }
+  return qd;
+}
+
+inline std::vector<double> axpy(const std::vector<double>& x, double h, const std::vector<double>& d) {
+  std::vector<double> r(x);
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] += h * d[i];
+  return r;
+}
+
+inline double max_abs(const std::vector<double>& x) {
+  double m = 0;
+  for (double e : x) m = std::max(m, std::abs(e));
+  return m;
+}
+
+inline double max_diff(const std::vector<double>& x, const std::vector<double>& y) {
+  double m = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) m = std::max(m, std::abs(x[i] - y[i]));
+  return m;
+}
+
+}  // namespace casadyn::test
