@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "casadyn/algorithms/algorithms.hpp"
+#include "casadyn/algorithms/jcalc.hxx"
 
 namespace casadyn::test {
 
