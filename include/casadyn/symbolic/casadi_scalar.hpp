@@ -1,0 +1,13 @@
+// All CasADi-specific glue of the algorithms in one place: casadi::SX as their scalar.
+// SX is a matrix type; the algorithms only ever build 1x1 ones. sin and cos are found by
+// argument-dependent lookup, the numeric pivot checks compile away (ScalarTraits), and
+// CasADi folds every multiplication by a structural 0 or 1 as the expressions are built.
+#pragma once
+
+#include <casadi/casadi.hpp>
+
+#include "casadyn/algorithms/algorithms.hpp"
+
+namespace casadyn {
+CASADYN_ALGORITHMS(extern, casadi::SX)
+}  // namespace casadyn
