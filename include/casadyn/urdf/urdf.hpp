@@ -94,6 +94,30 @@ struct ReadOptions {
   bool strict = false;  // warnings become errors (the first one is thrown)
 };
 
+// What the reader accepts, where the URDF spec is silent or loose:
+// - Numbers parse with std::from_chars, the same in every locale. Surrounding whitespace and
+//   one leading '+' are accepted; nan, inf, out-of-range values (1e999, also underflow such
+//   as 1e-400), "1,5", hex and trailing text are errors. Vectors: exactly 3 numbers.
+// - Every message starts with where it is: "joint 'elbow' <limit>: missing attribute
+//   'effort'" (the owner link or joint, then the elements down to the one at fault); file
+//   and XML level messages ("file not found", "malformed XML: ...") have no prefix.
+//   Diagnostic::element is the owner ("joint 'elbow'") at the owner's own line, else the
+//   tag ("<limit>").
+// - A robot without a name is called "robot", with a warning.
+// - A child element that may appear once (<origin>, <axis>, <limit>, <parent>, <inertial>,
+//   ...) appearing twice is an error. Unknown elements (visual, gazebo, ...) are ignored.
+// - <limit> is required for revolute and prismatic joints, with effort and velocity; lower
+//   and upper stay absent when not given (the spec's default is 0; the manifest says null).
+// - <axis> without xyz keeps (1, 0, 0). A zero axis is an error, except on fixed and
+//   floating joints, where the axis means nothing (exporters write "0 0 0") and stays
+//   (1, 0, 0).
+// - A mimic must name another existing joint; floating and planar joints cannot mimic or be
+//   mimicked; a fixed joint may carry one. Each mimic gives a warning.
+// - Warnings: a non-physical inertia (an eigenvalue below -tol, or principal moments with
+//   the two smaller summing to less than the largest by more than tol, tol =
+//   1e-9 max(1, trace)), lower limit above upper, a mimic, a missing robot name. They are
+//   sorted by line. With strict, the first is thrown, after all errors were checked.
+
 // Reads a URDF file. Throws ParseError on any error (including an unreadable file).
 Robot read_file(const std::string& path, const ReadOptions& options = {});
 
