@@ -5,6 +5,10 @@
 
 namespace casadyn {
 
+namespace {
+constexpr double kSnap = 1e-11;
+}  // namespace
+
 Mat3<double> rotation_of_rpy(const urdf::Vec3& rpy) {
   const double cr = std::cos(rpy[0]), sr = std::sin(rpy[0]);
   const double cp = std::cos(rpy[1]), sp = std::sin(rpy[1]);
@@ -14,6 +18,15 @@ Mat3<double> rotation_of_rpy(const urdf::Vec3& rpy) {
   R(0, 0) = cy * cp, R(0, 1) = cy * sp * sr - sy * cr, R(0, 2) = cy * sp * cr + sy * sr;
   R(1, 0) = sy * cp, R(1, 1) = sy * sp * sr + cy * cr, R(1, 2) = sy * sp * cr - cy * sr;
   R(2, 0) = -sp, R(2, 1) = cp * sr, R(2, 2) = cp * cr;
+  // rpy written to a few digits (1.5708, 1.57079632679) leave entries like 4.9e-12 where the
+  // rotation is meant to be axis-aligned. Snapping them to exact 0 and +-1 lets those products
+  // fold away in the symbolic expressions; it moves the rotation by less than 1e-11.
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double& x = R(i, j);
+      if (std::abs(x) < kSnap) x = 0.0;
+      else if (std::abs(std::abs(x) - 1.0) < kSnap) x = x > 0 ? 1.0 : -1.0;
+    }
   return R;
 }
 
@@ -48,6 +61,16 @@ int Model::frame_index(const std::string& frame_name) const {
   for (std::size_t i = 0; i < frames.size(); ++i)
     if (frames[i].name == frame_name) return static_cast<int>(i);
   return -1;
+}
+
+std::vector<std::string> Model::leaf_links() const {
+  std::vector<bool> is_parent(frames.size(), false);
+  for (const Frame& f : frames)
+    if (f.parent >= 0) is_parent[f.parent] = true;
+  std::vector<std::string> leaves;
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    if (!is_parent[i]) leaves.push_back(frames[i].name);
+  return leaves;
 }
 
 int Model::body_of_joint(const std::string& joint_name) const {
@@ -99,6 +122,7 @@ class ModelBuilder {
       stack.pop_back();
       const int parent_link = link_index_.at(joint.parent);
       const int child_link = link_index_.at(joint.child);
+      model_.frames[child_link].parent = parent_link;
       const Frame& parent_frame = model_.frames[parent_link];
       const Transform<double> X_body_joint = parent_frame.X_body_frame * transform_of(joint.origin);
       if (joint.type == urdf::JointType::fixed) {

@@ -50,6 +50,13 @@ const Vector<Scalar>& forward_dynamics_crba(const Model& model, Data<Scalar>& da
                                             const Vector<Scalar>& q, const Vector<Scalar>& v,
                                             const Vector<Scalar>& tau);
 
+// The tree-sparse factorisation M = L^T D L of data.M (after crba) into data.C, and the solve
+// x <- M^-1 x with it (RBDA table 6.3). On double, a pivot that is not positive throws.
+template <class Scalar>
+void ltdl_factor(const Model& model, Data<Scalar>& data);
+template <class Scalar>
+void ltdl_solve(const Model& model, const Data<Scalar>& data, Scalar* x);
+
 // The Coriolis matrix with dM/dt = C + C^T and C v = coriolis(q, v) (Christoffel symbols
 // for a fixed base), as Pinocchio's computeCoriolisMatrix.
 template <class Scalar>

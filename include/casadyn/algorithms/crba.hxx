@@ -45,20 +45,14 @@ const Vector<Scalar>& crba(const Model& model, Data<Scalar>& data, const Vector<
   return data.M;
 }
 
-// RBDA table 6.3: M = L^T D L with L following the tree (no fill-in), then
-// a = L^-1 D^-1 L^-T (tau - C v - g). The factor overwrites a copy of M held in data.C.
+// RBDA table 6.3: M = L^T D L with L following the tree (no fill-in). Factorises data.M
+// into data.C: D on the diagonal, L below it on the tree's paths (other entries unused).
 template <class Scalar>
-const Vector<Scalar>& forward_dynamics_crba(const Model& model, Data<Scalar>& data,
-                                            const Vector<Scalar>& q, const Vector<Scalar>& v,
-                                            const Vector<Scalar>& tau) {
-  detail::check_size("tau", tau.size(), model.nv);
+void ltdl_factor(const Model& model, Data<Scalar>& data) {
   const int n = model.nv;
   const std::vector<int>& lambda = data.parent_dof;
-  data.bias = detail::rnea<Scalar>(model, data, q, &v, nullptr, nullptr, data.a_gravity);
-  crba(model, data, q);
-  Vector<Scalar>& H = data.C;  // H(r, c) at H[c * n + r]; only entries on tree paths are used
-  H = data.M;
-  auto h = [&](int r, int c) -> Scalar& { return H[std::size_t(c) * n + r]; };
+  data.C = data.M;
+  auto h = [&](int r, int c) -> Scalar& { return data.C[std::size_t(c) * n + r]; };
   for (int k = n - 1; k >= 0; --k) {
     ScalarTraits<Scalar>::check_positive(
         h(k, k), [k] { return "mass matrix is not positive definite at dof " + std::to_string(k); });
@@ -69,14 +63,33 @@ const Vector<Scalar>& forward_dynamics_crba(const Model& model, Data<Scalar>& da
       h(k, i) = l;
     }
   }
-  Vector<Scalar>& x = data.ddq;
-  for (int i = 0; i < n; ++i) x[i] = tau[i] - data.bias[i];
+}
+
+// x <- M^-1 x = L^-1 D^-1 L^-T x, with the factor of ltdl_factor.
+template <class Scalar>
+void ltdl_solve(const Model& model, const Data<Scalar>& data, Scalar* x) {
+  const int n = model.nv;
+  const std::vector<int>& lambda = data.parent_dof;
+  auto h = [&](int r, int c) -> const Scalar& { return data.C[std::size_t(c) * n + r]; };
   for (int i = n - 1; i >= 0; --i)  // L^-T
     for (int j = lambda[i]; j >= 0; j = lambda[j]) x[j] = x[j] - h(i, j) * x[i];
   for (int i = 0; i < n; ++i) x[i] = x[i] / h(i, i);  // D^-1
   for (int i = 0; i < n; ++i)  // L^-1
     for (int j = lambda[i]; j >= 0; j = lambda[j]) x[i] = x[i] - h(i, j) * x[j];
-  return x;
+}
+
+// a = M^-1 (tau - C v - g), by CRBA and the L^T D L factorisation.
+template <class Scalar>
+const Vector<Scalar>& forward_dynamics_crba(const Model& model, Data<Scalar>& data,
+                                            const Vector<Scalar>& q, const Vector<Scalar>& v,
+                                            const Vector<Scalar>& tau) {
+  detail::check_size("tau", tau.size(), model.nv);
+  data.bias = detail::rnea<Scalar>(model, data, q, &v, nullptr, nullptr, data.a_gravity);
+  crba(model, data, q);
+  ltdl_factor(model, data);
+  for (int i = 0; i < model.nv; ++i) data.ddq[i] = tau[i] - data.bias[i];
+  ltdl_solve(model, data, data.ddq.data());
+  return data.ddq;
 }
 
 }  // namespace casadyn

@@ -19,6 +19,8 @@
   EXTERN template const Vector<Scalar>& forward_dynamics_crba(                                 \
       const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&,               \
       const Vector<Scalar>&);                                                                  \
+  EXTERN template void ltdl_factor(const Model&, Data<Scalar>&);                              \
+  EXTERN template void ltdl_solve(const Model&, const Data<Scalar>&, Scalar*);                \
   EXTERN template const Vector<Scalar>& coriolis_matrix(                                       \
       const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&);              \
   EXTERN template Scalar kinetic_energy(const Model&, Data<Scalar>&, const Vector<Scalar>&,    \

@@ -44,6 +44,7 @@ struct Frame {
   std::string name;
   int body = -1;
   Transform<double> X_body_frame;
+  int parent = -1;  // the frame of the parent link in the URDF tree, -1 for the root link
 };
 
 struct ModelOptions {
@@ -78,6 +79,8 @@ class Model {
   int nb() const { return static_cast<int>(bodies.size()); }
   // -1 where there is none
   int frame_index(const std::string& frame_name) const;
+  // Links that are no joint's parent, in file order.
+  std::vector<std::string> leaf_links() const;
   int body_of_joint(const std::string& joint_name) const;
   // Whether body j is in the subtree of body i (i is an ancestor of j, or j itself).
   bool supports(int i, int j) const;
