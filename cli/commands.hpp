@@ -1,0 +1,36 @@
+// The subcommands of the `casadyn` program. Each one adds itself to the application and
+// returns itself with the function that runs it once the command line has been parsed; the
+// run function returns the exit status (DESIGN.md "Command line": 0 success, 1 bad input,
+// 2 bad usage). A later subcommand (generate) adds one declaration here and one line in
+// main.cpp.
+#pragma once
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "casadyn/model/model.hpp"
+
+namespace casadyn::cli {
+
+struct Command {
+  CLI::App* app;
+  std::function<int()> run;
+};
+
+Command add_info(CLI::App& app);
+Command add_eval(CLI::App& app);
+
+// Bad usage found after parsing (an unknown function name, ...): exit status 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Loads the model and prints its warnings on stderr as "FILE:LINE: warning: message".
+// Throws urdf::ParseError (main prints it as "FILE:LINE: error: message").
+Model load_model(const std::string& urdf_path, const ModelOptions& options);
+
+}  // namespace casadyn::cli

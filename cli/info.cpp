@@ -1,0 +1,134 @@
+// `casadyn info URDF [--floating] [--json] [--strict]`: the tree, the q/v layout, the
+// masses, the frames and the warnings of a model.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "model_json.hpp"
+
+namespace casadyn::cli {
+namespace {
+
+struct InfoOptions {
+  std::string urdf;
+  bool floating = false, json = false, strict = false;
+};
+
+std::string number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", x == 0 ? 0.0 : x);  // no "-0"
+  return buffer;
+}
+
+std::string optional_number(const std::optional<double>& x) { return x ? number(*x) : "-"; }
+
+std::string triple(double x, double y, double z) {
+  return "[" + number(x) + ", " + number(y) + ", " + number(z) + "]";
+}
+
+std::string pad(std::string s, std::size_t width) {
+  if (s.size() < width) s.resize(width, ' ');
+  return s;
+}
+
+std::string body_name(const Model& model, int body) {
+  return body < 0 ? "world" : model.bodies[body].name;
+}
+
+void print_tree(const Model& model, std::ostream& out) {
+  // Bodies are in topological order: a parent is printed before its children.
+  std::vector<int> depth(model.bodies.size(), 0);
+  out << "tree:\n  world\n";
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    const Body& body = model.bodies[i];
+    depth[i] = body.parent < 0 ? 1 : depth[body.parent] + 1;
+    out << std::string(2 * depth[i], ' ') << "  " << body.name << "  (joint " << body.joint.name
+        << ", " << urdf::to_string(body.joint.urdf_type) << ")\n";
+  }
+}
+
+void print_layout(const Model& model, std::ostream& out) {
+  out << "q/v layout:\n  " << pad("joint", 24) << pad("type", 12)
+      << "idx_q nq idx_v nv  lower      upper      velocity   effort     damping  friction\n";
+  for (const Body& body : model.bodies) {
+    const JointModel& j = body.joint;
+    char slots[40];
+    std::snprintf(slots, sizeof slots, "%5d %2d %5d %2d  ", j.idx_q, j.nq, j.idx_v, j.nv);
+    out << "  " << pad(j.name, 24) << pad(urdf::to_string(j.urdf_type), 12) << slots
+        << pad(optional_number(j.limit.lower), 11) << pad(optional_number(j.limit.upper), 11)
+        << pad(optional_number(j.limit.velocity), 11) << pad(optional_number(j.limit.effort), 11)
+        << pad(number(j.damping), 9) << number(j.friction) << '\n';
+  }
+}
+
+void print_masses(const Model& model, std::ostream& out) {
+  out << "masses (kg):\n";
+  double total = 0;
+  for (const Body& body : model.bodies) {
+    out << "  " << pad(body.name, 24) << number(body.mass) << '\n';
+    total += body.mass;
+  }
+  out << "  " << pad("total (moving)", 24) << number(total) << '\n';
+  if (model.world_inertia.mass != 0)
+    out << "  " << pad("fixed to the world", 24) << number(model.world_inertia.mass) << '\n';
+}
+
+void print_frames(const Model& model, std::ostream& out) {
+  out << "frames (placement in the body frame):\n";
+  for (const Frame& frame : model.frames) {
+    const urdf::Vec3 rpy = rpy_of(frame.X_body_frame.R);
+    const Vec3<double>& p = frame.X_body_frame.p;
+    out << "  " << pad(frame.name, 24) << "body " << pad(body_name(model, frame.body), 20)
+        << "xyz " << triple(p[0], p[1], p[2]) << "  rpy " << triple(rpy[0], rpy[1], rpy[2])
+        << '\n';
+  }
+}
+
+void print_info(const Model& model, std::ostream& out) {
+  out << "robot: " << model.name << '\n'
+      << "urdf: " << model.urdf_file << '\n'
+      << "floating base: " << (model.floating_base ? "yes" : "no") << '\n'
+      << "gravity: " << triple(model.gravity[0], model.gravity[1], model.gravity[2]) << '\n'
+      << "nq = " << model.nq << ", nv = " << model.nv << ", bodies = " << model.nb() << '\n';
+  print_tree(model, out);
+  print_layout(model, out);
+  print_masses(model, out);
+  print_frames(model, out);
+  out << (model.warnings.empty() ? "warnings: none\n" : "warnings:\n");
+  for (const urdf::Diagnostic& warning : model.warnings)
+    out << "  " << warning.format("warning") << '\n';
+  if (!model.singular_joints().empty()) {
+    out << "forward dynamics is singular at:\n";
+    for (const std::string& joint : model.singular_joints()) out << "  " << joint << '\n';
+  }
+}
+
+int run_info(const InfoOptions& options) {
+  ModelOptions model_options;
+  model_options.floating_base = options.floating;
+  model_options.strict = options.strict;
+  const Model model = load_model(options.urdf, model_options);
+  if (options.json)
+    std::cout << model_json(model).dump(2) << '\n';
+  else
+    print_info(model, std::cout);
+  return 0;
+}
+
+}  // namespace
+
+Command add_info(CLI::App& app) {
+  auto options = std::make_shared<InfoOptions>();
+  CLI::App* info = app.add_subcommand("info", "The tree, q/v layout, masses and warnings");
+  info->add_option("urdf", options->urdf, "URDF file")->required();
+  info->add_flag("--floating", options->floating, "Add a floating base (joint root_joint)");
+  info->add_flag("--json", options->json, "One JSON object with the model fields of manifest.json");
+  info->add_flag("--strict", options->strict, "Treat warnings as errors");
+  return {info, [options] { return run_info(*options); }};
+}
+
+}  // namespace casadyn::cli

@@ -1,0 +1,53 @@
+// casadyn: the command-line tool (DESIGN.md "Command line").
+#include <exception>
+#include <iostream>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "casadyn/symbolic/version.hpp"
+#include "casadyn/urdf/urdf.hpp"
+#include "commands.hpp"
+
+namespace casadyn::cli {
+
+Model load_model(const std::string& urdf_path, const ModelOptions& options) {
+  Model model = Model::from_file(urdf_path, options);
+  for (const urdf::Diagnostic& warning : model.warnings)
+    std::cerr << warning.format("warning") << '\n';
+  return model;
+}
+
+}  // namespace casadyn::cli
+
+int main(int argc, char** argv) {
+  namespace cli = casadyn::cli;
+  std::ios::sync_with_stdio(false);  // eval reads and writes many lines
+  CLI::App app{"casadyn: rigid-body dynamics from a URDF", "casadyn"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", casadyn::version);
+
+  const std::vector<cli::Command> commands{cli::add_info(app), cli::add_eval(app)};
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; every other parse error is bad usage (not CLI11's codes).
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  try {
+    for (const cli::Command& command : commands)
+      if (command.app->parsed()) return command.run();
+    return 2;
+  } catch (const cli::UsageError& e) {
+    std::cerr << "casadyn: error: " << e.what() << '\n';
+    return 2;
+  } catch (const casadyn::urdf::ParseError& e) {
+    std::cerr << e.diagnostic().format("error") << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "casadyn: error: " << e.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,315 @@
+"""The `casadyn` command line: `info` and `eval` (DESIGN.md "Command line").
+
+Run with the project's Python: .venv/bin/python -m pytest tests/cli
+The binary is $CASADYN_BIN (default build/casadyn of this checkout).
+"""
+import json
+import math
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+BIN = os.environ.get("CASADYN_BIN", str(ROOT / "build" / "casadyn"))
+UR5 = "/work/shared/reference/paper-robots/ur5_mod.urdf"
+if not os.path.exists(UR5):
+    UR5 = str(ROOT / "models" / "ur5.urdf")
+CORPUS = ROOT / "tests" / "urdf_corpus"
+WARN = str(CORPUS / "warn" / "lower_above_upper.urdf")  # two warnings, singular forward dynamics
+UR5_JOINTS = ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+              "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]
+
+
+def casadyn(*args, stdin=""):
+    return subprocess.run([BIN, *map(str, args)], input=stdin, capture_output=True, text=True,
+                          timeout=60)
+
+
+def lines(*samples):
+    return "".join((s if isinstance(s, str) else json.dumps(s)) + "\n" for s in samples)
+
+
+def evaluate(function, *samples, urdf=UR5, options=()):
+    """The outputs of `function` for each sample (which must all be good)."""
+    r = casadyn("eval", urdf, "--function", function, *options, stdin=lines(*samples))
+    assert r.returncode == 0, r.stderr
+    return [json.loads(line) for line in r.stdout.splitlines()]
+
+
+def ur5_info(*options):
+    r = casadyn("info", UR5, "--json", *options)
+    assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout)  # stdout is exactly one JSON object
+
+
+rng = np.random.default_rng(7)
+
+
+def random_state(n=6):
+    return {k: rng.uniform(-1, 1, n).tolist() for k in ("q", "v", "a")}
+
+
+# --- info --------------------------------------------------------------------------------
+
+def test_info_json_ur5():
+    info = ur5_info()
+    assert info["robot"] == "ur5"
+    assert info["floating_base"] is False
+    assert info["gravity"] == [0, 0, -9.81]
+    assert (info["nq"], info["nv"]) == (6, 6)
+    assert [j["name"] for j in info["joints"]] == UR5_JOINTS
+    for i, j in enumerate(info["joints"]):
+        assert (j["type"], j["idx_q"], j["nq"], j["idx_v"], j["nv"]) == ("revolute", i, 1, i, 1)
+        assert set(j) == {"name", "type", "idx_q", "nq", "idx_v", "nv", "lower", "upper",
+                          "velocity", "effort", "damping", "friction"}
+    pan = info["joints"][0]
+    assert pan["lower"] == pytest.approx(-2 * math.pi)
+    assert pan["upper"] == pytest.approx(2 * math.pi)
+    assert (pan["velocity"], pan["effort"], pan["damping"], pan["friction"]) == (3.15, 150, 0, 0)
+    assert [b["parent"] for b in info["bodies"]] == [-1, 0, 1, 2, 3, 4]
+    assert [b["joint"] for b in info["bodies"]] == UR5_JOINTS
+    assert info["bodies"][0] == {"name": "shoulder_link", "parent": -1,
+                                 "joint": "shoulder_pan_joint", "mass": 3.7}
+    frames = {f["name"]: f for f in info["frames"]}
+    assert frames["base_link"]["body"] == -1
+    assert frames["tool0"]["body"] == 5
+    assert frames["tool0"]["xyz"] == pytest.approx([0, 0.0823, 0])
+    assert frames["tool0"]["rpy"] == pytest.approx([-math.pi / 2, 0, 0])
+    assert info["warnings"] == []
+
+
+def test_info_floating():
+    info = ur5_info("--floating")
+    assert info["floating_base"] is True
+    assert (info["nq"], info["nv"]) == (7 + 6, 6 + 6)
+    root = info["joints"][0]
+    assert (root["name"], root["type"]) == ("root_joint", "floating")
+    assert (root["idx_q"], root["nq"], root["idx_v"], root["nv"]) == (0, 7, 0, 6)
+    assert root["lower"] is None and root["effort"] is None
+    assert (info["joints"][1]["idx_q"], info["joints"][1]["idx_v"]) == (7, 6)
+    assert frames_body(info, "base_link") == 0
+
+
+def frames_body(info, name):
+    return next(f["body"] for f in info["frames"] if f["name"] == name)
+
+
+def test_info_text():
+    r = casadyn("info", UR5)
+    assert r.returncode == 0, r.stderr
+    for word in ["ur5", "nq = 6, nv = 6", "tool0", "total", *UR5_JOINTS]:
+        assert word in r.stdout
+    assert r.stderr == ""
+
+
+def test_info_warnings_on_stderr_and_in_json():
+    r = casadyn("info", WARN, "--json")
+    assert r.returncode == 0, r.stderr
+    info = json.loads(r.stdout)
+    assert len(info["warnings"]) == 2
+    assert r.stderr.splitlines() == info["warnings"]
+    for w in info["warnings"]:
+        assert w.startswith(WARN + ":") and ": warning: " in w
+    text = casadyn("info", WARN)
+    assert "singular" in text.stdout and text.stderr == r.stderr
+
+
+def test_info_strict_makes_warnings_errors():
+    r = casadyn("info", WARN, "--strict")
+    assert r.returncode == 1
+    assert r.stderr.splitlines()[-1].startswith(WARN + ":8: error: ")
+
+
+def test_info_bad_urdf_names_file_and_line():
+    bad = str(CORPUS / "bad" / "xml_unclosed.urdf")
+    r = casadyn("info", bad)
+    assert r.returncode == 1
+    assert r.stderr.startswith(bad + ":2: error: ")
+    assert r.stdout == ""
+
+
+def test_missing_file():
+    for command in (["info", "/no/such.urdf"], ["eval", "/no/such.urdf", "--function", "gravity"]):
+        r = casadyn(*command)
+        assert r.returncode == 1
+        assert r.stderr.startswith("/no/such.urdf:") and "error:" in r.stderr
+
+
+# --- eval --------------------------------------------------------------------------------
+
+def test_eval_inverse_dynamics_identities():
+    samples = [random_state() for _ in range(3)]
+    taus = evaluate("inverse_dynamics", *samples)
+    assert len(taus) == 3
+    for s, out in zip(samples, taus):
+        q, v, a = s["q"], s["v"], s["a"]
+        tau = np.array(out["tau"])
+        [M] = evaluate("mass_matrix", {"q": q})
+        [c] = evaluate("coriolis", {"q": q, "v": v})
+        [g] = evaluate("gravity", {"q": q})
+        M = np.array(M["M"])
+        assert M.shape == (6, 6) and np.allclose(M, M.T)
+        assert np.allclose(M @ a + c["c"] + g["g"], tau, atol=1e-9)
+        [fd] = evaluate("forward_dynamics", {"q": q, "v": v, "tau": tau.tolist()})
+        [fd_crba] = evaluate("forward_dynamics_crba", {"q": q, "v": v, "tau": tau.tolist()})
+        assert np.allclose(fd["a"], a, atol=1e-8) and np.allclose(fd_crba["a"], a, atol=1e-8)
+        [C] = evaluate("coriolis_matrix", {"q": q, "v": v})
+        assert np.allclose(np.array(C["C"]) @ v, c["c"], atol=1e-9)
+        [T] = evaluate("kinetic_energy", {"q": q, "v": v})
+        assert isinstance(T["T"], float) and T["T"] == pytest.approx(0.5 * np.dot(v, M @ v))
+
+
+def test_eval_full_precision():
+    # Outputs round-trip: the same sample twice gives bit-identical numbers, printed in full.
+    s = random_state()
+    a, b = evaluate("inverse_dynamics", s, s)
+    assert a == b
+    assert any(len(repr(x)) > 12 for x in a["tau"])
+
+
+def test_eval_fext():
+    s = random_state()
+    zero = [[0.0] * 6] * 6
+    [plain] = evaluate("inverse_dynamics", s)
+    [with_zero] = evaluate("inverse_dynamics_fext", {**s, "f_ext": zero})
+    assert np.allclose(plain["tau"], with_zero["tau"])
+    f_ext = rng.uniform(-1, 1, (6, 6)).tolist()
+    [tau] = evaluate("inverse_dynamics_fext", {**s, "f_ext": f_ext})
+    [a] = evaluate("forward_dynamics_fext",
+                   {"q": s["q"], "v": s["v"], "tau": tau["tau"], "f_ext": f_ext})
+    assert np.allclose(a["a"], s["a"], atol=1e-8)
+
+
+def test_eval_kinematics_shapes():
+    q = {"q": random_state()["q"]}
+    [pose] = evaluate("pose_tool0", q)
+    T = np.array(pose["T"])
+    assert T.shape == (4, 4) and T[3].tolist() == [0, 0, 0, 1]
+    assert np.allclose(T[:3, :3] @ T[:3, :3].T, np.eye(3))
+    for name in ("jacobian_tool0", "jacobian_local_tool0"):
+        [J] = evaluate(name, q)
+        assert np.array(J["J"]).shape == (6, 6)
+    [com] = evaluate("center_of_mass", q)
+    assert len(com["com"]) == 3
+    [U] = evaluate("potential_energy", q)
+    assert isinstance(U["U"], float)
+
+
+def test_eval_gravity_option():
+    q = {"q": random_state()["q"]}
+    [g] = evaluate("gravity", q, options=["--gravity", 0, 0, 0])
+    assert g["g"] == [0] * 6
+    [U] = evaluate("potential_energy", q, options=["--gravity", 0, 0, 0])
+    assert U["U"] == 0
+    [g1] = evaluate("gravity", q, options=["--gravity", 0, 0, -1])
+    [g2] = evaluate("gravity", q)
+    assert np.allclose(np.array(g1["g"]) * 9.81, g2["g"])
+
+
+def test_eval_floating():
+    q = [0.1, 0.2, 0.3, 0, 0, 0, 1] + [0.0] * 6
+    [g] = evaluate("gravity", {"q": q}, options=["--floating"])
+    assert len(g["g"]) == 12
+
+
+def test_eval_empty_lines_skipped_but_counted():
+    good = json.dumps(random_state())
+    r = casadyn("eval", UR5, "--function", "inverse_dynamics", stdin=f"\n{good}\n   \n{good}\n")
+    assert r.returncode == 0, r.stderr
+    assert len(r.stdout.splitlines()) == 2
+    r = casadyn("eval", UR5, "--function", "inverse_dynamics", stdin=f"{good}\n\n{{\n")
+    assert r.returncode == 1 and r.stderr.startswith("stdin:3: error: ")
+
+
+def bad_sample(function, line, urdf=UR5):
+    r = casadyn("eval", urdf, "--function", function, stdin=line + "\n")
+    assert r.returncode == 1
+    assert r.stdout == ""
+    assert r.stderr.startswith("stdin:1: error: "), r.stderr
+    return r.stderr
+
+
+def test_bad_sample_after_good_ones():
+    good = random_state()
+    bad = {**good, "q": good["q"][:5]}
+    r = casadyn("eval", UR5, "--function", "inverse_dynamics",
+                stdin=lines(good, good, bad, good))
+    assert r.returncode == 1
+    out = r.stdout.splitlines()
+    assert len(out) == 2 and all("tau" in json.loads(line) for line in out)
+    assert r.stderr.startswith("stdin:3: error: ")
+
+
+def test_non_finite():
+    s = random_state()
+    text = json.dumps(s).replace(str(s["q"][0]), "1e999", 1)
+    assert "1e999" in text
+    assert "finite" in bad_sample("inverse_dynamics", text)
+    assert "finite" in bad_sample("gravity", '{"q": [0, 0, 0, 0, 0, -1e400]}')
+
+
+def test_wrong_length_and_type():
+    s = random_state()
+    assert "'v'" in bad_sample("inverse_dynamics", json.dumps({**s, "v": s["v"] + [0]}))
+    assert "'a'" in bad_sample("inverse_dynamics", json.dumps({**s, "a": 1.0}))
+    assert "'q'" in bad_sample("inverse_dynamics", json.dumps({**s, "q": s["q"][:5] + ["x"]}))
+    assert "'q'" in bad_sample("inverse_dynamics", json.dumps({**s, "q": s["q"][:5] + [True]}))
+    assert "'q'" in bad_sample("inverse_dynamics", json.dumps({**s, "q": s["q"][:5] + [None]}))
+    assert "f_ext" in bad_sample("inverse_dynamics_fext", json.dumps({**s, "f_ext": [[0] * 6] * 5}))
+    assert "f_ext" in bad_sample("inverse_dynamics_fext", json.dumps({**s, "f_ext": [[0] * 5] * 6}))
+    bad_sample("inverse_dynamics", "[1, 2, 3]")
+
+
+def test_missing_and_unknown_input():
+    s = random_state()
+    only_qv = json.dumps({"q": s["q"], "v": s["v"]})
+    assert "missing input 'a'" in bad_sample("inverse_dynamics", only_qv)
+    assert "unknown input 'tau'" in bad_sample("inverse_dynamics", json.dumps({**s, "tau": s["a"]}))
+
+
+def test_broken_json():
+    assert "JSON" in bad_sample("inverse_dynamics", '{"q": [0, 0, 0, 0, 0, 0], "v": [')
+    bad_sample("gravity", "not json")
+
+
+def test_unknown_function():
+    r = casadyn("eval", UR5, "--function", "no_such_function")
+    assert r.returncode == 2
+    assert "no_such_function" in r.stderr
+    for name in ("inverse_dynamics", "mass_matrix", "pose_tool0", "jacobian_local_tool0"):
+        assert name in r.stderr.split()
+    assert casadyn("eval", UR5, "--function", "pose_no_such_frame").returncode == 2
+
+
+def test_forward_dynamics_on_singular_model():
+    for function in ("forward_dynamics", "forward_dynamics_crba", "forward_dynamics_fext"):
+        r = casadyn("eval", WARN, "--function", function, stdin='{"q":[0],"v":[0],"tau":[0]}\n')
+        assert r.returncode == 1
+        assert r.stdout == ""
+        assert "singular" in r.stderr.splitlines()[-1] and "'j'" in r.stderr
+    [M] = evaluate("mass_matrix", {"q": [0]}, urdf=WARN)  # other functions still work
+    assert M == {"M": [[0]]}
+
+
+@pytest.mark.parametrize("args", [
+    [],
+    ["frobnicate"],
+    ["info"],
+    ["info", UR5, "--no-such-option"],
+    ["eval", UR5],
+    ["eval", UR5, "--function"],
+    ["eval", UR5, "--function", "gravity", "--gravity", "0", "0"],
+    ["eval", UR5, "--function", "gravity", "--gravity", "0", "0", "x"],
+])
+def test_bad_usage(args):
+    assert casadyn(*args).returncode == 2
+
+
+def test_help_and_version():
+    assert casadyn("--help").returncode == 0
+    assert casadyn("eval", "--help").returncode == 0
+    r = casadyn("--version")
+    assert r.returncode == 0 and r.stdout.strip() == "0.1.0"
