@@ -1,0 +1,518 @@
+"""Shared helpers of the peer cross-checks (Pinocchio, PyBullet) and of scripts/validate.py.
+
+casadyn is called through its command line (`casadyn info --json`, `casadyn eval`), one
+subprocess per (robot, function) with every sample on stdin. The peers are called in-process.
+Joints are mapped by name (DESIGN.md "Conventions"): the peers order them differently, and
+Pinocchio stores a continuous joint as (cos, sin) and a planar joint as (x, y, cos, sin).
+
+The comparison measure, per sample: err = max |ours - theirs|, rel = err / (1 + max |theirs|);
+a check reports the worst sample of each.
+
+This file imports no pytest at module level: validate.py imports it as a plain module.
+"""
+from __future__ import annotations
+
+import dataclasses
+import functools
+import json
+import math
+import os
+import subprocess
+import sysconfig
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+BUILD = Path(os.environ.get("CASADYN_BUILD_DIR", ROOT / "build"))
+CLI = Path(os.environ.get("CASADYN_CLI", BUILD / "casadyn"))
+ROBOT_DATA = (Path(sysconfig.get_paths()["purelib"]) / "cmeel.prefix" / "share" /
+              "example-robot-data" / "robots")
+CHAINS = BUILD / "models" / "chains"
+
+# Agreement required of a peer, relative: |ours - theirs| <= TOL * (1 + max |theirs|).
+TOL = 1e-9
+
+
+@dataclasses.dataclass(frozen=True)
+class Robot:
+    name: str          # the robot's label in the tables
+    path: Path
+    floating: bool = False
+
+
+def chain(n: int) -> Robot:
+    return Robot(f"chain_{n}dof", CHAINS / f"chain_{n}dof.urdf")
+
+
+ROBOTS = [
+    Robot("pantilt", ROOT / "models/paper/pantilt.urdf"),
+    Robot("ur5_mod", ROOT / "models/paper/ur5_mod.urdf"),
+    Robot("snake_robot", ROOT / "models/paper/snake_robot.urdf"),
+    Robot("ur5", ROBOT_DATA / "ur_description/urdf/ur5_robot.urdf"),
+    Robot("panda", ROBOT_DATA / "panda_description/urdf/panda.urdf"),
+    Robot("talos", ROBOT_DATA / "talos_data/robots/talos_reduced.urdf"),
+    Robot("talos_floating", ROBOT_DATA / "talos_data/robots/talos_reduced.urdf", True),
+    Robot("baxter", ROBOT_DATA / "baxter_description/urdf/baxter.urdf"),
+    Robot("double_pendulum", ROBOT_DATA / "double_pendulum_description/urdf/double_pendulum.urdf"),
+    Robot("solo12_floating", ROBOT_DATA / "solo_description/robots/solo12.urdf", True),
+    Robot("anymal_floating", ROBOT_DATA / "anymal_b_simple_description/robots/anymal.urdf", True),
+    Robot("mixed_joints", ROOT / "tests/models/mixed_joints.urdf"),
+]
+CI_CHAINS = [1, 7, 30, 60]
+ALL_CHAINS = list(range(1, 61))
+
+# The catalogue functions that take no frame.
+FUNCTIONS = ["inverse_dynamics", "inverse_dynamics_fext", "forward_dynamics",
+             "forward_dynamics_fext", "forward_dynamics_crba", "mass_matrix", "coriolis",
+             "gravity", "coriolis_matrix", "kinetic_energy", "potential_energy",
+             "center_of_mass"]
+FRAME_FUNCTIONS = ["pose", "jacobian", "jacobian_local"]
+FORWARD = {"forward_dynamics", "forward_dynamics_fext", "forward_dynamics_crba"}
+
+
+def robot_by_name(name: str) -> Robot:
+    for r in ROBOTS:
+        if r.name == name:
+            return r
+    if name.startswith("chain_"):
+        return chain(int(name[len("chain_"):-len("dof")]))
+    raise KeyError(name)
+
+
+# ----------------------------------------------------------------------------- casadyn CLI
+
+class CliError(RuntimeError):
+    pass
+
+
+def _run(args: list[str], stdin: str = "") -> str:
+    if not CLI.exists():
+        raise CliError(f"{CLI} does not exist: build it (cmake --build build --target casadyn_cli)")
+    proc = subprocess.run([str(CLI), *args], input=stdin, capture_output=True, text=True,
+                          timeout=600)
+    if proc.returncode != 0:
+        raise CliError(f"casadyn {' '.join(args)} exited {proc.returncode}: {proc.stderr.strip()}")
+    return proc.stdout
+
+
+@functools.lru_cache(maxsize=None)
+def info(path: Path, floating: bool = False) -> dict:
+    return json.loads(_run(["info", str(path), "--json"] + (["--floating"] if floating else [])))
+
+
+def _jsonable(x):
+    if isinstance(x, np.ndarray):
+        return x.tolist()
+    if isinstance(x, (list, tuple)):
+        return [_jsonable(y) for y in x]
+    return x
+
+
+def evaluate(path: Path, function: str, samples: list[dict], floating: bool = False,
+             gravity=None) -> list[dict]:
+    """casadyn eval on every sample (one subprocess); outputs as numpy arrays."""
+    args = ["eval", str(path), "--function", function]
+    if floating:
+        args.append("--floating")
+    if gravity is not None:
+        args += ["--gravity", *(repr(float(g)) for g in gravity)]
+    stdin = "".join(json.dumps({k: _jsonable(v) for k, v in s.items()}) + "\n" for s in samples)
+    lines = _run(args, stdin).splitlines()
+    if len(lines) != len(samples):
+        raise CliError(f"casadyn {' '.join(args)}: {len(lines)} answers to {len(samples)} samples")
+    return [{k: np.asarray(v, dtype=float) for k, v in json.loads(line).items()}
+            for line in lines]
+
+
+# ----------------------------------------------------------------------------- samples
+
+def random_q(model_info: dict, rng: np.random.Generator) -> np.ndarray:
+    """A configuration in casadyn's layout: within the limits, unit quaternions."""
+    q = np.zeros(model_info["nq"])
+    for j in model_info["joints"]:
+        i, t = j["idx_q"], j["type"]
+        if t in ("revolute", "prismatic", "continuous"):
+            lo, hi = j.get("lower"), j.get("upper")
+            default = (-math.pi, math.pi) if t != "prismatic" else (-0.5, 0.5)
+            if lo is None or hi is None or not (hi > lo) or hi - lo > 2 * math.pi:
+                lo, hi = default
+            q[i] = rng.uniform(lo, hi)
+        elif t == "floating":
+            quat = rng.normal(size=4)
+            q[i:i + 7] = np.concatenate([rng.uniform(-1, 1, 3), quat / np.linalg.norm(quat)])
+        elif t == "planar":
+            q[i:i + 3] = [*rng.uniform(-1, 1, 2), rng.uniform(-math.pi, math.pi)]
+        else:
+            raise ValueError(f"joint {j['name']}: unknown type {t}")
+    return q
+
+
+def make_samples(model_info: dict, n: int, seed: int) -> list[dict]:
+    """n samples of every input a catalogue function takes (tau is set by the caller)."""
+    rng = np.random.default_rng(seed)
+    nv, nb = model_info["nv"], len(model_info["bodies"])
+    return [{"q": random_q(model_info, rng), "v": rng.uniform(-2, 2, nv),
+             "a": rng.uniform(-3, 3, nv), "f_ext": rng.uniform(-5, 5, (nb, 6))}
+            for _ in range(n)]
+
+
+def inputs_of(function: str, sample: dict) -> dict:
+    names = {"inverse_dynamics": "qva", "inverse_dynamics_fext": "qvaf",
+             "forward_dynamics": "qvt", "forward_dynamics_fext": "qvtf",
+             "forward_dynamics_crba": "qvt", "mass_matrix": "q", "coriolis": "qv",
+             "gravity": "q", "coriolis_matrix": "qv", "kinetic_energy": "qv",
+             "potential_energy": "q", "center_of_mass": "q"}.get(function, "q")
+    key = {"q": "q", "v": "v", "a": "a", "t": "tau", "f": "f_ext"}
+    return {key[c]: sample[key[c]] for c in names}
+
+
+OUTPUT = {"inverse_dynamics": "tau", "inverse_dynamics_fext": "tau", "forward_dynamics": "a",
+          "forward_dynamics_fext": "a", "forward_dynamics_crba": "a", "mass_matrix": "M",
+          "coriolis": "c", "gravity": "g", "coriolis_matrix": "C", "kinetic_energy": "T",
+          "potential_energy": "U", "center_of_mass": "com", "pose": "T", "jacobian": "J",
+          "jacobian_local": "J"}
+
+
+def frame_function(kind: str, frame: str) -> str:
+    return f"{kind}_{''.join(c if c.isalnum() or c == '_' else '_' for c in frame)}"
+
+
+# ----------------------------------------------------------------------------- comparison
+
+@dataclasses.dataclass
+class Result:
+    robot: str
+    function: str
+    peer: str
+    n: int
+    max_abs: float
+    max_rel: float
+    note: str = ""
+
+    def ok(self, tol: float = TOL) -> bool:
+        return self.max_rel <= tol
+
+    def __str__(self):
+        return (f"{self.robot} {self.function} vs {self.peer}: max |diff| {self.max_abs:.3e}, "
+                f"max rel {self.max_rel:.3e} over {self.n} samples {self.note}")
+
+
+def compare(robot: str, function: str, peer: str, ours: list, theirs: list,
+            note: str = "") -> Result:
+    assert len(ours) == len(theirs) and ours, "nothing compared"
+    worst_abs = worst_rel = 0.0
+    for o, t in zip(ours, theirs):
+        o, t = np.asarray(o, float), np.asarray(t, float)
+        if o.shape != t.shape:
+            raise AssertionError(f"{robot} {function}: shape {o.shape} vs {peer}'s {t.shape}")
+        err = float(np.max(np.abs(o - t))) if o.size else 0.0
+        if not math.isfinite(err):
+            err = math.inf
+        scale = 1.0 + (float(np.max(np.abs(t))) if t.size else 0.0)
+        worst_abs, worst_rel = max(worst_abs, err), max(worst_rel, err / scale)
+    return Result(robot, function, peer, len(ours), worst_abs, worst_rel, note)
+
+
+# ----------------------------------------------------------------------------- Pinocchio
+
+class PinocchioRobot:
+    """A Pinocchio model of a robot with casadyn's layout mapped onto it by joint name."""
+
+    def __init__(self, robot: Robot, gravity=(0.0, 0.0, -9.81)):
+        import pinocchio as pin
+        self.pin = pin
+        self.robot = robot
+        self.info = info(robot.path, robot.floating)
+        path = str(robot.path)
+        # mimic=False (the default, stated): mimic joints stay independent, as in casadyn.
+        self.model = (pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer(), mimic=False)
+                      if robot.floating else pin.buildModelFromUrdf(path, mimic=False))
+        self.model.gravity = pin.Motion(np.array([*gravity, 0.0, 0.0, 0.0]))
+        self.link_in_joint = {}  # Pinocchio joint id -> pose of the URDF link in its frame
+        self._align_planar_joints()
+        self.data = self.model.createData()
+        m = self.model
+        if m.nv != self.info["nv"]:
+            raise AssertionError(f"{robot.name}: Pinocchio nv {m.nv}, casadyn {self.info['nv']}")
+        self.v_map = np.zeros(m.nv, dtype=int)  # casadyn v index -> Pinocchio v index
+        self.joints = []                        # (casadyn joint, Pinocchio joint id)
+        for j in self.info["joints"]:
+            jid = m.getJointId(j["name"])
+            if jid >= m.njoints:
+                raise AssertionError(f"{robot.name}: Pinocchio has no joint {j['name']}")
+            if m.nvs[jid] != j["nv"]:
+                raise AssertionError(f"{robot.name}: joint {j['name']} nv {j['nv']} vs "
+                                     f"Pinocchio {m.nvs[jid]}")
+            self.v_map[j["idx_v"]:j["idx_v"] + j["nv"]] = range(m.idx_vs[jid],
+                                                                m.idx_vs[jid] + j["nv"])
+            self.joints.append((j, jid))
+        assert sorted(self.v_map) == list(range(m.nv))
+        self.body_joint = [m.getJointId(b["joint"]) for b in self.info["bodies"]]
+
+    def _align_planar_joints(self):
+        """Pinocchio's URDF reader makes every planar joint move in its joint frame's x-y plane,
+        whatever the URDF axis. DESIGN.md's planar joint moves in the plane normal to the axis
+        n, basis e1 (the joint frame's x projected), e2 = n x e1. The two agree after a constant
+        change of frame R0 = [e1 e2 n]: Pinocchio's joint frame becomes J R0 and everything
+        carried by the joint (inertia, child joints, frames) is re-expressed by R0^T, so that
+        the link frame stays the URDF's. Applied here for every planar joint of the URDF."""
+        import xml.etree.ElementTree as ET
+        pin, m = self.pin, self.model
+        for joint in ET.parse(self.robot.path).getroot().iter("joint"):
+            if joint.get("type") != "planar":
+                continue
+            ax = joint.find("axis")
+            n = np.array([float(x) for x in (ax.get("xyz").split() if ax is not None
+                                             else ["1", "0", "0"])])
+            n /= np.linalg.norm(n)
+            x = np.array([1.0, 0, 0])
+            if np.linalg.norm(np.cross(x, n)) < 1e-12:
+                x = np.array([0, 1.0, 0])
+            e1 = x - n * (n @ x)
+            e1 /= np.linalg.norm(e1)
+            R0 = np.column_stack([e1, np.cross(n, e1), n])
+            X0, X0inv = pin.SE3(R0, np.zeros(3)), pin.SE3(R0.T, np.zeros(3))
+            jid = m.getJointId(joint.get("name"))
+            m.jointPlacements[jid] = m.jointPlacements[jid] * X0
+            self.link_in_joint[jid] = X0inv
+            m.inertias[jid] = X0inv.act(m.inertias[jid])
+            for k in range(1, m.njoints):
+                if m.parents[k] == jid:
+                    m.jointPlacements[k] = X0inv * m.jointPlacements[k]
+            for f in m.frames:
+                if f.parentJoint == jid:
+                    f.placement = X0inv * f.placement
+
+    # --- layout maps
+    def q(self, q_cd: np.ndarray) -> np.ndarray:
+        m, out = self.model, np.zeros(self.model.nq)
+        for j, jid in self.joints:
+            a, b, n_pin = j["idx_q"], m.idx_qs[jid], m.nqs[jid]
+            if j["type"] == "continuous" or (j["nq"] == 1 and n_pin == 2):
+                out[b:b + 2] = [math.cos(q_cd[a]), math.sin(q_cd[a])]
+            elif j["type"] == "planar":
+                x, y, th = q_cd[a:a + 3]
+                out[b:b + 4] = [x, y, math.cos(th), math.sin(th)]
+            else:
+                assert n_pin == j["nq"], (j["name"], n_pin)
+                out[b:b + n_pin] = q_cd[a:a + n_pin]
+        return out
+
+    def v(self, v_cd: np.ndarray) -> np.ndarray:
+        out = np.zeros(self.model.nv)
+        out[self.v_map] = v_cd
+        return out
+
+    def vec(self, x_pin: np.ndarray) -> np.ndarray:  # a Pinocchio nv-vector in casadyn order
+        return np.asarray(x_pin)[self.v_map]
+
+    def mat(self, m_pin: np.ndarray) -> np.ndarray:  # nv x nv
+        m_pin = np.asarray(m_pin).reshape(self.model.nv, self.model.nv)  # nv = 1: 1-D
+        return m_pin[np.ix_(self.v_map, self.v_map)]
+
+    def cols(self, j_pin: np.ndarray) -> np.ndarray:  # k x nv
+        return np.asarray(j_pin).reshape(-1, self.model.nv)[:, self.v_map]
+
+    def fext(self, f_ext: np.ndarray):
+        pin = self.pin
+        forces = [pin.Force.Zero() for _ in range(self.model.njoints)]
+        for b, jid in enumerate(self.body_joint):
+            f = pin.Force(np.asarray(f_ext[b], float))  # in the link frame, about its origin
+            forces[jid] = self.link_in_joint[jid].act(f) if jid in self.link_in_joint else f
+        return forces
+
+    def frame_id(self, link: str) -> int:
+        fid = self.model.getFrameId(link, self.pin.BODY)
+        if fid >= len(self.model.frames):
+            raise AssertionError(f"{self.robot.name}: Pinocchio has no body frame {link}")
+        return fid
+
+    # --- the catalogue, Pinocchio's way, in casadyn's layout
+    def evaluate(self, function: str, s: dict, frame: str | None = None) -> np.ndarray:
+        pin, m, d = self.pin, self.model, self.data
+        q = self.q(s["q"])
+        if function in ("pose", "jacobian", "jacobian_local"):
+            fid = self.frame_id(frame)
+            if function == "pose":
+                pin.framesForwardKinematics(m, d, q)
+                return d.oMf[fid].homogeneous.copy()
+            ref = pin.LOCAL_WORLD_ALIGNED if function == "jacobian" else pin.LOCAL
+            return self.cols(pin.computeFrameJacobian(m, d, q, fid, ref))
+        v = self.v(s["v"]) if "v" in s else None
+        if function == "inverse_dynamics":
+            return self.vec(pin.rnea(m, d, q, v, self.v(s["a"])))
+        if function == "inverse_dynamics_fext":
+            return self.vec(pin.rnea(m, d, q, v, self.v(s["a"]), self.fext(s["f_ext"])))
+        if function in ("forward_dynamics", "forward_dynamics_crba"):
+            return self.vec(pin.aba(m, d, q, v, self.v(s["tau"]), pin.Convention.LOCAL))
+        if function == "forward_dynamics_fext":
+            return self.vec(pin.aba(m, d, q, v, self.v(s["tau"]), self.fext(s["f_ext"]),
+                                    pin.Convention.LOCAL))
+        if function == "mass_matrix":
+            M = np.asarray(pin.crba(m, d, q)).reshape(m.nv, m.nv)
+            return self.mat(np.triu(M) + np.triu(M, 1).T)
+        if function == "gravity":
+            return self.vec(pin.computeGeneralizedGravity(m, d, q))
+        if function == "coriolis":
+            nle = pin.nonLinearEffects(m, d, q, v).copy()
+            return self.vec(nle - pin.computeGeneralizedGravity(m, d, q))
+        if function == "coriolis_matrix":
+            return self.mat(pin.computeCoriolisMatrix(m, d, q, v))
+        if function == "kinetic_energy":
+            return np.array(pin.computeKineticEnergy(m, d, q, v))
+        if function == "potential_energy":
+            return np.array(pin.computePotentialEnergy(m, d, q))
+        if function == "center_of_mass":
+            return pin.centerOfMass(m, d, q, False).copy()
+        raise KeyError(function)
+
+    def tau(self, s: dict) -> np.ndarray:
+        """A plausible torque for forward dynamics: Pinocchio's ID at the sample's a."""
+        return self.evaluate("inverse_dynamics", s)
+
+
+def frames_to_check(model_info: dict, everything: bool) -> list[str]:
+    """Every link (all frames, or a small model), or else the leaves, the root and the links of the first and last bodies."""
+    frames = model_info["frames"]
+    if everything or len(model_info["bodies"]) <= 10:
+        return [f["name"] for f in frames]
+    bodies = model_info["bodies"]
+    has_child_body = {b["parent"] for b in bodies}
+    leaves = [f["name"] for f in frames
+              if f["body"] >= 0 and f["body"] not in has_child_body]
+    # a leaf body's links, one per body (the first in file order), plus a merged link if any
+    chosen, seen = [], set()
+    for f in frames:
+        if f["name"] in leaves and f["body"] not in seen:
+            chosen.append(f["name"])
+            seen.add(f["body"])
+    chosen.insert(0, frames[0]["name"])
+    merged = [f["name"] for f in frames if f["body"] >= 0 and f["name"] not in
+              {b["name"] for b in bodies}]
+    if merged and merged[0] not in chosen:
+        chosen.append(merged[0])
+    return list(dict.fromkeys(chosen))
+
+
+def pinocchio_results(robot: Robot, n: int, seed: int = 1, all_frames: bool = False,
+                      functions=None) -> list[Result]:
+    """Every catalogue function of casadyn against Pinocchio on n samples."""
+    pr = PinocchioRobot(robot)
+    samples = make_samples(pr.info, n, seed)
+    for s in samples:
+        s["tau"] = pr.tau(s)
+    results = []
+    for fn in functions or FUNCTIONS:
+        ours = evaluate(robot.path, fn, [inputs_of(fn, s) for s in samples], robot.floating)
+        mine = [o[OUTPUT[fn]] for o in ours]
+        theirs = [pr.evaluate(fn, s) for s in samples]
+        note = ""
+        if fn == "forward_dynamics_crba":
+            note = "(vs Pinocchio ABA)"
+        results.append(compare(robot.name, fn, "pinocchio", mine, theirs, note))
+        if fn in ("forward_dynamics", "forward_dynamics_fext"):
+            # ID(FD(tau)) - tau, Pinocchio's ID on casadyn's accelerations: the measure that
+            # does not depend on the conditioning of M.
+            resid_fn = "inverse_dynamics" if fn == "forward_dynamics" else "inverse_dynamics_fext"
+            back = [pr.evaluate(resid_fn, {**s, "a": a}) for s, a in zip(samples, mine)]
+            results.append(compare(robot.name, f"{fn} residual ID(FD(tau))-tau", "pinocchio",
+                                   back, [s["tau"] for s in samples]))
+    for frame in frames_to_check(pr.info, all_frames):
+        for kind in FRAME_FUNCTIONS:
+            fn = frame_function(kind, frame)
+            ours = evaluate(robot.path, fn, [{"q": s["q"]} for s in samples], robot.floating)
+            theirs = [pr.evaluate(kind, s, frame) for s in samples]
+            results.append(compare(robot.name, fn, "pinocchio",
+                                   [o[OUTPUT[kind]] for o in ours], theirs))
+    return results
+
+
+def pinocchio_gravity_results(robot: Robot, n: int, gravity, seed: int = 2) -> list[Result]:
+    """inverse_dynamics and potential_energy under a non-default gravity (--gravity)."""
+    pr = PinocchioRobot(robot, gravity)
+    samples = make_samples(pr.info, n, seed)
+    results = []
+    for fn in ("inverse_dynamics", "gravity", "potential_energy"):
+        ours = evaluate(robot.path, fn, [inputs_of(fn, s) for s in samples], robot.floating,
+                        gravity=gravity)
+        theirs = [pr.evaluate(fn, s) for s in samples]
+        results.append(compare(robot.name, f"{fn} g={list(gravity)}", "pinocchio",
+                               [o[OUTPUT[fn]] for o in ours], theirs))
+    return results
+
+
+# ----------------------------------------------------------------------------- PyBullet
+
+class BulletRobot:
+    """A fixed-base PyBullet body of a robot, casadyn's layout mapped onto it by joint name."""
+
+    def __init__(self, robot: Robot, gravity=(0.0, 0.0, -9.81)):
+        import pybullet as p
+        self.p = p
+        self.robot = robot
+        self.info = info(robot.path, False)
+        self.client = p.connect(p.DIRECT)
+        p.setGravity(*gravity, physicsClientId=self.client)
+        self.body = p.loadURDF(str(robot.path), useFixedBase=True,
+                               flags=p.URDF_USE_INERTIA_FROM_FILE, physicsClientId=self.client)
+        # PyBullet's q/v: the movable joints in its own (URDF) joint index order.
+        names = []
+        for k in range(p.getNumJoints(self.body, physicsClientId=self.client)):
+            ji = p.getJointInfo(self.body, k, physicsClientId=self.client)
+            if ji[2] in (p.JOINT_REVOLUTE, p.JOINT_PRISMATIC):
+                names.append(ji[1].decode())
+            elif ji[2] != p.JOINT_FIXED:
+                raise AssertionError(f"{robot.name}: PyBullet joint type {ji[2]}")
+        index = {name: i for i, name in enumerate(names)}
+        if len(names) != self.info["nv"]:
+            raise AssertionError(f"{robot.name}: PyBullet has {len(names)} movable joints, "
+                                 f"casadyn nv = {self.info['nv']}")
+        self.v_map = np.array([index[j["name"]] for j in self.info["joints"]])
+
+    def close(self):
+        self.p.disconnect(self.client)
+
+    def _b(self, x):  # casadyn order -> PyBullet order
+        out = np.zeros(len(x))
+        out[self.v_map] = x
+        return out.tolist()
+
+    def inverse_dynamics(self, s):
+        tau = self.p.calculateInverseDynamics(self.body, self._b(s["q"]), self._b(s["v"]),
+                                              self._b(s["a"]), physicsClientId=self.client)
+        return np.asarray(tau)[self.v_map]
+
+    def mass_matrix(self, s):
+        M = np.asarray(self.p.calculateMassMatrix(self.body, self._b(s["q"]),
+                                                  physicsClientId=self.client))
+        return M[np.ix_(self.v_map, self.v_map)]
+
+    def gravity(self, s):
+        z = np.zeros(len(s["q"]))
+        return self.inverse_dynamics({"q": s["q"], "v": z, "a": z})
+
+
+def bullet_supports(robot: Robot) -> str:
+    """Why PyBullet cannot represent the robot as casadyn does ('' if it can)."""
+    if robot.floating:
+        return "floating base: calculateInverseDynamics is compared with useFixedBase only"
+    kinds = {j["type"] for j in info(robot.path, False)["joints"]}
+    if kinds - {"revolute", "continuous", "prismatic"}:
+        return f"joint types {sorted(kinds - {'revolute', 'continuous', 'prismatic'})}"
+    return ""
+
+
+def bullet_results(robot: Robot, n: int, seed: int = 3) -> list[Result]:
+    br = BulletRobot(robot)
+    try:
+        samples = make_samples(br.info, n, seed)
+        results = []
+        for fn, theirs_of in (("inverse_dynamics", br.inverse_dynamics),
+                              ("mass_matrix", br.mass_matrix), ("gravity", br.gravity)):
+            ours = evaluate(robot.path, fn, [inputs_of(fn, s) for s in samples])
+            results.append(compare(robot.name, fn, "pybullet", [o[OUTPUT[fn]] for o in ours],
+                                   [theirs_of(s) for s in samples]))
+        return results
+    finally:
+        br.close()
