@@ -10,7 +10,7 @@ cd "$(dirname "$0")"
 DEB_PACKAGES=(build-essential cmake pkg-config python3-venv ca-certificates
   libtinyxml2-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev liborocos-kdl-dev libkdl-parser-dev libtinyxml-dev liburdfdom-dev
-  clang libclang-rt-14-dev)
+  clang libclang-rt-14-dev locales)
 # cmeel-urdfdom-headers: the headers Pinocchio's C++ API needs (the pin wheel does not bring
 # them); its version matches the urdfdom_headers libpinocchio was built against.
 PY_PACKAGES=(casadi==3.8.2 pin==4.1.0 cmeel-urdfdom-headers==3.0.0 example-robot-data==6.0.0
@@ -38,6 +38,14 @@ if [ ${#missing[@]} -gt 0 ]; then
   run_logged "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -q
   run_logged "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive \
     apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# A decimal-comma locale, for the test that numbers parse the same in every locale.
+if ! locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\?8$'; then
+  echo "setup: generating the de_DE.UTF-8 locale" >&2
+  SUDO=()
+  if [ "$(id -u)" -ne 0 ]; then SUDO=(sudo); fi
+  run_logged "${SUDO[@]}" localedef -i de_DE -f UTF-8 de_DE.UTF-8
 fi
 
 PY=${PYTHON:-python3}
