@@ -1,0 +1,138 @@
+// The model's conventions (joint order, merged frames, floating base) and its checks
+// (singular forward dynamics), and that the numeric path allocates nothing per call.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "casadyn/algorithms/algorithms.hpp"
+#include "test_support.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace casadyn {
+namespace {
+
+const char* kLink = "<link name='%s'><inertial><mass value='1'/><inertia ixx='0.1' ixy='0' ixz='0' iyy='0.1' iyz='0' izz='0.1'/></inertial></link>";
+
+std::string link(const std::string& name) {
+  std::string s = kLink;
+  return s.replace(s.find("%s"), 2, name);
+}
+std::string joint(const std::string& name, const std::string& type, const std::string& parent,
+                  const std::string& child, const std::string& extra = "") {
+  return "<joint name='" + name + "' type='" + type + "'><parent link='" + parent + "'/><child link='" + child +
+         "'/>" + extra + "</joint>";
+}
+
+TEST(Model, DepthFirstOrderMergedFramesAndLayout) {
+  const std::string urdf = "<robot name='tree'>" + link("base") + link("a") + link("b") + link("a_tip") + link("c") +
+                           joint("ja", "continuous", "base", "a") + joint("jb", "continuous", "base", "b") +
+                           joint("jtip", "fixed", "a", "a_tip", "<origin xyz='0 0 0.5'/>") +
+                           joint("jc", "prismatic", "a_tip", "c", "<limit effort='1' velocity='1'/>") + "</robot>";
+  const Model model = Model::from_urdf(urdf::read_string(urdf));
+  ASSERT_EQ(model.nb(), 3);
+  // depth first: a, then c below a (through the merged a_tip), then b
+  EXPECT_EQ(model.bodies[0].joint.name, "ja");
+  EXPECT_EQ(model.bodies[1].joint.name, "jc");
+  EXPECT_EQ(model.bodies[1].parent, 0);
+  EXPECT_EQ(model.bodies[2].joint.name, "jb");
+  EXPECT_DOUBLE_EQ(model.bodies[0].mass, 2.0);  // a and the merged a_tip
+  const Frame& tip = model.frames[model.frame_index("a_tip")];
+  EXPECT_EQ(tip.body, 0);
+  EXPECT_DOUBLE_EQ(tip.X_body_frame.p[2], 0.5);
+  EXPECT_EQ(model.frames[model.frame_index("base")].body, -1);
+  EXPECT_EQ(model.leaf_links(), (std::vector<std::string>{"b", "c"}));
+
+  ModelOptions floating;
+  floating.floating_base = true;
+  const Model fb = Model::from_urdf(urdf::read_string(urdf), floating);
+  EXPECT_EQ(fb.bodies[0].joint.name, "root_joint");
+  EXPECT_EQ(fb.nq, 7 + 3);
+  EXPECT_EQ(fb.nv, 6 + 3);
+  EXPECT_EQ(fb.bodies[1].joint.idx_q, 7);
+  EXPECT_DOUBLE_EQ(fb.bodies[0].mass, 1.0);  // the root link's inertia counts
+}
+
+TEST(Model, SingularForwardDynamicsNamesTheJoint) {
+  // a massless leaf
+  const std::string massless = "<robot name='r'>" + link("base") + "<link name='tip'/>" +
+                               joint("j", "continuous", "base", "tip") + "</robot>";
+  const Model m1 = Model::from_urdf(urdf::read_string(massless));
+  ASSERT_EQ(m1.singular_joints().size(), 1u);
+  Data<double> d1(m1);
+  const std::vector<double> z(1, 0.0);
+  try {
+    aba(m1, d1, z, z, z);
+    FAIL() << "expected ModelError";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("joint 'j'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(Model::from_urdf(urdf::read_string(massless), ModelOptions{false, {0, 0, -9.81}, true}), urdf::ParseError);
+  // a point mass on a revolute axis
+  const std::string point = "<robot name='r'>" + link("base") +
+                            "<link name='p'><inertial><origin xyz='0 0 0.3'/><mass value='1'/><inertia ixx='0' "
+                            "ixy='0' ixz='0' iyy='0' iyz='0' izz='0'/></inertial></link>" +
+                            joint("jz", "continuous", "base", "p", "<axis xyz='0 0 1'/>") + "</robot>";
+  const Model m2 = Model::from_urdf(urdf::read_string(point));
+  ASSERT_EQ(m2.singular_joints().size(), 1u);
+  EXPECT_NE(m2.singular_joints()[0].find("point mass"), std::string::npos);
+  // the same point mass off the axis is fine
+  const std::string off = point.substr(0, point.find("<axis")) + "<axis xyz='1 0 0'/></joint></robot>";
+  EXPECT_TRUE(Model::from_urdf(urdf::read_string(off)).singular_joints().empty());
+}
+
+TEST(Model, NumericAbaReportsANonPositivePivot) {
+  // an unphysical (negative) inertia is only a warning when read, and makes d < 0
+  const std::string urdf = "<robot name='r'>" + link("base") +
+                           "<link name='n'><inertial><mass value='1'/><inertia ixx='-1' ixy='0' ixz='0' iyy='-1' "
+                           "iyz='0' izz='-1'/></inertial></link>" +
+                           joint("jn", "continuous", "base", "n", "<axis xyz='0 0 1'/>") + link("c") +
+                           joint("jc", "continuous", "n", "c") + "</robot>";
+  const Model model = Model::from_urdf(urdf::read_string(urdf));
+  EXPECT_FALSE(model.warnings.empty());
+  EXPECT_TRUE(model.singular_joints().empty());  // not structural: it depends on the numbers
+  Data<double> data(model);
+  const std::vector<double> z(2, 0.0);
+  EXPECT_THROW(aba(model, data, z, z, z), NumericError);
+  EXPECT_THROW(forward_dynamics_crba(model, data, z, z, z), NumericError);
+}
+
+TEST(Model, NumericPathAllocatesNothingPerCall) {
+  ModelOptions options;
+  options.floating_base = true;
+  const Model model = Model::from_file(test::source_path("tests/models/mixed_joints.urdf"), options);
+  Data<double> data(model);
+  test::Sampler s(model);
+  const std::vector<double> q = s.q(), v = s.v(), a = s.v(), f = s.vector(6 * model.nb());
+  rnea(model, data, q, v, a, &f);  // warm up
+  const long before = g_allocations.load();
+  for (int n = 0; n < 10; ++n) {
+    rnea(model, data, q, v, a, &f);
+    aba(model, data, q, v, a, &f);
+    crba(model, data, q);
+    forward_dynamics_crba(model, data, q, v, a);
+    coriolis(model, data, q, v);
+    gravity(model, data, q);
+    coriolis_matrix(model, data, q, v);
+    kinetic_energy(model, data, q, v);
+    potential_energy(model, data, q);
+    center_of_mass(model, data, q);
+    frame_jacobian(model, data, q, 3, JacobianFrame::world);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+}  // namespace
+}  // namespace casadyn
