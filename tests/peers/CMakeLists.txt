@@ -79,3 +79,4 @@ else()
   message(WARNING "casadyn: KDL or kdl_parser not found; the KDL cross-checks are not built "
     "(run ./setup.sh)")
 endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/pytest.cmake)
