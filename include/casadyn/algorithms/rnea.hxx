@@ -64,9 +64,39 @@ const Vector<Scalar>& coriolis(const Model& model, Data<Scalar>& data, const Vec
   return detail::rnea<Scalar>(model, data, q, &v, nullptr, nullptr, Motion<Scalar>());
 }
 
+// g(q) from the subtrees' composite mass and first moment (m, h): RNEA with v = a = 0 has
+// body forces f_i = I_i a_i with a_i = X^-1 a_parent purely linear (the rotated -g), so
+// f = [m a; h x a] and only m and h need to travel up the tree. About half of RNEA's work.
 template <class Scalar>
 const Vector<Scalar>& gravity(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q) {
-  return detail::rnea<Scalar>(model, data, q, nullptr, nullptr, nullptr, data.a_gravity);
+  detail::check_size("q", q.size(), model.nq);
+  const int nb = model.nb();
+  for (int i = 0; i < nb; ++i) {
+    const int parent = model.bodies[i].parent;
+    const Transform<Scalar>& X = data.X_parent_body[i] =
+        data.X_parent_joint[i] * jcalc(model.bodies[i].joint, q);
+    // a_i = R^T a_parent, the base's -g in body i's axes
+    const Vec3<Scalar>& a_parent = parent < 0 ? data.a_gravity.lin : data.a[parent].lin;
+    data.a[i].lin = X.R.transpose_times(a_parent);
+    data.Ic[i] = data.I[i];
+  }
+  for (int i = nb - 1; i >= 0; --i) {
+    const JointModel& joint = model.bodies[i].joint;
+    const Inertia<Scalar>& Y = data.Ic[i];
+    const Vec3<Scalar>& a = data.a[i].lin;
+    // tau_i = S^T [m a; h x a]
+    for (int k = 0; k < joint.nv; ++k) {
+      const Motion<Scalar>& S = data.S[i][k];
+      data.tau[joint.idx_v + k] = Y.mass * dot(S.lin, a) + dot(S.ang, cross(Y.h, a));
+    }
+    const int parent = model.bodies[i].parent;
+    if (parent >= 0) {  // h_parent += R h + m p (the rotational inertia is not needed)
+      const Transform<Scalar>& X = data.X_parent_body[i];
+      data.Ic[parent].mass = data.Ic[parent].mass + Y.mass;
+      data.Ic[parent].h += X.R * Y.h + Y.mass * X.p;
+    }
+  }
+  return data.tau;
 }
 
 }  // namespace casadyn
