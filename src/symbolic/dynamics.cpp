@@ -130,9 +130,16 @@ SymbolicDynamics::Expressions SymbolicDynamics::derivatives(const std::string& n
   Expressions d;
   d.in_names = base.in_names, d.in = base.in;
   const SX out = SX::vec(base.out.at(0));
+  const bool inverse_dynamics = name == "inverse_dynamics" || name == "inverse_dynamics_fext";
   for (std::size_t i = 0; i < base.in.size(); ++i) {
     d.out_names.push_back("d" + base.out_names[0] + "_d" + base.in_names[i]);
-    d.out.push_back(SX::densify(SX::jacobian(out, SX::vec(base.in[i]))));
+    if (inverse_dynamics && base.in_names[i] == "a") {
+      // dtau/da = M: CRBA builds it in about half the nodes of differentiating RNEA
+      Data<SX> data(model_);
+      d.out.push_back(matrix(crba(model_, data, elements(base.in[0])), model_.nv, model_.nv));
+    } else {
+      d.out.push_back(SX::densify(SX::jacobian(out, SX::vec(base.in[i]))));
+    }
   }
   return d;
 }
