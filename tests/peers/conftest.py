@@ -503,7 +503,68 @@ def bullet_supports(robot: Robot) -> str:
     return ""
 
 
-def bullet_results(robot: Robot, n: int, seed: int = 3) -> list[Result]:
+def _rpy_of(R: np.ndarray) -> tuple:
+    pitch = math.atan2(-R[2, 0], math.hypot(R[0, 0], R[1, 0]))
+    return math.atan2(R[2, 1], R[2, 2]), pitch, math.atan2(R[1, 0], R[0, 0])
+
+
+def _rotation_of_rpy(r, p, y) -> np.ndarray:
+    cr, sr, cp, sp, cy, sy = (math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y),
+                              math.sin(y))
+    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                     [-sp, cp * sr, cp * cr]])
+
+
+@functools.lru_cache(maxsize=None)
+def principal_axes_urdf(path: Path) -> Path:
+    """The same robot with every inertia tensor written in its principal axes (the inertial
+    origin's rpy turned to the eigenvectors, the tensor diagonal), visuals and collisions
+    replaced by boxes. Bullet diagonalises each tensor itself with a Jacobi iteration that stops at a
+    relative threshold of 1e-6 (BulletUrdfImporter::getMassAndInertia: threshold 1.0e-6, 30
+    iterations); on this file it has nothing left to do."""
+    import tempfile
+    import xml.etree.ElementTree as ET
+    tree = ET.parse(path)
+    for link in tree.getroot().findall("link"):
+        for e in link.findall("visual"):
+            link.remove(e)
+        for e in link.findall("collision"):  # a box instead of a mesh (no mesh paths here);
+            geometry = e.find("geometry")     # PyBullet wants the collision shapes kept
+            if geometry is not None:
+                for g in list(geometry):
+                    geometry.remove(g)
+                ET.SubElement(geometry, "box", size="0.01 0.01 0.01")
+        inertial = link.find("inertial")
+        if inertial is None or inertial.find("inertia") is None:
+            continue
+        origin = inertial.find("origin")
+        if origin is None:
+            origin = ET.SubElement(inertial, "origin")
+        rpy = [float(x) for x in origin.get("rpy", "0 0 0").split()]
+        e = inertial.find("inertia")
+        g = {k: float(e.get(k, "0")) for k in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")}
+        inertia = np.array([[g["ixx"], g["ixy"], g["ixz"]], [g["ixy"], g["iyy"], g["iyz"]],
+                            [g["ixz"], g["iyz"], g["izz"]]])
+        R0 = _rotation_of_rpy(*rpy)
+        w, V = np.linalg.eigh(R0 @ inertia @ R0.T)
+        if np.linalg.det(V) < 0:
+            V[:, 0] = -V[:, 0]
+        origin.set("rpy", " ".join(repr(float(x)) for x in _rpy_of(V)))
+        for k, val in zip(("ixx", "iyy", "izz"), w):
+            e.set(k, repr(float(val)))
+        for k in ("ixy", "ixz", "iyz"):
+            e.set(k, "0")
+    out = Path(tempfile.mkdtemp(prefix="casadyn-principal-")) / path.name
+    tree.write(out)
+    return out
+
+
+def bullet_results(robot: Robot, n: int, seed: int = 3, principal: bool = False) -> list[Result]:
+    """PyBullet on the URDF as written, or (principal) on principal_axes_urdf(robot.path),
+    casadyn on the same file."""
+    if principal:
+        robot = Robot(robot.name + " (principal axes)", principal_axes_urdf(robot.path))
     br = BulletRobot(robot)
     try:
         samples = make_samples(br.info, n, seed)

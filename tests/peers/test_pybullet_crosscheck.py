@@ -3,10 +3,19 @@
 PyBullet gives inverse dynamics and the mass matrix of a fixed-base body
 (calculateInverseDynamics, calculateMassMatrix); gravity is its ID at v = a = 0. Joints are
 mapped by name (PyBullet orders its movable joints as the URDF lists them).
-Pass: |ours - PyBullet| <= 1e-9 (1 + max |PyBullet|) on 20 samples per robot; it holds on
-every robot compared (the observed worst is ~1e-10 relative: Bullet diagonalises each inertia
-tensor and rebuilds the link frames from quaternions, Pinocchio agrees with casadyn to
-~1e-15 on the same samples; see docs/accuracy.md).
+Pass: |ours - PyBullet| <= 1e-9 (1 + max |PyBullet|) on 20 samples per robot.
+
+PyBullet's known limitation: its URDF importer diagonalises every inertia tensor with a Jacobi
+iteration that stops at a relative threshold of 1e-6 (BulletUrdfImporter::getMassAndInertia:
+threshold 1.0e-6, 30 iterations). Where a tensor has large products of inertia (the generated
+chains), that costs PyBullet up to ~1e-8 relative in M and tau (1000 samples: see
+docs/accuracy.md; gravity, which needs only masses and centres of mass, stays at ~1e-14), and
+Pinocchio shows the same difference to PyBullet as casadyn. The proof that the difference is
+PyBullet's: on the same chains rewritten with every tensor in its principal axes
+(conftest.principal_axes_urdf, the same mechanics; casadyn gives identical numbers on both
+files), PyBullet agrees to ~1e-14. PYBULLET_INERTIA_LIMITED lists the robots that miss 1e-9 on
+the file as written; for them M and tau are asserted at 1e-7 and the principal-axes file at
+1e-9.
 
 Not compared, with the reason (PyBullet cannot represent them as casadyn does):
 - talos_floating, solo12_floating, anymal_floating: floating base. PyBullet's
@@ -20,6 +29,9 @@ import conftest as peers
 
 CASES = peers.ROBOTS + [peers.chain(n) for n in peers.CI_CHAINS]
 EXCLUDED = {"talos_floating", "solo12_floating", "anymal_floating", "mixed_joints"}
+# robots whose file, as written, costs PyBullet more than 1e-9 (see the docstring)
+PYBULLET_INERTIA_LIMITED = set()
+PYBULLET_LIMITED_TOL = 1e-7
 
 
 def test_exclusions_are_the_ones_pybullet_cannot_represent():
@@ -32,5 +44,15 @@ def test_exclusions_are_the_ones_pybullet_cannot_represent():
 def test_inverse_dynamics_and_mass_matrix_match_pybullet(robot):
     results = peers.bullet_results(robot, 20, seed=3)
     assert {r.function for r in results} == {"inverse_dynamics", "mass_matrix", "gravity"}
-    bad = [str(r) for r in results if not r.ok(peers.TOL)]
+    limited = robot.name in PYBULLET_INERTIA_LIMITED
+    bad = [str(r) for r in results
+           if not r.ok(PYBULLET_LIMITED_TOL if limited and r.function != "gravity" else peers.TOL)]
+    assert not bad, "\n".join(bad)
+
+
+@pytest.mark.parametrize("robot", [peers.chain(n) for n in (7, 9, 30)], ids=lambda r: r.name)
+def test_principal_axes_chains_match_pybullet_closely(robot):
+    """On the principal-axes rewrite Bullet's diagonalisation has nothing to do: 1e-12."""
+    results = peers.bullet_results(robot, 20, seed=3, principal=True)
+    bad = [str(r) for r in results if not r.ok(1e-12)]
     assert not bad, "\n".join(bad)
