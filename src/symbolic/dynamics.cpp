@@ -66,7 +66,7 @@ std::vector<std::string> SymbolicDynamics::frame_function_names(const std::vecto
   return names;
 }
 
-SymbolicDynamics::Expressions SymbolicDynamics::build(const std::string& name) const {
+SymbolicDynamics::Expressions SymbolicDynamics::build(const std::string& name, bool for_derivatives) const {
   const Model& m = model_;
   const SX q = SX::sym("q", m.nq), v = SX::sym("v", m.nv), a = SX::sym("a", m.nv),
            tau = SX::sym("tau", m.nv), f = SX::sym("f_ext", 6, m.nb());
@@ -94,7 +94,16 @@ SymbolicDynamics::Expressions SymbolicDynamics::build(const std::string& name) c
   } else if (name == "coriolis") {
     set({"q", "v"}, {q, v}, "c", column(coriolis(m, data, qe, ve)));
   } else if (name == "gravity") {
-    set({"q"}, {q}, "g", column(gravity(m, data, qe)));
+    // Composite moments are smaller with joint offsets, RNEA(q, 0, 0) without (the snake):
+    // keep the smaller expression.
+    const SX composite = column(gravity(m, data, qe));
+    const std::vector<SX> zero(m.nv, SX(0.0));
+    const SX by_rnea = column(rnea(m, data, qe, zero, zero));
+    auto size = [&](const SX& g) {  // of what will be built: g, or its Jacobian
+      return casadi::Function("g", {q}, {for_derivatives ? SX::jacobian(g, q) : g}).n_nodes();
+    };
+    const bool smaller = size(by_rnea) < size(composite);
+    set({"q"}, {q}, "g", smaller ? by_rnea : composite);
   } else if (name == "coriolis_matrix") {
     set({"q", "v"}, {q, v}, "C", matrix(coriolis_matrix(m, data, qe, ve), m.nv, m.nv));
   } else if (name == "kinetic_energy") {
@@ -126,7 +135,7 @@ SymbolicDynamics::Expressions SymbolicDynamics::build(const std::string& name) c
 
 // d<out>_d<in> for every input: dense Jacobians of the vectorised output.
 SymbolicDynamics::Expressions SymbolicDynamics::derivatives(const std::string& name) const {
-  const Expressions base = build(name);
+  const Expressions base = build(name, true);
   Expressions d;
   d.in_names = base.in_names, d.in = base.in;
   const SX out = SX::vec(base.out.at(0));

@@ -38,7 +38,8 @@ class SymbolicDynamics {
 
  private:
   struct Expressions;
-  Expressions build(const std::string& name) const;
+  // for_derivatives: where there is a choice of expression, pick the one whose Jacobian is smaller
+  Expressions build(const std::string& name, bool for_derivatives = false) const;
   Expressions derivatives(const std::string& name) const;
   Expressions forward_dynamics_derivatives_by_id(const std::string& name) const;
 
