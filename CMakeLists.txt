@@ -43,6 +43,8 @@ add_library(casadyn ${CASADYN_SOURCES})
 add_library(casadyn::casadyn ALIAS casadyn)
 set_target_properties(casadyn PROPERTIES EXPORT_NAME casadyn POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(casadyn PUBLIC casadyn_core casadi::casadi)
+# nlohmann_json is header-only and used inside src/codegen only (manifest.json).
+target_link_libraries(casadyn PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_compile_options(casadyn PRIVATE -Wall -Wextra)
 
 # Layer 7: the command-line tool.

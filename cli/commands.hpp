@@ -22,6 +22,7 @@ struct Command {
 
 Command add_info(CLI::App& app);
 Command add_eval(CLI::App& app);
+Command add_generate(CLI::App& app);
 
 // Bad usage found after parsing (an unknown function name, ...): exit status 2.
 class UsageError : public std::runtime_error {

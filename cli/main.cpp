@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", casadyn::version);
 
-  const std::vector<cli::Command> commands{cli::add_info(app), cli::add_eval(app)};
+  const std::vector<cli::Command> commands{cli::add_info(app), cli::add_eval(app),
+                                          cli::add_generate(app)};
 
   try {
     app.parse(argc, argv);

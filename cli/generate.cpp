@@ -1,0 +1,119 @@
+// `casadyn generate URDF --out DIR [--floating] [--functions LIST] [--frames LIST]
+// [--derivatives] [--no-compile] [--cflags FLAGS] [--prefix P]`: manifest.json, <robot>.c,
+// <robot>.h, lib<robot>.so and <function>.casadi in DIR (DESIGN.md "Command line").
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "casadyn/codegen/codegen.hpp"
+#include "commands.hpp"
+#include "model_json.hpp"
+
+namespace casadyn::cli {
+namespace {
+
+struct GenerateCliOptions {
+  std::string urdf, out, functions, frames, prefix;
+  std::string cflags;
+  bool floating = false, derivatives = false, no_compile = false;
+};
+
+std::vector<std::string> split_list(const std::string& list) {
+  std::vector<std::string> items;
+  std::stringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+bool is_c_identifier(const std::string& s) {
+  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
+// "casadyn: compiling libur5.so ... 2.3 s" for every step that took a second or more.
+void progress_line(const std::string& step, double seconds) {
+  if (seconds < 1.0) return;
+  char line[64];
+  std::snprintf(line, sizeof line, " ... %.1f s", seconds);
+  std::cerr << "casadyn: " << step << line << std::endl;
+}
+
+int run_generate(const GenerateCliOptions& o) {
+  if (!o.prefix.empty() && !is_c_identifier(o.prefix))
+    throw UsageError("--prefix must be a C identifier: '" + o.prefix + "'");
+  const auto t = std::chrono::steady_clock::now();
+  ModelOptions model_options;
+  model_options.floating_base = o.floating;
+  const Model model = load_model(o.urdf, model_options);
+  progress_line("parsing " + o.urdf,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+
+  GenerateOptions options;
+  options.out_dir = o.out;
+  options.functions = split_list(o.functions);
+  options.frames = split_list(o.frames);
+  options.derivatives = o.derivatives;
+  options.compile = !o.no_compile;
+  if (!o.cflags.empty()) {
+    options.cflags = o.cflags;  // exactly these flags for every function
+    options.lower_optimisation_for_large = false;
+  }
+  options.prefix = o.prefix;
+  options.urdf_path = o.urdf;
+  options.model_fields_json = model_json(model).dump();
+  try {
+    generate_function_names(model, options);  // unknown function or link names: bad usage
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+
+  const GenerateResult result = generate(model, options, progress_line);
+  if (result.cached)
+    std::cerr << "casadyn: " << o.out << " is up to date (cache key matches), nothing regenerated\n";
+  for (const std::string& message : result.left_out)
+    std::cerr << "casadyn: left out " << message << '\n';
+
+  std::size_t width = 8;
+  for (const GeneratedFunction& f : result.functions) width = std::max(width, f.symbol.size());
+  std::printf("%-*s %10s %14s  %s\n", int(width), "function", "n_nodes", "n_instructions",
+              options.compile ? "cflags" : "");
+  for (const GeneratedFunction& f : result.functions)
+    std::printf("%-*s %10lld %14lld  %s\n", int(width), f.symbol.c_str(), f.n_nodes,
+                f.n_instructions, f.cflags.c_str());
+  std::printf("wrote %zu files into %s\n", result.files.size(), o.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command add_generate(CLI::App& app) {
+  auto o = std::make_shared<GenerateCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "generate", "C code, a compiled library, .casadi files and manifest.json for a URDF");
+  cmd->add_option("urdf", o->urdf, "URDF file")->required();
+  cmd->add_option("--out", o->out, "Output directory")->required();
+  cmd->add_flag("--floating", o->floating, "Add a floating base (joint root_joint)");
+  cmd->add_option("--functions", o->functions,
+                  "Comma-separated function names (default: every dynamics function)");
+  cmd->add_option("--frames", o->frames,
+                  "Comma-separated link names for pose_/jacobian_ functions (default: leaf links)");
+  cmd->add_flag("--derivatives", o->derivatives, "Also <name>_derivatives for every function");
+  cmd->add_flag("--no-compile", o->no_compile, "Write the C code, do not compile it");
+  cmd->add_option("--cflags", o->cflags,
+                  "C compiler flags for every function (default: -O3, -O1/-O0 for large ones)")
+      ->allow_extra_args(false);
+  cmd->add_option("--prefix", o->prefix, "Prefix for every exported C symbol");
+  return {cmd, [o] { return run_generate(*o); }};
+}
+
+}  // namespace casadyn::cli

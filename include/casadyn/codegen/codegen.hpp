@@ -1,0 +1,90 @@
+// Layer 6: C code from the symbolic functions, compiled into a shared library, loaded back and
+// checked, with manifest.json (DESIGN.md "Command line", generate, and "manifest.json").
+//
+//   casadyn::Model model = casadyn::Model::from_file("ur5.urdf");
+//   casadyn::GenerateOptions options;
+//   options.out_dir = "out";
+//   casadyn::generate(model, options);  // out/ur5.c, ur5.h, libur5.so, *.casadi, manifest.json
+//
+// Differences from DESIGN.md (docs/generate.md): lib<robot>.so is compiled from one translation
+// unit per function, holding the same CasADi code as <robot>.c, so that the functions compile
+// in parallel and each with its own flags; large functions get a lower optimisation level by
+// default (functions[].cflags in the manifest says which).
+#pragma once
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "casadyn/model/model.hpp"
+
+namespace casadyn {
+
+struct GenerateOptions {
+  std::string out_dir;
+  // Function names (catalogue names, frame functions, "<name>_derivatives"). Empty: every
+  // dynamics function and the frame functions of `frames`.
+  std::vector<std::string> functions;
+  // Link names whose pose_/jacobian_/jacobian_local_ functions are added. Empty: the leaf
+  // links where `functions` is empty, none otherwise.
+  std::vector<std::string> frames;
+  bool derivatives = false;  // also <name>_derivatives for every function
+  bool compile = true;       // lib<robot>.so, loaded back and checked
+  std::string cflags = "-O3";
+  // Where true (the default flags), a function with more than o1_above instructions is
+  // compiled with -O1 instead of the -O level of cflags, and one with more than o0_above with
+  // -O0: GCC's optimisers grow faster than linearly on CasADi's long straight-line code.
+  bool lower_optimisation_for_large = true;
+  long o1_above = 10000, o0_above = 150000;
+  // In the default set (`functions` empty), derivatives of matrix outputs (mass_matrix,
+  // coriolis_matrix) bigger than this many instructions are left out, with a message.
+  long default_matrix_derivative_limit = 400000;
+  std::string prefix;     // prepended to every exported C symbol (and function name)
+  std::string urdf_path;  // the URDF path as given (manifest "urdf"); its content is hashed
+  // The model fields of the manifest as one JSON object (the CLI's model_json). Empty: robot,
+  // floating_base, gravity, nq, nv only.
+  std::string model_fields_json;
+  std::string compiler = "cc";
+  int jobs = 0;                    // parallel compiler processes; 0: the hardware threads
+  unsigned seed = 20240531;        // the random point of the check
+  double check_tolerance = 1e-10;  // |compiled - symbolic| <= tol (1 + |symbolic|inf)
+};
+
+struct GeneratedFunction {
+  std::string name, symbol, cflags;
+  long long n_nodes = 0, n_instructions = 0;
+};
+
+struct GenerateResult {
+  bool cached = false;  // the cache key matched: nothing was regenerated
+  std::vector<GeneratedFunction> functions;
+  std::vector<std::string> files;      // written into out_dir (file names)
+  std::vector<std::string> left_out;   // messages on functions left out of the default set
+};
+
+// One step done ("compiling libur5.so", seconds). Steps: building each function, code
+// generation, compiling, checking, saving.
+using GenerateProgress = std::function<void(const std::string& step, double seconds)>;
+
+// A failure in generating, compiling or checking (the message says which step and function).
+class CodegenError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Writes into options.out_dir (created if missing) manifest.json, <robot>.c, <robot>.h,
+// lib<robot>.so (compile) and <function>.casadi, each atomically, and last the cache key file
+// .casadyn-cache. Touches no other file. Throws std::invalid_argument for an unknown function
+// or link name, ModelError for a forward-dynamics function asked of a singular model,
+// CodegenError where compiling or the check fails.
+GenerateResult generate(const Model& model, const GenerateOptions& options,
+                        const GenerateProgress& progress = {});
+
+// The function names generate() would build for these options (before the size limits).
+std::vector<std::string> generate_function_names(const Model& model, const GenerateOptions& options);
+
+// SHA-256 of a byte string, lowercase hex.
+std::string sha256_hex(const std::string& bytes);
+
+}  // namespace casadyn
