@@ -169,8 +169,17 @@ std::optional<Function> find_function(const Model& m, Data<double>& d, const std
   return std::nullopt;
 }
 
+// At most 40 characters of a text quoted in a message (a line may be megabytes).
+std::string shortened(const std::string& text) {
+  return text.size() <= 40 ? text : text.substr(0, 37) + "...";
+}
+
+// What a JSON value is, for a message: short values as written, the type of others (a
+// deeply nested array dumped back would be as long as the line and recurse as deep).
+std::string describe(const json& x) { return x.is_structured() ? x.type_name() : shortened(x.dump()); }
+
 double finite_number(const json& x, const std::string& what) {
-  if (!x.is_number()) throw SampleError(what + " is not a number: " + x.dump());
+  if (!x.is_number()) throw SampleError(what + " is not a number: " + describe(x));
   const double value = x.get<double>();
   if (!std::isfinite(value)) throw SampleError(what + " is not finite");
   return value;
@@ -225,7 +234,7 @@ Inputs parse_sample(const std::string& line, const Function& function, const Mod
   for (const auto& item : sample.items()) {
     bool known = false;
     for (const std::string& name : function.inputs) known = known || item.key() == name;
-    if (!known) throw SampleError("unknown input '" + item.key() + "' (inputs: " + expected + ")");
+    if (!known) throw SampleError("unknown input '" + shortened(item.key()) + "' (inputs: " + expected + ")");
   }
   Inputs inputs;
   for (const std::string& name : function.inputs) {

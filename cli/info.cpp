@@ -1,5 +1,6 @@
 // `casadyn info URDF [--floating] [--json] [--strict]`: the tree, the q/v layout, the
 // masses, the frames and the warnings of a model.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -39,6 +40,10 @@ std::string body_name(const Model& model, int body) {
   return body < 0 ? "world" : model.bodies[body].name;
 }
 
+// Deeper bodies are indented as this depth and say theirs ("[depth 41]"): indenting by the
+// depth itself makes the tree of a 20 000-link chain 400 MB of spaces.
+constexpr int kMaxIndent = 40;
+
 void print_tree(const Model& model, std::ostream& out) {
   // Bodies are in topological order: a parent is printed before its children.
   std::vector<int> depth(model.bodies.size(), 0);
@@ -46,8 +51,10 @@ void print_tree(const Model& model, std::ostream& out) {
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     const Body& body = model.bodies[i];
     depth[i] = body.parent < 0 ? 1 : depth[body.parent] + 1;
-    out << std::string(2 * depth[i], ' ') << "  " << body.name << "  (joint " << body.joint.name
-        << ", " << urdf::to_string(body.joint.urdf_type) << ")\n";
+    out << std::string(2 * std::min(depth[i], kMaxIndent), ' ') << "  ";
+    if (depth[i] > kMaxIndent) out << "[depth " << depth[i] << "] ";
+    out << body.name << "  (joint " << body.joint.name << ", "
+        << urdf::to_string(body.joint.urdf_type) << ")\n";
   }
 }
 

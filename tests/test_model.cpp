@@ -116,7 +116,10 @@ TEST(Model, NumericPathAllocatesNothingPerCall) {
   Data<double> data(model);
   test::Sampler s(model);
   const std::vector<double> q = s.q(), v = s.v(), a = s.v(), f = s.vector(6 * model.nb());
-  rnea(model, data, q, v, a, &f);  // warm up
+  // warm up: the first crba and coriolis_matrix size the dense M and C
+  rnea(model, data, q, v, a, &f);
+  crba(model, data, q);
+  coriolis_matrix(model, data, q, v);
   const long before = g_allocations.load();
   for (int n = 0; n < 10; ++n) {
     rnea(model, data, q, v, a, &f);

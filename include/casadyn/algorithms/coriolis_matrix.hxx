@@ -72,7 +72,7 @@ const Vector<Scalar>& coriolis_matrix(const Model& model, Data<Scalar>& data,
     data.Bc[i].fill(Scalar(0.0));
     detail::add_coriolis_map(data.Ic[i], v_world, data.Bc[i]);
   }
-  std::fill(data.C.begin(), data.C.end(), Scalar(0.0));
+  data.C.assign(std::size_t(nv) * nv, Scalar(0.0));  // allocates on the first call only
   auto C = [&](int r, int c) -> Scalar& { return data.C[std::size_t(c) * nv + r]; };
   for (int i = nb - 1; i >= 0; --i) {
     const JointModel& joint = model.bodies[i].joint;

@@ -17,7 +17,7 @@ const Vector<Scalar>& crba(const Model& model, Data<Scalar>& data, const Vector<
     data.X_parent_body[i] = data.X_parent_joint[i] * jcalc(model.bodies[i].joint, q);
     data.Ic[i] = data.I[i];
   }
-  std::fill(data.M.begin(), data.M.end(), Scalar(0.0));
+  data.M.assign(std::size_t(nv) * nv, Scalar(0.0));  // allocates on the first call only
   for (int i = model.nb() - 1; i >= 0; --i) {
     const JointModel& joint = model.bodies[i].joint;
     for (int k = 0; k < joint.nv; ++k) {
@@ -51,6 +51,8 @@ template <class Scalar>
 void ltdl_factor(const Model& model, Data<Scalar>& data) {
   const int n = model.nv;
   const std::vector<int>& lambda = data.parent_dof;
+  if (data.M.size() != std::size_t(n) * n)
+    throw std::invalid_argument("ltdl_factor: data.M is not the mass matrix (run crba first)");
   data.C = data.M;
   auto h = [&](int r, int c) -> Scalar& { return data.C[std::size_t(c) * n + r]; };
   for (int k = n - 1; k >= 0; --k) {

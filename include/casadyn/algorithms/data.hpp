@@ -1,5 +1,6 @@
 // The mutable workspace of the algorithms (Pinocchio's Data): everything an algorithm
-// writes, sized once for a model so that the numeric path allocates nothing per call.
+// writes, sized once for a model so that the numeric path allocates nothing per call (the
+// dense nv x nv M and C on the first call that needs them).
 #pragma once
 
 #include <array>

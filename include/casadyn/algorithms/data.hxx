@@ -34,7 +34,8 @@ Data<Scalar>::Data(const Model& model) {
   for (auto& b : Bc) b.fill(Scalar(0.0));
   Jw.resize(nv), dJw.resize(nv);
   tau.assign(nv, Scalar(0.0)), ddq.assign(nv, Scalar(0.0)), bias.assign(nv, Scalar(0.0));
-  M.assign(std::size_t(nv) * nv, Scalar(0.0)), C.assign(std::size_t(nv) * nv, Scalar(0.0));
+  // M and C (nv x nv) are sized by their first use (crba, coriolis_matrix): a 20 000-dof
+  // chain's 3 GB each must not come with every Data, e.g. for inverse dynamics alone.
   J.assign(std::size_t(6) * nv, Scalar(0.0));
 }
 

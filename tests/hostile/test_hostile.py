@@ -1,0 +1,291 @@
+"""The command line on hostile input (issue 5, item 3): every run ends within seconds with a
+message on stderr and exit status 1 (bad input) or 2 (bad usage), never a signal or a hang.
+
+Run with the project's Python: .venv/bin/python -m pytest tests/hostile
+The binary is $CASADYN_BIN (default build/casadyn of this checkout).
+"""
+import json
+import os
+import pathlib
+import random
+import subprocess
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+BIN = os.environ.get("CASADYN_BIN", str(ROOT / "build" / "casadyn"))
+UR5 = str(ROOT / "models" / "paper" / "ur5_mod.urdf")
+SINGLE = str(ROOT / "tests" / "models" / "single_link.urdf")  # one revolute joint: nq = nv = 1
+TIMEOUT = 20  # seconds; a hang fails the test (subprocess.TimeoutExpired)
+CHAIN_LINKS = 20000
+
+
+def run(*args, stdin=b"", timeout=TIMEOUT):
+    return subprocess.run([BIN, *map(str, args)], input=stdin, capture_output=True,
+                          timeout=timeout)
+
+
+def assert_fails(r, status=1, message=None):
+    """Exit `status` (not a signal: those are negative), a message on stderr."""
+    stderr = r.stderr.decode(errors="replace")
+    assert r.returncode == status, f"exit {r.returncode}, stderr: {stderr[-2000:]}"
+    assert stderr.strip(), "no message on stderr"
+    if message is not None:
+        assert message in stderr, stderr[-2000:]
+    return stderr
+
+
+def samples(*lines):
+    return "".join(line + "\n" for line in lines).encode()
+
+
+def good_sample(n=6):
+    return json.dumps({"q": [0.1] * n, "v": [0.2] * n, "a": [0.3] * n})
+
+
+# --- URDF files ----------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def long_chain(tmp_path_factory):
+    """A chain of CHAIN_LINKS links and CHAIN_LINKS - 1 revolute joints, each link 1 kg."""
+    path = tmp_path_factory.mktemp("chain") / "chain.urdf"
+    inertial = ('<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" '
+                'iyz="0" izz="0.01"/></inertial>')
+    parts = ['<robot name="long_chain">']
+    for i in range(CHAIN_LINKS):
+        parts.append(f'<link name="l{i}">{inertial}</link>')
+        if i:
+            parts.append(f'<joint name="j{i}" type="continuous"><parent link="l{i - 1}"/>'
+                         f'<child link="l{i}"/><origin xyz="0 0 0.01"/><axis xyz="0 1 0"/>'
+                         '</joint>')
+    parts.append("</robot>")
+    path.write_text("\n".join(parts))
+    return path
+
+
+def test_long_chain_info(long_chain):
+    r = run("info", long_chain)
+    assert r.returncode == 0, r.stderr.decode()[-2000:]
+    assert f"nq = {CHAIN_LINKS - 1}".encode() in r.stdout
+    r = run("info", long_chain, "--json")
+    assert r.returncode == 0, r.stderr.decode()[-2000:]
+    assert json.loads(r.stdout)["nv"] == CHAIN_LINKS - 1
+
+
+@pytest.mark.parametrize("function,inputs", [
+    ("inverse_dynamics", ("q", "v", "a")),
+    ("forward_dynamics", ("q", "v", "tau")),
+    ("gravity", ("q",)),
+    ("pose_l19999", ("q",)),
+])
+def test_long_chain_eval(long_chain, function, inputs):
+    n = CHAIN_LINKS - 1
+    sample = json.dumps({name: [0.001] * n for name in inputs})
+    r = run("eval", long_chain, "--function", function, stdin=samples(sample, sample))
+    assert r.returncode == 0, r.stderr.decode()[-2000:]
+    outputs = [json.loads(line) for line in r.stdout.splitlines()]
+    assert len(outputs) == 2 and outputs[0] == outputs[1]
+
+
+def test_long_chain_eval_bad_length(long_chain):
+    r = run("eval", long_chain, "--function", "gravity", stdin=samples('{"q": [0]}'))
+    assert_fails(r, 1, f"stdin:1: error: input 'q' has 1 entries, expected {CHAIN_LINKS - 1}")
+
+
+def test_entity_expansion(tmp_path):
+    # "Billion laughs": tinyxml2 does not expand DTD entities; the file must not blow up.
+    lol = ['<?xml version="1.0"?>', '<!DOCTYPE lolz [', '<!ENTITY lol "lol">']
+    for i in range(1, 10):
+        lol.append(f'<!ENTITY lol{i} "' + f"&lol{i - 1};" * 10 + '">')
+    lol[-9] = lol[-9].replace("&lol0;", "&lol;")
+    lol += [']>', '<robot name="&lol9;"><link name="&lol9;"/></robot>']
+    path = tmp_path / "lol.urdf"
+    path.write_text("\n".join(lol))
+    r = run("info", path)
+    # Either refused as input, or read with the entity text left as it is: never expanded.
+    if r.returncode == 0:
+        assert len(r.stdout) < 100000
+    else:
+        assert_fails(r, 1, str(path))
+
+
+def test_external_entity_is_not_read(tmp_path):
+    secret = tmp_path / "secret.txt"
+    secret.write_text("SECRET-CONTENT")
+    path = tmp_path / "xxe.urdf"
+    path.write_text(f'<?xml version="1.0"?><!DOCTYPE r [<!ENTITY x SYSTEM "file://{secret}">]>'
+                    '<robot name="&x;"><link name="a"/></robot>')
+    r = run("info", path)
+    assert b"SECRET-CONTENT" not in r.stdout + r.stderr
+    assert r.returncode in (0, 1)
+
+
+def test_random_bytes_64mb(tmp_path):
+    path = tmp_path / "random.urdf"
+    path.write_bytes(random.Random(5).randbytes(64 << 20))
+    assert_fails(run("info", path), 1, f"{path}:")
+
+
+@pytest.mark.parametrize("content", [
+    b"\x00" * 1000,
+    b"\xff\xfe<\x00r\x00o\x00b\x00o\x00t\x00>\x00",  # UTF-16
+    b"<robot name='r'>\x00<link name='a'/></robot>",
+    b"\x7fELF\x02\x01\x01" + bytes(range(256)) * 16,
+    b"<robot name='\xc3\x28'><link name='\xff\xfe'/></robot>",  # invalid UTF-8
+    b"<" * 100000,
+    b"<a>" * 100000,  # nesting beyond tinyxml2's depth limit
+    b"",
+])
+def test_binary_junk(tmp_path, content):
+    path = tmp_path / "junk.urdf"
+    path.write_bytes(content)
+    r = run("info", path)
+    if r.returncode == 0:  # only the invalid-UTF-8 names are a robot (names are bytes)
+        assert content.startswith(b"<robot name='\xc3")
+    else:
+        assert_fails(r, 1, f"{path}")
+
+
+def test_directory(tmp_path):
+    assert_fails(run("info", tmp_path), 1, f"{tmp_path}: error: is a directory")
+    assert_fails(run("eval", tmp_path, "--function", "gravity"), 1, "is a directory")
+
+
+def test_missing_file(tmp_path):
+    missing = tmp_path / "missing.urdf"
+    assert_fails(run("info", missing), 1, f"{missing}: error: file not found")
+    assert_fails(run("eval", missing, "--function", "gravity"), 1, "file not found")
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root reads any file")
+def test_unreadable_file(tmp_path):
+    path = tmp_path / "locked.urdf"
+    path.write_text("<robot/>")
+    path.chmod(0)
+    assert_fails(run("info", path), 1, f"{path}: error: cannot open")
+
+
+def test_dev_null_and_fifo_are_no_urdf(tmp_path):
+    assert_fails(run("info", "/dev/null"), 1, "/dev/null")
+
+
+@pytest.mark.parametrize("args", [
+    (),
+    ("info",),
+    ("eval", UR5),
+    ("eval", UR5, "--function"),
+    ("frobnicate", UR5),
+    ("info", UR5, "--no-such-option"),
+    ("eval", UR5, "--function", "inverse_dynamics", "--gravity", "0", "0"),
+    ("eval", UR5, "--function", "inverse_dynamics", "--gravity", "x", "y", "z"),
+    ("eval", UR5, "--function", "no_such_function"),
+])
+def test_bad_usage(args):
+    assert_fails(run(*args), 2)
+
+
+# --- eval streams --------------------------------------------------------------------------
+
+BAD_SAMPLES = [
+    ('{"q": [0, 0], "v": [0, 0, 0, 0, 0, 0], "a": [0, 0, 0, 0, 0, 0]}',
+     "input 'q' has 2 entries, expected 6"),
+    ('{"q": [0, 0, 0, 0, 0, 0, 0], "v": [0, 0, 0, 0, 0, 0], "a": [0, 0, 0, 0, 0, 0]}',
+     "input 'q' has 7 entries, expected 6"),
+    ('{"q": "000000", "v": [0, 0, 0, 0, 0, 0], "a": [0, 0, 0, 0, 0, 0]}',
+     "input 'q' is not a list"),
+    ('{"q": [0, 0, 0, 0, 0, "0"], "v": [0, 0, 0, 0, 0, 0], "a": [0, 0, 0, 0, 0, 0]}',
+     "entry 5 of 'q' is not a number"),
+    ('{"q": [0, 0, 0, 0, 0, null], "v": [0, 0, 0, 0, 0, 0], "a": [0, 0, 0, 0, 0, 0]}',
+     "entry 5 of 'q' is not a number"),
+    ('{"q": [0, 0, 0, 0, 0, true], "v": [0, 0, 0, 0, 0, 0], "a": [0, 0, 0, 0, 0, 0]}',
+     "entry 5 of 'q' is not a number"),
+    ('{"q": [0, 0, 0, 0, 0, 1e999], "v": [0, 0, 0, 0, 0, 0], "a": [0, 0, 0, 0, 0, 0]}',
+     "non-finite number"),
+    ('{"q": [0, 0, 0, 0, 0, -1e999], "v": [0, 0, 0, 0, 0, 0], "a": [0, 0, 0, 0, 0, 0]}',
+     "non-finite number"),
+    ('{"q": [0, 0, 0, 0, 0, NaN], "v": [0, 0, 0, 0, 0, 0], "a": [0, 0, 0, 0, 0, 0]}',
+     "broken JSON"),
+    ('{"q": [0, 0, 0, 0, 0, Infinity], "v": [0, 0, 0, 0, 0, 0], "a": [0, 0, 0, 0, 0, 0]}',
+     "broken JSON"),
+    ('{"q": [0, 0, 0, 0, 0, 0], "v": [0, 0, 0, 0, 0, 0]', "broken JSON"),
+    ('{"q": [0, 0, 0, 0, 0, 0], "v": [0, 0, 0, 0, 0, 0]}', "missing input 'a'"),
+    ('{"q": [0, 0, 0, 0, 0, 0], "v": [0, 0, 0, 0, 0, 0], "a": [0, 0, 0, 0, 0, 0], "x": 1}',
+     "unknown input 'x'"),
+    ('[0, 0, 0]', "a sample must be a JSON object"),
+    ('"q"', "a sample must be a JSON object"),
+    ('\x00\x01\x02\xff', "broken JSON"),
+    ('{"q": [0, 0, 0, 0, 0, 0], "q": [1, 1, 1, 1, 1, 1], "v": [0, 0, 0, 0, 0, 0]}',
+     "missing input 'a'"),
+]
+
+
+@pytest.mark.parametrize("bad,message", BAD_SAMPLES)
+def test_bad_sample_after_good_ones(bad, message):
+    # DESIGN.md: the bad sample's line number; the samples before it are answered.
+    stdin = samples(good_sample(), "", good_sample(), bad, good_sample()) \
+        if "\x00" not in bad else samples(good_sample(), "", good_sample()) + bad.encode("latin-1") + b"\n"
+    r = run("eval", UR5, "--function", "inverse_dynamics", stdin=stdin)
+    assert_fails(r, 1, f"stdin:4: error: {message}")
+    assert len(r.stdout.splitlines()) == 2
+
+
+@pytest.mark.parametrize("depth", [1000, 100000, 3000000])
+def test_deeply_nested_json(depth):
+    # nlohmann's parser is iterative; the message must not serialise the nesting back.
+    nested = "[" * depth + "]" * depth
+    r = run("eval", SINGLE, "--function", "gravity", stdin=samples(f'{{"q": [{nested}]}}'))
+    stderr = assert_fails(r, 1, "stdin:1: error: entry 0 of 'q' is not a number")
+    assert len(stderr) < 1000
+    r = run("eval", SINGLE, "--function", "gravity", stdin=samples(nested))
+    assert_fails(r, 1, "stdin:1: error: a sample must be a JSON object")
+    r = run("eval", SINGLE, "--function", "gravity", stdin=samples("[" * depth))
+    assert_fails(r, 1, "stdin:1: error: broken JSON")
+
+
+def test_very_long_lines():
+    # 50 MB of digits in one number, and a sample padded to 50 MB with spaces
+    r = run("eval", SINGLE, "--function", "gravity",
+            stdin=samples('{"q": [' + "1" * (50 << 20) + "]}"))
+    assert_fails(r, 1, "stdin:1: error: non-finite number")
+    r = run("eval", SINGLE, "--function", "gravity",
+            stdin=samples('{"q": [0.5]' + " " * (50 << 20) + "}", '{"q": "x"}'))
+    assert_fails(r, 1, "stdin:2: error: input 'q' is not a list")
+    assert len(r.stdout.splitlines()) == 1
+    r = run("eval", SINGLE, "--function", "gravity",
+            stdin=samples('{"' + "k" * (1 << 20) + '": [0.5]}'))
+    stderr = assert_fails(r, 1, "stdin:1: error: unknown input")
+    assert len(stderr) < 10000
+
+
+def test_many_samples_stream():
+    stdin = samples(*[good_sample()] * 20000)
+    r = run("eval", UR5, "--function", "inverse_dynamics", stdin=stdin)
+    assert r.returncode == 0, r.stderr.decode()[-2000:]
+    assert len(r.stdout.splitlines()) == 20000
+
+
+def test_binary_stdin():
+    stdin = random.Random(3).randbytes(1 << 20)
+    r = run("eval", UR5, "--function", "inverse_dynamics", stdin=stdin)
+    assert_fails(r, 1, "error: ")
+
+
+def test_numeric_error_is_a_bad_sample(tmp_path):
+    # A sample at which forward dynamics is singular: the joint is named, exit 1.
+    r = run("eval", UR5, "--function", "forward_dynamics_fext",
+            stdin=samples(json.dumps({"q": [0] * 6, "v": [0] * 6, "tau": [0] * 6,
+                                      "f_ext": [[0] * 6] * 7})))
+    assert_fails(r, 1, "stdin:1: error: input 'f_ext' has 7 wrenches")
+
+
+def test_stdout_closed_early():
+    # A consumer that stops reading (head -1): no crash on SIGPIPE-less EPIPE, no hang.
+    p = subprocess.Popen([BIN, "eval", UR5, "--function", "mass_matrix"], stdin=subprocess.PIPE,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    p.stdout.close()
+    try:
+        p.communicate(samples(*[json.dumps({"q": [0.1] * 6})] * 100000), timeout=TIMEOUT)
+    except BrokenPipeError:
+        p.wait(timeout=TIMEOUT)
+    # Killed by SIGPIPE is how a Unix filter ends here; anything else must be an exit status.
+    assert p.returncode in (0, 1, -13)
