@@ -92,7 +92,7 @@ def write_markdown(results: list[peers.Result], out: Path, samples: int, elapsed
     chains = [r for r in results if r.robot.startswith("chain_") and not r.robot.endswith("_tree")
               and "principal" not in r.robot]
     principal = [r for r in results if "principal" in r.robot]
-    bad = [r for r in results if not r.ok(tol)]
+    bad = [r for r in results if not r.ok()]
     L = []
     L.append("# casadyn accuracy against Pinocchio, PyBullet and KDL\n")
     L.append(f"Written by `scripts/validate.py` (the long validation outside CI; CI runs the same "
@@ -101,7 +101,9 @@ def write_markdown(results: list[peers.Result], out: Path, samples: int, elapsed
              f"{len(results)} comparisons, {elapsed:.0f} s.\n")
     L.append("Measure, per sample: max |ours − theirs| over the output's entries, and the "
              "relative measure max |ours − theirs| / (1 + max |theirs|); each row gives the "
-             f"worst sample. Pass: relative ≤ {tol:g}. **Result: "
+             f"worst sample. Pass: relative ≤ {tol:g} (PyBullet's M and τ on "
+             f"{', '.join(sorted(peers.PYBULLET_INERTIA_LIMITED))}: "
+             f"≤ {peers.PYBULLET_LIMITED_TOL:g}, its inertia import, see the notes). **Result: "
              f"{'all pass' if not bad else f'{len(bad)} FAIL'}.**\n")
     L.append("casadyn is called through `casadyn eval` (the numeric path) for Pinocchio and "
              "PyBullet, and through `casadyn_core` in C++ for KDL. Samples: q uniform within "
@@ -225,8 +227,17 @@ within 1e-11 of 0 or ±1 to exactly 0 or ±1 (so that they fold away in symbolic
 URDFs that write π/2 as `1.57079632679` (UR5, ur5_mod, Baxter, ...) leave cos = 4.9e-12 there;
 casadyn drops it, Pinocchio, KDL and PyBullet keep it. This is the ~1e-12 … 1e-11 relative
 floor on those robots (e.g. the UR5's centre of mass at q = 0 differs from an independent
-numpy evaluation of the URDF by 1.7e-12 m, Pinocchio's by 5e-17 m). It is far inside 1e-9,
-but it is a deviation from the file, worth stating where casadyn claims bit-level agreement.
+numpy evaluation of the URDF by 1.7e-12 m, Pinocchio's by 5e-17 m). It is far inside 1e-9 for
+everything but forward dynamics, where M⁻¹ amplifies it: **Baxter's `forward_dynamics` and
+`forward_dynamics_crba` differ from Pinocchio by up to 4.7e-9 (1.2e-9 relative, over the 1e-9
+criterion) on 1000 samples**, while the residual ID(FD(τ)) − τ stays at 2.7e-11. The snap is
+the whole cause: applying the same snap to the Pinocchio model's joint and frame placements
+brings the difference to 1.5e-13 (4.2e-14 relative) on the same 1000 samples. Minimal
+reproduction: `.venv/bin/python` with `tests/peers` on the path,
+`conftest.pinocchio_results(conftest.robot_by_name("baxter"), 1000,
+functions=["forward_dynamics"])`. Whether to keep the snap (it helps the symbolic
+expressions) or to snap only in the symbolic path is casadyn's call; this table reports it as
+a failure rather than loosening the criterion.
 """
 
 

@@ -32,6 +32,11 @@ CHAINS = BUILD / "models" / "chains"
 
 # Agreement required of a peer, relative: |ours - theirs| <= TOL * (1 + max |theirs|).
 TOL = 1e-9
+# PyBullet's inertia import (Jacobi diagonalisation stopped at 1e-6, see
+# test_pybullet_crosscheck.py): the robots whose file, as written, costs PyBullet more than
+# TOL in M and tau (found by scripts/validate.py, 1000 samples), and the bound asserted there.
+PYBULLET_INERTIA_LIMITED = {"chain_9dof", "chain_35dof"}
+PYBULLET_LIMITED_TOL = 1e-7
 
 
 @dataclasses.dataclass(frozen=True)
@@ -190,8 +195,14 @@ class Result:
     max_rel: float
     note: str = ""
 
-    def ok(self, tol: float = TOL) -> bool:
-        return self.max_rel <= tol
+    def tolerance(self) -> float:
+        if (self.peer == "pybullet" and self.robot in PYBULLET_INERTIA_LIMITED
+                and self.function in ("inverse_dynamics", "mass_matrix")):
+            return PYBULLET_LIMITED_TOL
+        return TOL
+
+    def ok(self, tol: float | None = None) -> bool:
+        return self.max_rel <= (self.tolerance() if tol is None else tol)
 
     def __str__(self):
         return (f"{self.robot} {self.function} vs {self.peer}: max |diff| {self.max_abs:.3e}, "

@@ -13,9 +13,9 @@ docs/accuracy.md; gravity, which needs only masses and centres of mass, stays at
 Pinocchio shows the same difference to PyBullet as casadyn. The proof that the difference is
 PyBullet's: on the same chains rewritten with every tensor in its principal axes
 (conftest.principal_axes_urdf, the same mechanics; casadyn gives identical numbers on both
-files), PyBullet agrees to ~1e-14. PYBULLET_INERTIA_LIMITED lists the robots that miss 1e-9 on
-the file as written; for them M and tau are asserted at 1e-7 and the principal-axes file at
-1e-9.
+files), PyBullet agrees to ~1e-14. conftest.PYBULLET_INERTIA_LIMITED lists the robots that miss 1e-9 on
+the file as written (chains 9 and 35, outside CI's 1, 7, 30, 60); for them M and tau are
+asserted at 1e-7 and their principal-axes file at 1e-12 (chain_9dof below).
 
 Not compared, with the reason (PyBullet cannot represent them as casadyn does):
 - talos_floating, solo12_floating, anymal_floating: floating base. PyBullet's
@@ -27,11 +27,9 @@ import pytest
 
 import conftest as peers
 
-CASES = peers.ROBOTS + [peers.chain(n) for n in peers.CI_CHAINS]
+CASES = peers.ROBOTS + [peers.chain(n) for n in peers.CI_CHAINS + [9]]
 EXCLUDED = {"talos_floating", "solo12_floating", "anymal_floating", "mixed_joints"}
-# robots whose file, as written, costs PyBullet more than 1e-9 (see the docstring)
-PYBULLET_INERTIA_LIMITED = set()
-PYBULLET_LIMITED_TOL = 1e-7
+
 
 
 def test_exclusions_are_the_ones_pybullet_cannot_represent():
@@ -44,9 +42,7 @@ def test_exclusions_are_the_ones_pybullet_cannot_represent():
 def test_inverse_dynamics_and_mass_matrix_match_pybullet(robot):
     results = peers.bullet_results(robot, 20, seed=3)
     assert {r.function for r in results} == {"inverse_dynamics", "mass_matrix", "gravity"}
-    limited = robot.name in PYBULLET_INERTIA_LIMITED
-    bad = [str(r) for r in results
-           if not r.ok(PYBULLET_LIMITED_TOL if limited and r.function != "gravity" else peers.TOL)]
+    bad = [str(r) for r in results if not r.ok()]  # 1e-9, or the documented limited bound
     assert not bad, "\n".join(bad)
 
 
