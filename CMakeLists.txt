@@ -10,6 +10,7 @@ endif()
 
 option(CASADYN_BUILD_TESTS "Build the tests" ON)
 option(CASADYN_BUILD_PEER_TESTS "Build the cross-checks that link Pinocchio and KDL" ON)
+option(CASADYN_BUILD_BENCH "Build casadyn-bench and its peer workers" ON)
 option(CASADYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(CASADYN_SANITIZE)
@@ -77,4 +78,8 @@ if(CASADYN_BUILD_TESTS)
     --out "${PROJECT_BINARY_DIR}/models/chains" COMMAND_ERROR_IS_FATAL ANY)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(CASADYN_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()

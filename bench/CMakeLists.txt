@@ -1,0 +1,44 @@
+# The benchmark tool and its workers, outside the product (DESIGN.md "Layers"):
+#   casadyn-bench             links casadyn (generated code through dlopen, numeric, CasADi VM)
+#                             and runs the workers below and scripts/bench_*.py
+#   casadyn-bench-pinocchio   links Pinocchio only (its tinyxml2 v11 never meets casadyn_core's v9)
+#   casadyn-bench-kdl         links KDL and kdl_parser only
+# Each worker prints its results as JSON on stdout; casadyn-bench merges them.
+include(${PROJECT_SOURCE_DIR}/cmake/CasadynPeers.cmake)
+
+add_executable(casadyn_bench main.cpp)
+set_target_properties(casadyn_bench PROPERTIES OUTPUT_NAME casadyn-bench
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} BUILD_RPATH "${CASADI_LIBRARY_DIR}")
+target_link_libraries(casadyn_bench PRIVATE casadyn nlohmann_json::nlohmann_json CLI11::CLI11 ${CMAKE_DL_LIBS})
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bench_config)
+target_compile_definitions(casadyn_bench PRIVATE
+  CASADYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CASADYN_PYTHON="${Python3_EXECUTABLE}"
+  CASADYN_CXX_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+  CASADYN_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bench_config}}")
+target_compile_options(casadyn_bench PRIVATE -Wall -Wextra)
+
+casadyn_find_pinocchio()
+if(TARGET pinocchio::pinocchio)
+  add_executable(casadyn_bench_pinocchio worker_pinocchio.cpp)
+  set_target_properties(casadyn_bench_pinocchio PROPERTIES OUTPUT_NAME casadyn-bench-pinocchio
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+    BUILD_RPATH "${CASADYN_CMEEL_PREFIX}/lib;${CASADYN_CMEEL_PREFIX}/lib64")
+  target_link_libraries(casadyn_bench_pinocchio PRIVATE pinocchio::pinocchio)
+else()
+  message(WARNING "casadyn: Pinocchio's C++ library not found under ${CASADYN_CMEEL_PREFIX}; "
+    "casadyn-bench-pinocchio is not built (run ./setup.sh)")
+endif()
+
+casadyn_find_kdl()
+if(TARGET casadyn_peer_kdl)
+  add_executable(casadyn_bench_kdl worker_kdl.cpp)
+  set_target_properties(casadyn_bench_kdl PROPERTIES OUTPUT_NAME casadyn-bench-kdl
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  target_link_libraries(casadyn_bench_kdl PRIVATE casadyn_peer_kdl)
+else()
+  message(WARNING "casadyn: KDL or kdl_parser not found; casadyn-bench-kdl is not built")
+endif()
+
+if(CASADYN_BUILD_TESTS)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/ctest.cmake)
+endif()

@@ -1,0 +1,119 @@
+// casadyn-bench-pinocchio: times Pinocchio's C++ algorithms (libpinocchio wheel) on one URDF
+// and prints the results as JSON on stdout. It links Pinocchio only, never casadyn_core
+// (Pinocchio's urdfdom brings tinyxml2 v11, casadyn_core Debian's v9: same symbol names).
+//
+//   casadyn-bench-pinocchio URDF [--floating] [--samples N] [--repeats R] [--seed S]
+//                           [--max-seconds T] [--functions LIST]
+//
+// Function names are casadyn's catalogue names: inverse_dynamics (rnea), forward_dynamics
+// (aba), mass_matrix (crba, upper triangle as Pinocchio computes it), gravity
+// (computeGeneralizedGravity), coriolis (nonLinearEffects: C v + g, one RNEA pass like
+// casadyn's C v), coriolis_matrix (computeCoriolisMatrix), inverse_dynamics_derivatives
+// (computeRNEADerivatives), forward_dynamics_derivatives (computeABADerivatives).
+#include <pinocchio/algorithm/aba-derivatives.hpp>
+#include <pinocchio/algorithm/aba.hpp>
+#include <pinocchio/algorithm/crba.hpp>
+#include <pinocchio/algorithm/rnea-derivatives.hpp>
+#include <pinocchio/algorithm/rnea.hpp>
+#include <pinocchio/multibody/data.hpp>
+#include <pinocchio/multibody/model.hpp>
+#include <pinocchio/parsers/urdf.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <random>
+#include <vector>
+
+#include "timing.hpp"
+
+namespace {
+
+namespace cb = casadyn::bench;
+
+// One configuration within the joint limits (clipped to [-pi, pi] for angles, [-1, 1] for
+// the free flyer's position); unit quaternions and (cos, sin) pairs where Pinocchio uses them.
+Eigen::VectorXd draw_configuration(const pinocchio::Model& model, std::mt19937_64& rng) {
+  Eigen::VectorXd q(model.nq);
+  for (pinocchio::JointIndex j = 1; j < model.joints.size(); ++j) {
+    const auto& joint = model.joints[j];
+    const int i = joint.idx_q(), nq = joint.nq();
+    if (nq == 7) {  // free flyer: [x y z qx qy qz qw]
+      for (int k = 0; k < 3; ++k) q[i + k] = cb::draw(rng, -1, 1);
+      std::normal_distribution<double> n(0, 1);
+      Eigen::Vector4d quat(n(rng), n(rng), n(rng), n(rng));
+      q.segment<4>(i + 3) = quat.normalized();
+    } else if (nq == 2 && joint.nv() == 1) {  // unbounded revolute: (cos, sin)
+      const double angle = cb::draw(rng, -M_PI, M_PI);
+      q[i] = std::cos(angle);
+      q[i + 1] = std::sin(angle);
+    } else {
+      for (int k = 0; k < nq; ++k) {
+        double lo = model.lowerPositionLimit[i + k], hi = model.upperPositionLimit[i + k];
+        if (!std::isfinite(lo) || lo < -M_PI) lo = -M_PI;
+        if (!std::isfinite(hi) || hi > M_PI) hi = M_PI;
+        if (lo >= hi) hi = lo;
+        q[i + k] = lo == hi ? lo : cb::draw(rng, lo, hi);
+      }
+    }
+  }
+  return q;
+}
+
+Eigen::VectorXd draw_vector(int n, std::mt19937_64& rng) {
+  Eigen::VectorXd x(n);
+  for (int k = 0; k < n; ++k) x[k] = cb::draw(rng, -1, 1);
+  return x;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  cb::WorkerArgs args;
+  if (!cb::parse_worker_args(argc, argv, args)) {
+    std::fprintf(stderr, "usage: casadyn-bench-pinocchio URDF [--floating] [--samples N] "
+                         "[--repeats R] [--seed S] [--max-seconds T] [--functions LIST]\n");
+    return 2;
+  }
+  try {
+    pinocchio::Model model;
+    if (args.floating) pinocchio::urdf::buildModel(args.urdf, pinocchio::JointModelFreeFlyer(), model);
+    else pinocchio::urdf::buildModel(args.urdf, model);
+    pinocchio::Data data(model);
+
+    const int n = args.options.samples;
+    std::mt19937_64 rng(args.options.seed);
+    std::vector<Eigen::VectorXd> q(n), v(n), a(n), tau(n);
+    for (int i = 0; i < n; ++i) {
+      q[i] = draw_configuration(model, rng);
+      v[i] = draw_vector(model.nv, rng);
+      a[i] = draw_vector(model.nv, rng);
+      tau[i] = draw_vector(model.nv, rng);
+    }
+
+    std::vector<cb::Result> results;
+    auto time = [&](const char* name, auto&& call) {
+      if (args.wants(name)) results.push_back(cb::measure(name, "pinocchio", args.options, call));
+    };
+    time("inverse_dynamics", [&](int i) { return pinocchio::rnea(model, data, q[i], v[i], a[i])[0]; });
+    time("forward_dynamics", [&](int i) { return pinocchio::aba(model, data, q[i], v[i], tau[i])[0]; });
+    time("mass_matrix", [&](int i) { return pinocchio::crba(model, data, q[i])(0, 0); });
+    time("gravity", [&](int i) { return pinocchio::computeGeneralizedGravity(model, data, q[i])[0]; });
+    time("coriolis", [&](int i) { return pinocchio::nonLinearEffects(model, data, q[i], v[i])[0]; });
+    time("coriolis_matrix",
+         [&](int i) { return pinocchio::computeCoriolisMatrix(model, data, q[i], v[i])(0, 0); });
+    time("inverse_dynamics_derivatives", [&](int i) {
+      pinocchio::computeRNEADerivatives(model, data, q[i], v[i], a[i]);
+      return data.dtau_dq(0, 0);
+    });
+    time("forward_dynamics_derivatives", [&](int i) {
+      pinocchio::computeABADerivatives(model, data, q[i], v[i], tau[i]);
+      return data.ddq_dq(0, 0);
+    });
+    cb::print_worker_json("pinocchio", PINOCCHIO_VERSION, results);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "casadyn-bench-pinocchio: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
