@@ -8,47 +8,43 @@ namespace casadyn {
 
 namespace detail {
 
-// B(I, v) m = 1/2 (v x* (I m) - I (v x m) + m x* (I v)), as a 6x6 matrix (column-major).
-// B + B^T = dI/dt and B v = v x* I v; with it C = sum_i J_i^T (I_i dJ_i + B_i J_i) is the
-// matrix of the Christoffel symbols (Echeandia & Wensing 2021).
+// C = sum_i J_i^T (I_i dJ_i + B_i J_i) with B(I, v) m = 1/2 (v x* (I m) - I (v x m) + m x* (I v))
+// is the matrix of the Christoffel symbols (Echeandia & Wensing 2021): B + B^T = dI/dt and
+// B v = v x* I v. Split as B = 1/2 (dI/dt + [m -> m x* h]) with h = I v: dI/dt = X + X^T for
+// X = (v x*) I is symmetric and the second part is skew, so a subtree's sum of B is kept as a
+// symmetric 6x6 (column-major; add_inertia_rate fills both triangles) and a momentum.
 template <class Scalar>
-void add_coriolis_map(const Inertia<Scalar>& I, const Motion<Scalar>& v, std::array<Scalar, 36>& B) {
-  const Force<Scalar> h = I * v;
+void add_inertia_rate(const Inertia<Scalar>& I, const Motion<Scalar>& v, std::array<Scalar, 36>& dI) {
+  Force<Scalar> X[6];  // columns of (v x*) I
   for (int k = 0; k < 6; ++k) {
     Motion<Scalar> e;
     e[k] = Scalar(1.0);
-    const Force<Scalar> col = Scalar(0.5) * (cross_force(v, I * e) - I * cross_motion(v, e) + cross_force(e, h));
-    for (int r = 0; r < 6; ++r) B[k * 6 + r] = B[k * 6 + r] + col[r];
+    X[k] = cross_force(v, I * e);
   }
+  for (int c = 0; c < 6; ++c)
+    for (int r = 0; r <= c; ++r) {
+      const Scalar sum = dI[c * 6 + r] + X[c][r] + X[r][c];
+      dI[c * 6 + r] = sum, dI[r * 6 + c] = sum;
+    }
 }
 
 template <class Scalar>
-Force<Scalar> times(const std::array<Scalar, 36>& B, const Motion<Scalar>& m) {
+Force<Scalar> times(const std::array<Scalar, 36>& S, const Motion<Scalar>& m) {
   Force<Scalar> f;
   for (int r = 0; r < 6; ++r) {
-    Scalar s = B[r] * m[0];
-    for (int c = 1; c < 6; ++c) s = s + B[c * 6 + r] * m[c];
+    Scalar s = S[r] * m[0];
+    for (int c = 1; c < 6; ++c) s = s + S[c * 6 + r] * m[c];
     f[r] = s;
-  }
-  return f;
-}
-
-template <class Scalar>
-Force<Scalar> transpose_times(const std::array<Scalar, 36>& B, const Motion<Scalar>& m) {
-  Force<Scalar> f;
-  for (int c = 0; c < 6; ++c) {
-    Scalar s = B[c * 6] * m[0];
-    for (int r = 1; r < 6; ++r) s = s + B[c * 6 + r] * m[r];
-    f[c] = s;
   }
   return f;
 }
 
 }  // namespace detail
 
-// With world-frame joint axes J_r, their rates dJ_r = v_body x J_r, and composite world
-// inertias IC_i and maps BC_i of each subtree, for dof c of body i and r of i or an ancestor:
-// C(r, c) = J_r . (IC_i dJ_c + BC_i J_c), C(c, r) = dJ_r . IC_i J_c + J_r . BC_i^T J_c.
+// With world-frame joint axes J_r, their rates dJ_r = v_body x J_r, and per subtree the
+// composite world inertia IC, inertia rate dIC and momentum hC, B J = 1/2 (dIC J + J x* hC),
+// B^T J = 1/2 (dIC J - J x* hC); for dof c of body i and r of i or an ancestor:
+// C(r, c) = J_r . (IC dJ_c + B J_c), C(c, r) = dJ_r . IC J_c + J_r . B^T J_c.
 template <class Scalar>
 const Vector<Scalar>& coriolis_matrix(const Model& model, Data<Scalar>& data,
                                       const Vector<Scalar>& q, const Vector<Scalar>& v) {
@@ -69,8 +65,9 @@ const Vector<Scalar>& coriolis_matrix(const Model& model, Data<Scalar>& data,
       data.dJw[joint.idx_v + k] = cross_motion(v_world, data.Jw[joint.idx_v + k]);
     }
     data.Ic[i] = X_world.act(data.I[i]);
+    data.f[i] = data.Ic[i] * v_world;  // momentum
     data.Bc[i].fill(Scalar(0.0));
-    detail::add_coriolis_map(data.Ic[i], v_world, data.Bc[i]);
+    detail::add_inertia_rate(data.Ic[i], v_world, data.Bc[i]);
   }
   data.C.assign(std::size_t(nv) * nv, Scalar(0.0));  // allocates on the first call only
   auto C = [&](int r, int c) -> Scalar& { return data.C[std::size_t(c) * nv + r]; };
@@ -78,9 +75,11 @@ const Vector<Scalar>& coriolis_matrix(const Model& model, Data<Scalar>& data,
     const JointModel& joint = model.bodies[i].joint;
     for (int k = 0; k < joint.nv; ++k) {
       const int c = joint.idx_v + k;
-      const Force<Scalar> F = data.Ic[i] * data.dJw[c] + detail::times(data.Bc[i], data.Jw[c]);
+      const Force<Scalar> dI_J = detail::times(data.Bc[i], data.Jw[c]);
+      const Force<Scalar> J_h = cross_force(data.Jw[c], data.f[i]);
+      const Force<Scalar> F = data.Ic[i] * data.dJw[c] + Scalar(0.5) * (dI_J + J_h);
       const Force<Scalar> G = data.Ic[i] * data.Jw[c];
-      const Force<Scalar> H = detail::transpose_times(data.Bc[i], data.Jw[c]);
+      const Force<Scalar> H = Scalar(0.5) * (dI_J - J_h);
       for (int l = 0; l < joint.nv; ++l) C(joint.idx_v + l, c) = dot(data.Jw[joint.idx_v + l], F);
       for (int j = model.bodies[i].parent; j >= 0; j = model.bodies[j].parent) {
         const JointModel& up = model.bodies[j].joint;
@@ -94,6 +93,7 @@ const Vector<Scalar>& coriolis_matrix(const Model& model, Data<Scalar>& data,
     const int parent = model.bodies[i].parent;
     if (parent >= 0) {
       data.Ic[parent] += data.Ic[i];
+      data.f[parent] += data.f[i];
       for (int e = 0; e < 36; ++e) data.Bc[parent][e] = data.Bc[parent][e] + data.Bc[i][e];
     }
   }
