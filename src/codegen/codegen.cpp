@@ -251,6 +251,15 @@ std::vector<std::string> generate_function_names(const Model& model, const Gener
   if (frames.empty() && options.functions.empty()) frames = model.leaf_links();
   for (const std::string& name : dynamics.frame_function_names(frames))
     if (std::find(base.begin(), base.end(), name) == base.end()) base.push_back(name);
+  std::vector<std::string> all_frames;
+  for (const Frame& frame : model.frames) all_frames.push_back(frame.name);
+  std::vector<std::string> known = SymbolicDynamics::dynamics_names();
+  for (const std::string& name : dynamics.frame_function_names(all_frames)) known.push_back(name);
+  for (const std::string& name : base) {
+    const std::string b = ends_with(name, kDerivatives) ? name.substr(0, name.size() - kDerivatives.size()) : name;
+    if (std::find(known.begin(), known.end(), b) == known.end())
+      throw std::invalid_argument("unknown function '" + name + "'");
+  }
   std::vector<std::string> names;
   auto add = [&](const std::string& name) {
     if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);

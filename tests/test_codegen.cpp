@@ -1,0 +1,373 @@
+// Layer 6: the generated, compiled functions against the numeric (double) path; the plain C
+// API; byte-identical output; the cache; files outside the list left alone; --prefix.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include <casadi/casadi.hpp>
+#include <nlohmann/json.hpp>
+
+#include "casadyn/codegen/codegen.hpp"
+#include "casadyn/symbolic/dynamics.hpp"
+#include "test_support.hpp"
+
+namespace casadyn {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string run(const std::string& command, int* status = nullptr) {
+  std::string out;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  std::array<char, 4096> buffer;
+  std::size_t n;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.append(buffer.data(), n);
+  const int rc = ::pclose(pipe);
+  if (status) *status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return out;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("casadyn-test-codegen-" + std::to_string(::getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// The numeric path of a catalogue function: its outputs, column-major.
+std::vector<double> numeric(const Model& m, const std::string& name, const std::vector<std::vector<double>>& in) {
+  Data<double> d(m);
+  const std::vector<double>& q = in.at(0);
+  auto frame_of = [&](const std::string& prefix) {
+    const std::string id = name.substr(prefix.size());
+    for (std::size_t i = 0; i < m.frames.size(); ++i)
+      if (c_identifier(m.frames[i].name) == id) return int(i);
+    throw std::invalid_argument(name);
+  };
+  if (name == "inverse_dynamics") return rnea(m, d, q, in[1], in[2]);
+  if (name == "inverse_dynamics_fext") return rnea(m, d, q, in[1], in[2], &in[3]);
+  if (name == "forward_dynamics") return aba(m, d, q, in[1], in[2]);
+  if (name == "forward_dynamics_fext") return aba(m, d, q, in[1], in[2], &in[3]);
+  if (name == "forward_dynamics_crba") return forward_dynamics_crba(m, d, q, in[1], in[2]);
+  if (name == "mass_matrix") return crba(m, d, q);
+  if (name == "coriolis") return coriolis(m, d, q, in[1]);
+  if (name == "gravity") return gravity(m, d, q);
+  if (name == "coriolis_matrix") return coriolis_matrix(m, d, q, in[1]);
+  if (name == "kinetic_energy") return {kinetic_energy(m, d, q, in[1])};
+  if (name == "potential_energy") return {potential_energy(m, d, q)};
+  if (name == "center_of_mass") {
+    const Vec3<double> c = center_of_mass(m, d, q);
+    return {c[0], c[1], c[2]};
+  }
+  if (name.rfind("pose_", 0) == 0) {
+    forward_kinematics(m, d, q);
+    const Transform<double> X = frame_pose(m, d, frame_of("pose_"));
+    std::vector<double> T(16, 0.0);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) T[r + 4 * c] = X.R(r, c);
+      T[r + 12] = X.p[r];
+    }
+    T[15] = 1;
+    return T;
+  }
+  if (name.rfind("jacobian_local_", 0) == 0)
+    return frame_jacobian(m, d, q, frame_of("jacobian_local_"), JacobianFrame::local);
+  if (name.rfind("jacobian_", 0) == 0) return frame_jacobian(m, d, q, frame_of("jacobian_"), JacobianFrame::world);
+  throw std::invalid_argument(name);
+}
+
+std::vector<double> dense(const casadi::DM& x) { return casadi::DM::densify(x).nonzeros(); }
+
+void expect_close(const std::vector<double>& got, const std::vector<double>& want, double tol, const std::string& what) {
+  ASSERT_EQ(got.size(), want.size()) << what;
+  double scale = 0, error = 0;
+  for (std::size_t k = 0; k < want.size(); ++k) {
+    scale = std::max(scale, std::abs(want[k]));
+    error = std::max(error, std::abs(got[k] - want[k]));
+  }
+  EXPECT_LE(error, tol * (1 + scale)) << what;
+}
+
+struct Generated {
+  Model model;
+  fs::path dir;
+  GenerateResult result;
+  nlohmann::json manifest;
+  double seconds = 0;
+};
+
+Generated generate_into(const std::string& urdf_rel, bool floating, const fs::path& dir, GenerateOptions options) {
+  ModelOptions mo;
+  mo.floating_base = floating;
+  Generated g{Model::from_file(test::source_path(urdf_rel), mo), dir, {}, {}};
+  options.out_dir = dir.string();
+  options.urdf_path = urdf_rel;
+  const auto t = std::chrono::steady_clock::now();
+  g.result = generate(g.model, options);
+  g.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  g.manifest = nlohmann::json::parse(read(dir / "manifest.json"));
+  return g;
+}
+
+// Generated once per test program: the UR5 of the paper (fixed) and the floating mixed-joint
+// tree, every function with derivatives.
+const Generated& ur5() {
+  static const Generated g = [] {
+    GenerateOptions o;
+    o.derivatives = true;
+    return generate_into("models/paper/ur5_mod.urdf", false, fresh_dir("ur5"), o);
+  }();
+  return g;
+}
+const Generated& mixed() {
+  static const Generated g = [] {
+    // Every function and derivative but coriolis_matrix_derivatives (209 214 instructions for
+    // this floating tree: minutes of compiling at -O0; it is checked on the UR5), at -O1 to keep
+    // the test short.
+    const Model m = Model::from_file(test::source_path("tests/models/mixed_joints.urdf"));
+    GenerateOptions o;
+    o.derivatives = true;
+    o.functions = SymbolicDynamics::dynamics_names();
+    for (const std::string& f : SymbolicDynamics(m).frame_function_names(m.leaf_links())) o.functions.push_back(f);
+    std::vector<std::string> names;
+    for (const std::string& f : o.functions) {
+      names.push_back(f);
+      if (f != "coriolis_matrix") names.push_back(f + "_derivatives");
+    }
+    o.functions = names;
+    o.derivatives = false;
+    o.cflags = "-O1";
+    return generate_into("tests/models/mixed_joints.urdf", true, fresh_dir("mixed"), o);
+  }();
+  return g;
+}
+
+// Every compiled function equals the numeric path; every compiled derivative equals the
+// saved symbolic one and central differences of the compiled function.
+void check_against_numeric(const Generated& g, unsigned seed) {
+  const fs::path so = g.dir / g.manifest.at("library").get<std::string>();
+  test::Sampler s(g.model, seed);
+  int checked = 0;
+  for (const nlohmann::json& entry : g.manifest.at("functions")) {
+    const std::string name = entry.at("name"), symbol = entry.at("symbol");
+    const casadi::Function compiled = casadi::external(symbol, so.string());
+    for (int sample = 0; sample < 3; ++sample) {
+      std::vector<std::vector<double>> in;
+      std::vector<casadi::DM> args;
+      for (const nlohmann::json& input : entry.at("inputs")) {
+        const int rows = input.at("rows").get<int>(), cols = input.at("cols").get<int>();
+        in.push_back(input.at("name") == "q" ? s.q() : s.vector(rows * cols));
+        args.push_back(casadi::DM::reshape(casadi::DM(in.back()), rows, cols));  // f_ext: 6 x nb
+      }
+      const std::vector<casadi::DM> out = compiled(args);
+      const bool derivative = name.size() > 12 && name.substr(name.size() - 12) == "_derivatives";
+      if (!derivative) {
+        expect_close(dense(out.at(0)), numeric(g.model, name, in), 1e-10, name);
+        continue;
+      }
+      const casadi::Function saved = casadi::Function::load((g.dir / (symbol + ".casadi")).string());
+      const std::vector<casadi::DM> want = saved(args);
+      const std::string base = name.substr(0, name.size() - 12);
+      for (std::size_t i = 0; i < in.size(); ++i) {
+        expect_close(dense(out[i]), dense(want[i]), 1e-10, name + " vs its .casadi, output " + std::to_string(i));
+        // central differences of the numeric path, column by column
+        const std::vector<double> d = dense(out[i]);
+        const std::size_t rows = d.size() / in[i].size();
+        std::vector<double> fd(d.size());
+        const double h = 1e-6;
+        for (std::size_t c = 0; c < in[i].size(); ++c) {
+          std::vector<std::vector<double>> plus = in, minus = in;
+          plus[i][c] += h, minus[i][c] -= h;
+          const std::vector<double> fp = numeric(g.model, base, plus), fm = numeric(g.model, base, minus);
+          for (std::size_t r = 0; r < rows; ++r) fd[r + rows * c] = (fp[r] - fm[r]) / (2 * h);
+        }
+        expect_close(d, fd, 1e-5, name + " vs central differences, output " + std::to_string(i));
+      }
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 24);
+}
+
+TEST(Codegen, Ur5CompiledFunctionsEqualTheNumericPath) {
+  const Generated& g = ur5();
+  EXPECT_FALSE(g.result.cached);
+  EXPECT_EQ(g.manifest.at("robot"), "ur5");
+  EXPECT_EQ(g.manifest.at("library"), "libur5.so");
+  EXPECT_EQ(g.manifest.at("source"), "ur5.c");
+  EXPECT_EQ(g.manifest.at("cflags"), "-O3");
+  EXPECT_EQ(g.manifest.at("nv"), 6);
+  EXPECT_EQ(g.manifest.at("urdf"), "models/paper/ur5_mod.urdf");
+  EXPECT_EQ(g.manifest.at("urdf_sha256").get<std::string>().size(), 64u);
+  for (const char* f : {"ur5.c", "ur5.h", "libur5.so", "manifest.json", "inverse_dynamics.casadi",
+                        "inverse_dynamics_derivatives.casadi", "pose_tool0.casadi"})
+    EXPECT_TRUE(fs::exists(g.dir / f)) << f;
+  check_against_numeric(g, 3);
+}
+
+TEST(Codegen, FloatingMixedJointTreeEqualsTheNumericPath) {
+  const Generated& g = mixed();
+  EXPECT_TRUE(g.manifest.at("floating_base").get<bool>());
+  check_against_numeric(g, 5);
+}
+
+TEST(Codegen, PlainCProgramCallsTheGeneratedApi) {
+  const Generated& g = ur5();
+  const fs::path exe = g.dir.parent_path() / "plain_c";
+  int status = 0;
+  const std::string build = "cc -std=c99 -Wall -Wextra -Werror -DROBOT_HEADER='\"ur5.h\"' -I" + g.dir.string() + " " +
+                            test::source_path("tests/codegen/plain_c_main.c") + " -L" + g.dir.string() +
+                            " -lur5 -Wl,-rpath," + g.dir.string() + " -lm -o " + exe.string();
+  const std::string build_out = run(build, &status);
+  ASSERT_EQ(status, 0) << build << "\n" << build_out;
+  test::Sampler s(g.model, 9);
+  const std::vector<double> q = s.q(), v = s.v(), a = s.v();
+  std::ostringstream command;
+  command.precision(17);
+  command << exe.string();
+  for (const auto* x : {&q, &v, &a})
+    for (double e : *x) command << ' ' << e;
+  std::istringstream out(run(command.str(), &status));
+  ASSERT_EQ(status, 0);
+  std::vector<double> tau;
+  for (double t; out >> t;) tau.push_back(t);
+  Data<double> d(g.model);
+  expect_close(tau, rnea(g.model, d, q, v, a), 1e-10, "plain C inverse_dynamics");
+}
+
+TEST(Codegen, SameInputGivesByteIdenticalOutputAndLeavesOtherFilesAlone) {
+  GenerateOptions o;
+  o.derivatives = true;
+  o.functions = {"inverse_dynamics", "forward_dynamics", "mass_matrix", "pose_tilt_link"};
+  const fs::path a = fresh_dir("same_a"), b = fresh_dir("same_b");
+  // files that are not casadyn's, one with a name like a generated one would have
+  std::ofstream(b / "notes.txt") << "mine";
+  std::ofstream(b / "pan_tilt_old.c") << "int x;";
+  fs::create_directories(b / "sub");
+  std::ofstream(b / "sub" / "inverse_dynamics.casadi") << "not casadi";
+  const auto before = fs::last_write_time(b / "notes.txt");
+  const Generated ga = generate_into("models/paper/pantilt.urdf", false, a, o);
+  const Generated gb = generate_into("models/paper/pantilt.urdf", false, b, o);
+  EXPECT_FALSE(gb.result.cached);  // another directory: no cache there
+  for (const char* f : {"pan_tilt.c", "pan_tilt.h", "manifest.json"})
+    EXPECT_EQ(read(a / f), read(b / f)) << f;
+  EXPECT_EQ(read(b / "notes.txt"), "mine");
+  EXPECT_EQ(fs::last_write_time(b / "notes.txt"), before);
+  EXPECT_EQ(read(b / "pan_tilt_old.c"), "int x;");
+  EXPECT_EQ(read(b / "sub" / "inverse_dynamics.casadi"), "not casadi");
+  std::set<std::string> listed(gb.result.files.begin(), gb.result.files.end());
+  listed.insert({".casadyn-cache", "notes.txt", "pan_tilt_old.c", "sub"});
+  for (const fs::directory_entry& e : fs::directory_iterator(b))
+    EXPECT_TRUE(listed.count(e.path().filename().string())) << "unexpected " << e.path();
+  EXPECT_EQ(gb.result.functions.size(), 8u);
+  EXPECT_EQ(gb.manifest.at("functions").size(), 8u);
+}
+
+TEST(Codegen, SecondGenerateReusesTheCache) {
+  const Generated& first = ur5();
+  const std::string manifest = read(first.dir / "manifest.json");
+  const auto so_time = fs::last_write_time(first.dir / "libur5.so");
+  GenerateOptions o;
+  o.derivatives = true;
+  const Generated again = generate_into("models/paper/ur5_mod.urdf", false, first.dir, o);
+  EXPECT_TRUE(again.result.cached);
+  EXPECT_LT(again.seconds, 1.0);
+  EXPECT_EQ(read(first.dir / "manifest.json"), manifest);
+  EXPECT_EQ(fs::last_write_time(first.dir / "libur5.so"), so_time);
+  EXPECT_EQ(again.result.functions.size(), first.result.functions.size());
+  EXPECT_EQ(again.result.files, first.result.files);
+
+  // a listed file missing: regenerated
+  const fs::path dir = fresh_dir("cache_small");
+  GenerateOptions small;
+  small.functions = {"gravity"};
+  generate_into("models/paper/pantilt.urdf", false, dir, small);
+  EXPECT_TRUE(generate_into("models/paper/pantilt.urdf", false, dir, small).result.cached);
+  fs::remove(dir / "gravity.casadi");
+  EXPECT_FALSE(generate_into("models/paper/pantilt.urdf", false, dir, small).result.cached);
+  EXPECT_TRUE(fs::exists(dir / "gravity.casadi"));
+  // other options: regenerated
+  small.cflags = "-O1";
+  const Generated changed = generate_into("models/paper/pantilt.urdf", false, dir, small);
+  EXPECT_FALSE(changed.result.cached);
+  EXPECT_EQ(changed.manifest.at("cflags"), "-O1");
+}
+
+TEST(Codegen, PrefixNamesEveryExportedSymbol) {
+  GenerateOptions o;
+  o.prefix = "pt_";
+  o.functions = {"inverse_dynamics", "gravity"};
+  o.frames = {"tilt_link"};
+  const fs::path dir = fresh_dir("prefix");
+  const Generated g = generate_into("models/paper/pantilt.urdf", false, dir, o);
+  const std::string symbols = run("nm -D --defined-only " + (dir / "libpan_tilt.so").string());
+  std::istringstream lines(symbols);
+  int exported = 0;
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::string address, type, name;
+    words >> address >> type >> name;
+    if (type != "T") continue;
+    ++exported;
+    EXPECT_EQ(name.rfind("pt_", 0), 0u) << name;
+  }
+  EXPECT_GT(exported, 20);
+  EXPECT_NE(symbols.find(" pt_inverse_dynamics\n"), std::string::npos);
+  EXPECT_NE(symbols.find(" pt_pose_tilt_link\n"), std::string::npos);
+  EXPECT_EQ(g.manifest.at("functions").at(0).at("name"), "inverse_dynamics");
+  EXPECT_EQ(g.manifest.at("functions").at(0).at("symbol"), "pt_inverse_dynamics");
+  EXPECT_NE(read(dir / "pan_tilt.h").find("int pt_inverse_dynamics(const casadi_real** arg"), std::string::npos);
+  const casadi::Function f = casadi::external("pt_inverse_dynamics", (dir / "libpan_tilt.so").string());
+  EXPECT_EQ(f.n_in(), 3);
+}
+
+TEST(Codegen, NoCompileWritesCodeAndCasadiFilesOnly) {
+  GenerateOptions o;
+  o.compile = false;
+  o.functions = {"mass_matrix"};
+  const fs::path dir = fresh_dir("no_compile");
+  const Generated g = generate_into("models/paper/pantilt.urdf", false, dir, o);
+  EXPECT_FALSE(fs::exists(dir / "libpan_tilt.so"));
+  EXPECT_TRUE(g.manifest.at("library").is_null());
+  EXPECT_TRUE(fs::exists(dir / "pan_tilt.c"));
+  const casadi::Function f = casadi::Function::load((dir / "mass_matrix.casadi").string());
+  EXPECT_EQ(f.name_out(0), "M");
+}
+
+TEST(Codegen, UnknownNamesAreRejected) {
+  const Model m = Model::from_file(test::source_path("models/paper/pantilt.urdf"));
+  GenerateOptions o;
+  o.out_dir = fresh_dir("unknown").string();
+  o.functions = {"no_such_function"};
+  EXPECT_THROW(generate(m, o), std::invalid_argument);
+  o.functions = {};
+  o.frames = {"no_such_link"};
+  EXPECT_THROW(generate(m, o), std::invalid_argument);
+}
+
+TEST(Codegen, Sha256) {
+  EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256_hex(std::string(1000, 'a')),
+            "41edece42d63e8d9bf515a9ba6932e1c20cbc9f5a5d134645adb5db1b9737ea3");
+}
+
+}  // namespace
+}  // namespace casadyn
