@@ -138,21 +138,17 @@ const Generated& ur5() {
 }
 const Generated& mixed() {
   static const Generated g = [] {
-    // Every function and derivative but coriolis_matrix_derivatives (209 214 instructions for
-    // this floating tree: minutes of compiling at -O0; it is checked on the UR5), at -O1 to keep
-    // the test short.
+    // Every function, and the derivatives of a few (all of them cost a minute of compiling;
+    // coriolis_matrix_derivatives alone is 209 214 instructions for this floating tree), at
+    // -O1 to keep the test short.
     const Model m = Model::from_file(test::source_path("tests/models/mixed_joints.urdf"));
     GenerateOptions o;
-    o.derivatives = true;
     o.functions = SymbolicDynamics::dynamics_names();
-    for (const std::string& f : SymbolicDynamics(m).frame_function_names(m.leaf_links())) o.functions.push_back(f);
-    std::vector<std::string> names;
-    for (const std::string& f : o.functions) {
-      names.push_back(f);
-      if (f != "coriolis_matrix") names.push_back(f + "_derivatives");
-    }
-    o.functions = names;
-    o.derivatives = false;
+    const std::vector<std::string> frames = SymbolicDynamics(m).frame_function_names(m.leaf_links());
+    o.functions.insert(o.functions.end(), frames.begin(), frames.end());
+    for (const std::string& f : {"inverse_dynamics_fext", "forward_dynamics", "mass_matrix", "kinetic_energy"})
+      o.functions.push_back(f + "_derivatives");
+    o.functions.push_back(frames.at(1) + "_derivatives");  // jacobian_<first leaf>
     o.cflags = "-O1";
     return generate_into("tests/models/mixed_joints.urdf", true, fresh_dir("mixed"), o);
   }();
@@ -203,7 +199,7 @@ void check_against_numeric(const Generated& g, unsigned seed) {
     }
     ++checked;
   }
-  EXPECT_GE(checked, 24);
+  EXPECT_GE(checked, 20);
 }
 
 TEST(Codegen, Ur5CompiledFunctionsEqualTheNumericPath) {

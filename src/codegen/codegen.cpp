@@ -294,7 +294,7 @@ GenerateResult generate(const Model& model, const GenerateOptions& options,
       {"gravity", {model.gravity[0], model.gravity[1], model.gravity[2]}},
       {"functions", names}, {"compile", options.compile}, {"cflags", options.cflags},
       {"lower", options.lower_optimisation_for_large}, {"o1_above", options.o1_above},
-      {"o0_above", options.o0_above}, {"default_set", options.functions.empty()},
+      {"o0_above", options.o0_above}, {"o0_outputs", options.o0_outputs_above}, {"default_set", options.functions.empty()},
       {"matrix_limit", options.default_matrix_derivative_limit}, {"prefix", options.prefix},
       {"compiler_command", options.compiler}, {"model_fields", options.model_fields_json},
       {"seed", options.seed}, {"tolerance", options.check_tolerance}};
@@ -341,7 +341,10 @@ GenerateResult generate(const Model& model, const GenerateOptions& options,
     }
     std::string cflags = options.cflags;
     if (options.lower_optimisation_for_large) {
-      if (f.n_instructions() > options.o0_above) cflags = with_optimisation(cflags, "-O0");
+      casadi_int output_entries = 0;
+      for (casadi_int o = 0; o < f.n_out(); ++o) output_entries += f.nnz_out(o);
+      if (f.n_instructions() > options.o0_above || output_entries > options.o0_outputs_above)
+        cflags = with_optimisation(cflags, "-O0");
       else if (f.n_instructions() > options.o1_above) cflags = with_optimisation(cflags, "-O1");
     }
     if (options.compile) {

@@ -36,7 +36,10 @@ struct GenerateOptions {
   // compiled with -O1 instead of the -O level of cflags, and one with more than o0_above with
   // -O0: GCC's optimisers grow faster than linearly on CasADi's long straight-line code.
   bool lower_optimisation_for_large = true;
-  long o1_above = 10000, o0_above = 150000;
+  // Also -O0 for a function writing more than o0_outputs_above output entries: CasADi guards
+  // every output store with its own branch, and GCC's -O1 takes minutes on 50 000 of them
+  // (Talos mass_matrix_derivatives: 56 316 entries, over 80 s of CPU at -O1, 8.5 s at -O0).
+  long o1_above = 10000, o0_above = 150000, o0_outputs_above = 10000;
   // In the default set (`functions` empty), derivatives of matrix outputs (mass_matrix,
   // coriolis_matrix) bigger than this many instructions are left out, with a message.
   long default_matrix_derivative_limit = 400000;
