@@ -1,8 +1,8 @@
 // casadyn-bench: times the dynamics functions of one robot in casadyn (compiled generated C,
 // the numeric templates on double, CasADi's virtual machine) beside the peers (Pinocchio and
 // KDL through their worker executables, PyBullet and urdf2casadi through Python scripts), and
-// prints a table of median ns per call with the speed-up over Pinocchio. docs/benchmarks.md
-// says how it measures.
+// prints a table of median ns per call with the speed-up over Pinocchio. How it measures, and
+// the results of a full run: docs/benchmarks/README.md (scripts/run_benchmarks.py).
 //
 //   casadyn-bench URDF [--floating] [--json FILE] [--samples N] [--repeats R] [--seed S]
 //                 [--functions LIST] [--no-derivatives] [--libraries LIST] [--cache DIR]
@@ -262,13 +262,15 @@ void run_worker(const std::string& command, const std::string& label, std::vecto
   if (j.contains("version")) versions[j.value("library", label)] = j["version"];
   if (j.contains("skipped")) skipped[label] = j["skipped"];
   for (const json& r : j.value("results", json::array()))
-    results.push_back({r["function"], r["library"], r["median_s"], r["samples"], r["repeats"]});
+    results.push_back({r["function"], r["library"], r["median_s"], r.value("min_s", r["median_s"].get<double>()),
+                       r["samples"], r["repeats"]});
 }
 
 // Compiles every .casadi in dir with casadyn's default code generator flags (the same
 // optimisation levels by instruction count as casadyn::generate) into dir/lib_bench.so.
 // Returns (function name, symbol).
-std::vector<std::pair<std::string, std::string>> compile_casadi_dir(const fs::path& dir, json& cflags) {
+std::vector<std::pair<std::string, std::string>> compile_casadi_dir(const fs::path& dir, json& cflags,
+                                                                    const std::string& flags_override) {
   const casadyn::GenerateOptions defaults;
   std::vector<std::pair<std::string, std::string>> functions;
   std::vector<fs::path> files;
@@ -281,7 +283,8 @@ std::vector<std::pair<std::string, std::string>> compile_casadi_dir(const fs::pa
     const casadi::Function f = casadi::Function::load(file.string());
     const std::string name = file.stem().string();
     std::string flags = defaults.cflags;
-    if (f.n_instructions() > defaults.o0_above) flags = "-O0";
+    if (!flags_override.empty()) flags = flags_override;
+    else if (f.n_instructions() > defaults.o0_above) flags = "-O0";
     else if (f.n_instructions() > defaults.o1_above) flags = "-O1";
     cflags[name] = flags;
     casadi::CodeGenerator gen(f.name(), casadi::Dict{{"with_header", false}});
@@ -348,17 +351,17 @@ json results_json(const std::vector<cb::Result>& results) {
   json out = json::array();
   for (const cb::Result& r : results)
     out.push_back({{"function", r.function}, {"library", r.library}, {"median_s", r.median_s},
-                   {"samples", r.samples}, {"repeats", r.repeats}});
+                   {"min_s", r.min_s}, {"samples", r.samples}, {"repeats", r.repeats}});
   return out;
 }
 
 int time_casadi_main(const std::string& dir, const std::string& library, const std::string& urdf,
-                     const cb::Options& options) {
+                     const std::string& cflags_override, const cb::Options& options) {
   Samples s;
   casadyn::Model model;
   if (!urdf.empty()) model = casadyn::Model::from_file(urdf);
   json cflags;
-  const auto functions = compile_casadi_dir(dir, cflags);
+  const auto functions = compile_casadi_dir(dir, cflags, cflags_override);
   // Without a URDF every input is drawn in [-1, 1]: an empty q of size 0 never matches.
   s = urdf.empty() ? Samples{options.samples, std::vector<std::vector<double>>(options.samples),
                              std::vector<std::vector<double>>(options.samples),
@@ -393,14 +396,14 @@ int main(int argc, char** argv) {
   app.add_flag("--no-derivatives", no_derivatives, "Leave out the _derivatives functions");
   app.add_option("--libraries", libraries_list, "Comma-separated libraries (default: all)");
   app.add_option("--cache", cache, "Folder for the generated code (default: build/bench-cache/<robot>)");
-  app.add_option("--cflags", cflags_opt, "Flags for the generated code (default: casadyn generate's)");
+  app.add_option("--cflags", cflags_opt, "Flags for every generated function (default: casadyn generate's, by size)");
   app.add_flag("--quiet", quiet, "No table on stdout");
   app.add_option("--time-casadi", time_casadi, "Compile and time every DIR/*.casadi (urdf2casadi mode)");
   app.add_option("--library", library, "Library name of --time-casadi results");
   CLI11_PARSE(app, argc, argv);
 
   try {
-    if (!time_casadi.empty()) return time_casadi_main(time_casadi, library.empty() ? "external" : library, urdf, options);
+    if (!time_casadi.empty()) return time_casadi_main(time_casadi, library.empty() ? "external" : library, urdf, cflags_opt, options);
     if (urdf.empty()) {
       std::cerr << "casadyn-bench: a URDF is required\n" << app.help();
       return 2;

@@ -28,6 +28,7 @@ struct Options {
 struct Result {
   std::string function, library;
   double median_s = 0;
+  double min_s = 0;  // the fastest pass: less sensitive to a loaded machine than the median
   int samples = 0, repeats = 0;
 };
 
@@ -57,7 +58,7 @@ Result measure(const std::string& function, const std::string& library, const Op
   std::sort(per_call.begin(), per_call.end());
   const std::size_t m = per_call.size();
   const double median = m % 2 ? per_call[m / 2] : 0.5 * (per_call[m / 2 - 1] + per_call[m / 2]);
-  return {function, library, median, n, repeats};
+  return {function, library, median, per_call.front(), n, repeats};
 }
 
 // Uniform in [lo, hi] with finite bounds; [-pi, pi] (or [-1, 1] for a translation) where the
@@ -85,10 +86,10 @@ inline void print_worker_json(const std::string& library, const std::string& ver
   std::printf(", \"results\": [");
   for (std::size_t i = 0; i < results.size(); ++i) {
     const Result& r = results[i];
-    std::printf("%s{\"function\": \"%s\", \"library\": \"%s\", \"median_s\": %.6e, \"samples\": %d, "
-                "\"repeats\": %d}",
-                i ? ", " : "", r.function.c_str(), r.library.c_str(), r.median_s, r.samples,
-                r.repeats);
+    std::printf("%s{\"function\": \"%s\", \"library\": \"%s\", \"median_s\": %.6e, \"min_s\": %.6e, "
+                "\"samples\": %d, \"repeats\": %d}",
+                i ? ", " : "", r.function.c_str(), r.library.c_str(), r.median_s, r.min_s,
+                r.samples, r.repeats);
   }
   std::printf("]}\n");
 }

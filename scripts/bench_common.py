@@ -47,7 +47,7 @@ def measure(function, library, args, call, inputs):
     per_call.sort()
     m = len(per_call)
     median = per_call[m // 2] if m % 2 else 0.5 * (per_call[m // 2 - 1] + per_call[m // 2])
-    return {"function": function, "library": library, "median_s": median, "samples": n,
+    return {"function": function, "library": library, "median_s": median, "min_s": per_call[0], "samples": n,
             "repeats": repeats}
 
 
