@@ -1,0 +1,24 @@
+# The libFuzzer build of the URDF reader and model builder (scripts/fuzz.sh configures it
+# with clang). Separate from the main build: everything here carries the fuzzer's coverage
+# instrumentation and ASan + UBSan, with UBSan reports fatal so that libFuzzer sees them.
+cmake_minimum_required(VERSION 3.22)
+project(casadyn_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(tinyxml2 CONFIG REQUIRED)
+
+set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR} DIRECTORY)
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS
+  ${ROOT}/src/urdf/*.cpp ${ROOT}/src/model/*.cpp ${ROOT}/src/algorithms/*.cpp)
+
+add_library(fuzz_core STATIC ${CORE_SOURCES})
+target_include_directories(fuzz_core PUBLIC ${ROOT}/include)
+target_compile_options(fuzz_core PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-link -g -O1)
+target_link_libraries(fuzz_core PRIVATE tinyxml2::tinyxml2)
+
+add_executable(fuzz_urdf fuzz_urdf.cpp)
+target_compile_options(fuzz_urdf PRIVATE ${SANITIZE} -g -O1)
+target_link_options(fuzz_urdf PRIVATE ${SANITIZE} -fsanitize=fuzzer)
+target_link_libraries(fuzz_urdf PRIVATE fuzz_core)

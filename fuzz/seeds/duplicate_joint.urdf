@@ -1,0 +1,14 @@
+<!-- expect: 10: joint 'j': duplicate joint name (first defined on line 6) -->
+<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+  <link name="c"/>
+  <joint name="j" type="fixed">
+    <parent link="a"/>
+    <child link="b"/>
+  </joint>
+  <joint name="j" type="fixed">
+    <parent link="b"/>
+    <child link="c"/>
+  </joint>
+</robot>

@@ -1,0 +1,5 @@
+<!-- expect: 4: <link>: missing attribute 'name' -->
+<robot name="r">
+  <link name="a"/>
+  <link/>
+</robot>

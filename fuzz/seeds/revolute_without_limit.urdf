@@ -1,0 +1,10 @@
+<!-- expect: 5: joint 'j': revolute joint needs a <limit> -->
+<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="j" type="revolute">
+    <parent link="a"/>
+    <child link="b"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+</robot>

@@ -1,0 +1,13 @@
+<?xml version="1.0"?>
+<!-- 1 z-revolute links in a plane, mass 1, COM (1.5, 1, 1), I diag(1, 2, 3), joints 2 apart (closed-form tests) -->
+<robot name="single_link_offset">
+  <link name="base"/>
+  <joint name="j1" type="continuous">
+    <parent link="base"/><child link="link1"/>
+    <origin xyz="0 0 0"/><axis xyz="0 0 1"/>
+  </joint>
+  <link name="link1">
+    <inertial><origin xyz="1.5 1 1"/><mass value="1"/>
+      <inertia ixx="1" ixy="0" ixz="0" iyy="2" iyz="0" izz="3"/></inertial>
+  </link>
+</robot>

@@ -1,0 +1,13 @@
+<!-- expect: 8: link 'a' <inertial>: second <inertial> in link 'a' (the first is on line 4) -->
+<robot name="r">
+  <link name="a">
+    <inertial>
+      <mass value="1"/>
+      <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>
+    </inertial>
+    <inertial>
+      <mass value="1"/>
+      <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>
+    </inertial>
+  </link>
+</robot>

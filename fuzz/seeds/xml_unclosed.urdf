@@ -1,0 +1,3 @@
+<!-- expect: 2: malformed XML: cannot parse (XML_ERROR_PARSING) -->
+<robot name="r">
+  <link name="a"/>
