@@ -14,7 +14,7 @@ DEB_PACKAGES=(build-essential cmake pkg-config python3-venv ca-certificates
 # cmeel-urdfdom-headers: the headers Pinocchio's C++ API needs (the pin wheel does not bring
 # them); its version matches the urdfdom_headers libpinocchio was built against.
 PY_PACKAGES=(casadi==3.8.2 pin==4.1.0 cmeel-urdfdom-headers==3.0.0 example-robot-data==6.0.0
-  pybullet==3.2.7 urdf2casadi==1.0.0 numpy matplotlib)
+  pybullet==3.2.7 urdf2casadi==1.0.0 numpy matplotlib pytest)
 
 log=build/setup.log
 mkdir -p build

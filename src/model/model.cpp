@@ -6,7 +6,7 @@
 namespace casadyn {
 
 namespace {
-constexpr double kSnap = 1e-11;
+constexpr double kSnap = 1e-15;
 }  // namespace
 
 Mat3<double> rotation_of_rpy(const urdf::Vec3& rpy) {
@@ -18,9 +18,11 @@ Mat3<double> rotation_of_rpy(const urdf::Vec3& rpy) {
   R(0, 0) = cy * cp, R(0, 1) = cy * sp * sr - sy * cr, R(0, 2) = cy * sp * cr + sy * sr;
   R(1, 0) = sy * cp, R(1, 1) = sy * sp * sr + cy * cr, R(1, 2) = sy * sp * cr - cy * sr;
   R(2, 0) = -sp, R(2, 1) = cp * sr, R(2, 2) = cp * cr;
-  // rpy written to a few digits (1.5708, 1.57079632679) leave entries like 4.9e-12 where the
-  // rotation is meant to be axis-aligned. Snapping them to exact 0 and +-1 lets those products
-  // fold away in the symbolic expressions; it moves the rotation by less than 1e-11.
+  // cos(pi/2) of a full-precision pi/2 is 6e-17, not 0: entries that are rounding noise
+  // about 0 or +-1 are made exact, so that the products with them fold away in the symbolic
+  // expressions. Only noise: rpy written to a few digits (1.57079632679 leaves 4.9e-12) is
+  // kept as written, as every other library reads it (forward dynamics amplifies such a
+  // change by cond(M)).
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
       double& x = R(i, j);
