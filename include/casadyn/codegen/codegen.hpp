@@ -38,8 +38,9 @@ struct GenerateOptions {
   bool lower_optimisation_for_large = true;
   // Also -O0 for a function writing more than o0_outputs_above output entries: CasADi guards
   // every output store with its own branch, and GCC's -O1 takes minutes on 50 000 of them
-  // (Talos mass_matrix_derivatives: 56 316 entries, over 80 s of CPU at -O1, 8.5 s at -O0).
-  long o1_above = 10000, o0_above = 150000, o0_outputs_above = 10000;
+  // (Talos mass_matrix_derivatives: 56 316 entries, over 80 s of CPU at -O1, 8.5 s at -O0;
+  // its 32 frame-Jacobian derivatives have 8 892 entries each).
+  long o1_above = 10000, o0_above = 150000, o0_outputs_above = 5000;
   // In the default set (`functions` empty), derivatives of matrix outputs (mass_matrix,
   // coriolis_matrix) bigger than this many instructions are left out, with a message.
   long default_matrix_derivative_limit = 400000;
