@@ -284,7 +284,8 @@ GenerateResult generate(const Model& model, const GenerateOptions& options,
   ScratchDir scratch;
 
   // The cache key: the URDF's content, the model options, every option and the versions.
-  const std::string urdf_file = !options.urdf_path.empty() ? options.urdf_path : model.urdf_file;
+  // The file the model was read from (options.urdf_path is only what the manifest says).
+  const std::string urdf_file = !model.urdf_file.empty() ? model.urdf_file : options.urdf_path;
   const std::string urdf_sha256 = sha256_hex(urdf_file.empty() ? std::string() : read_file(urdf_file));
   const std::string compiler = options.compile ? compiler_version(options.compiler, scratch.path) : "";
   ojson key_fields = {

@@ -45,7 +45,9 @@ struct GenerateOptions {
   // coriolis_matrix) bigger than this many instructions are left out, with a message.
   long default_matrix_derivative_limit = 400000;
   std::string prefix;     // prepended to every exported C symbol (and function name)
-  std::string urdf_path;  // the URDF path as given (manifest "urdf"); its content is hashed
+  // The URDF path as given (manifest "urdf"). The content hashed is that of model.urdf_file
+  // (this path where the model has none).
+  std::string urdf_path;
   // The model fields of the manifest as one JSON object (the CLI's model_json). Empty: robot,
   // floating_base, gravity, nq, nv only.
   std::string model_fields_json;
