@@ -21,7 +21,7 @@ namespace {
 struct GenerateCliOptions {
   std::string urdf, out, functions, frames, prefix;
   std::string cflags;
-  bool floating = false, derivatives = false, no_compile = false;
+  bool floating = false, derivatives = false, no_compile = false, no_cse = false;
 };
 
 std::vector<std::string> split_list(const std::string& list) {
@@ -64,6 +64,7 @@ int run_generate(const GenerateCliOptions& o) {
   options.frames = split_list(o.frames);
   options.derivatives = o.derivatives;
   options.compile = !o.no_compile;
+  options.cse = !o.no_cse;
   if (!o.cflags.empty()) {
     options.cflags = o.cflags;  // exactly these flags for every function
     options.lower_optimisation_for_large = false;
@@ -109,6 +110,8 @@ Command add_generate(CLI::App& app) {
                   "Comma-separated link names for pose_/jacobian_ functions (default: leaf links)");
   cmd->add_flag("--derivatives", o->derivatives, "Also <name>_derivatives for every function");
   cmd->add_flag("--no-compile", o->no_compile, "Write the C code, do not compile it");
+  cmd->add_flag("--no-cse", o->no_cse,
+                "Skip common subexpression elimination (for comparing expression sizes)");
   cmd->add_option("--cflags", o->cflags,
                   "C compiler flags for every function (default: -O3, -O1/-O0 for large ones)")
       ->allow_extra_args(false);

@@ -293,7 +293,7 @@ GenerateResult generate(const Model& model, const GenerateOptions& options,
       {"urdf_sha256", urdf_sha256}, {"urdf", options.urdf_path},
       {"floating_base", model.floating_base},
       {"gravity", {model.gravity[0], model.gravity[1], model.gravity[2]}},
-      {"functions", names}, {"compile", options.compile}, {"cflags", options.cflags},
+      {"functions", names}, {"compile", options.compile}, {"cse", options.cse}, {"cflags", options.cflags},
       {"lower", options.lower_optimisation_for_large}, {"o1_above", options.o1_above},
       {"o0_above", options.o0_above}, {"o0_outputs", options.o0_outputs_above}, {"default_set", options.functions.empty()},
       {"matrix_limit", options.default_matrix_derivative_limit}, {"prefix", options.prefix},
@@ -315,7 +315,9 @@ GenerateResult generate(const Model& model, const GenerateOptions& options,
 
   GenerateResult result;
   const Clock::time_point t_all = Clock::now();
-  const SymbolicDynamics dynamics(model);
+  SymbolicOptions symbolic;
+  symbolic.cse = options.cse;
+  const SymbolicDynamics dynamics(model, symbolic);
   const int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   CompilePool pool(options.compile ? jobs : 0);
   Clock::time_point t_compile;
@@ -469,6 +471,7 @@ GenerateResult generate(const Model& model, const GenerateOptions& options,
   manifest["header"] = robot + ".h";
   manifest["library"] = options.compile ? ojson(library) : ojson(nullptr);
   manifest["cflags"] = options.cflags;
+  manifest["cse"] = options.cse;
   manifest["prefix"] = options.prefix;
   manifest["casadi_version"] = casadi_version();
   manifest["compiler"] = compiler;

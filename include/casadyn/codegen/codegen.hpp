@@ -31,6 +31,7 @@ struct GenerateOptions {
   std::vector<std::string> frames;
   bool derivatives = false;  // also <name>_derivatives for every function
   bool compile = true;       // lib<robot>.so, loaded back and checked
+  bool cse = true;           // CasADi's common subexpression elimination on every function
   std::string cflags = "-O3";
   // Where true (the default flags), a function with more than o1_above instructions is
   // compiled with -O1 instead of the -O level of cflags, and one with more than o0_above with
