@@ -508,8 +508,7 @@ void expect_loads(const fs::path& path, std::size_t links, std::size_t joints,
 }
 
 TEST(UrdfRobots, PaperRobots) {
-  const fs::path dir = "/work/shared/reference/paper-robots";
-  if (!fs::exists(dir)) GTEST_SKIP() << dir << " is absent";
+  const fs::path dir = kSource / "models" / "paper";
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().extension() != ".urdf") continue;
     SCOPED_TRACE(entry.path().string());
@@ -519,7 +518,7 @@ TEST(UrdfRobots, PaperRobots) {
   }
   for (int n = 1; n <= 60; ++n) {
     const fs::path path = dir / "sweep" / (std::to_string(n) + "dof.urdf");
-    if (!fs::exists(path)) continue;
+    ASSERT_TRUE(fs::exists(path)) << path;
     SCOPED_TRACE(path.string());
     const Robot robot = read_file(path.string());
     EXPECT_EQ(robot.links.size(), robot.joints.size() + 1);

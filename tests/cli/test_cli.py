@@ -14,9 +14,7 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BIN = os.environ.get("CASADYN_BIN", str(ROOT / "build" / "casadyn"))
-UR5 = "/work/shared/reference/paper-robots/ur5_mod.urdf"
-if not os.path.exists(UR5):
-    UR5 = str(ROOT / "models" / "ur5.urdf")
+UR5 = str(ROOT / "models" / "paper" / "ur5_mod.urdf")
 CORPUS = ROOT / "tests" / "urdf_corpus"
 WARN = str(CORPUS / "warn" / "lower_above_upper.urdf")  # two warnings, singular forward dynamics
 UR5_JOINTS = ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
