@@ -381,7 +381,8 @@ int time_casadi_main(const std::string& dir, const std::string& library, const s
 
 int main(int argc, char** argv) {
   CLI::App app{"casadyn-bench: casadyn beside Pinocchio, KDL, PyBullet and urdf2casadi", "casadyn-bench"};
-  std::string urdf, json_file, functions_list, libraries_list, cache, time_casadi, library, cflags_opt;
+  std::string urdf, json_file, functions_list, only_list, libraries_list, cache, time_casadi, library,
+      cflags_opt;
   bool floating = false, no_derivatives = false, quiet = false;
   cb::Options options;
   app.add_option("urdf", urdf, "URDF file");
@@ -394,6 +395,8 @@ int main(int argc, char** argv) {
                  "Fewer repeats (at least 3) where a measurement would take longer (default 4)");
   app.add_option("--functions", functions_list, "Comma-separated catalogue names (default: the dynamics and derivatives)");
   app.add_flag("--no-derivatives", no_derivatives, "Leave out the _derivatives functions");
+  app.add_option("--only", only_list,
+                 "Time only these of the functions (the generated set stays --functions')");
   app.add_option("--libraries", libraries_list, "Comma-separated libraries (default: all)");
   app.add_option("--cache", cache, "Folder for the generated code (default: build/bench-cache/<robot>)");
   app.add_option("--cflags", cflags_opt, "Flags for every generated function (default: casadyn generate's, by size)");
@@ -425,6 +428,13 @@ int main(int argc, char** argv) {
                   names.end());
 
     const Samples s = draw_samples(model, options.samples, options.seed);
+    std::vector<std::string> timed = names;  // generated: names; timed: --only of them
+    if (!only_list.empty()) {
+      const std::vector<std::string> only = split(only_list);
+      timed.erase(std::remove_if(timed.begin(), timed.end(), [&](const std::string& n) {
+                    return std::find(only.begin(), only.end(), n) == only.end();
+                  }), timed.end());
+    }
     std::vector<cb::Result> results;
     json versions = {{"casadyn", casadyn::version}, {"casadi", casadyn::casadi_version()}};
     json skipped = json::object();
@@ -457,17 +467,17 @@ int main(int argc, char** argv) {
       if (library_path.empty()) library_path = (out_dir / manifest["library"].get<std::string>()).string();
       if (uses("casadyn-compiled")) {
         const cb::SharedLibrary lib(library_path);
-        for (const std::string& n : names)
+        for (const std::string& n : timed)
           if (symbol_of.count(n))
             results.push_back(time_compiled(lib, symbol_of[n], n, "casadyn-compiled", inputs_of[n], s, options));
       }
       if (uses("casadyn-casadi-vm"))
-        for (const std::string& n : names)
+        for (const std::string& n : timed)
           if (symbol_of.count(n))
             results.push_back(time_vm(casadi::Function::load((out_dir / (symbol_of[n] + ".casadi")).string()), n, s, options));
     }
     if (uses("casadyn-numeric")) {
-      const std::vector<cb::Result> r = time_numeric(model, names, s, options);
+      const std::vector<cb::Result> r = time_numeric(model, timed, s, options);
       results.insert(results.end(), r.begin(), r.end());
     }
 
@@ -475,7 +485,7 @@ int main(int argc, char** argv) {
                               " --samples " + std::to_string(options.samples) + " --repeats " +
                               std::to_string(options.repeats) + " --seed " + std::to_string(options.seed) +
                               " --max-seconds " + std::to_string(options.max_seconds) +
-                              " --functions " + quote([&] { std::string l; for (auto& n : names) l += n + ","; return l; }());
+                              " --functions " + quote([&] { std::string l; for (auto& n : timed) l += n + ","; return l; }());
     if (uses("pinocchio"))
       run_worker(quote((bin_dir / "casadyn-bench-pinocchio").string()) + worker_args, "pinocchio", results, versions, skipped);
     if (uses("kdl"))

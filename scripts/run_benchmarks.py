@@ -222,6 +222,36 @@ def sweep_section(data):
     return "\n".join(lines)
 
 
+def code_size_section():
+    """Expression size, machine code size (bytes of the function's body in lib<robot>.so) and
+    optimisation level of the sweep's generated functions, from casadyn-bench's cache."""
+    cache = os.path.join(ROOT, "build", "bench-cache")
+    lines = ["Generated code of the sweep (casadyn-bench's cache): n_nodes / bytes of machine "
+             "code / -O level.\n", "| N | " + " | ".join(SWEEP_LABELS[f] for f in SWEEP_FUNCTIONS)
+             + " |", "|---:|" + "---|" * len(SWEEP_FUNCTIONS)]
+    for n in KEY_N:
+        d = os.path.join(cache, "chain_%ddof" % n)
+        man = os.path.join(d, "manifest.json")
+        if not os.path.exists(man):
+            continue
+        m = load(man)
+        sizes = {}
+        r = subprocess.run(["nm", "-S", os.path.join(d, m["library"])], capture_output=True, text=True)
+        for line in r.stdout.splitlines():
+            parts = line.split()
+            if len(parts) == 4 and parts[2] in ("t", "T"):
+                base = parts[3].split("_f0")[0] if "_f0" in parts[3] else parts[3]
+                sizes[base] = max(sizes.get(base, 0), int(parts[1], 16))
+        fs = {f["name"]: f for f in m["functions"]}
+        cells = []
+        for f in SWEEP_FUNCTIONS:
+            e = fs.get(f)
+            cells.append("%d / %d / %s" % (e["n_nodes"], sizes.get(f, 0), e.get("cflags", "?"))
+                         if e else "–")
+        lines.append("| %d | %s |" % (n, " | ".join(cells)))
+    return "\n".join(lines)
+
+
 def derivative_section(docs):
     lines = ["| robot | library | ID | ∇ID | ∇ID / ID | FD | ∇FD | ∇FD / FD |",
              "|---|---|---:|---:|---:|---:|---:|---:|"]
@@ -285,8 +315,7 @@ def plot_scaling(data, path):
                     label=lib, color=COLORS.get(lib))
         ax.set_title(SWEEP_LABELS[f])
         ax.set_xlabel("DOF")
-        ax.set_yscale("log")
-        ax.grid(alpha=0.3, which="both")
+        ax.grid(alpha=0.3)
     axes[0].set_ylabel("median time per call (µs)")
     axes[-1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1))
     fig.tight_layout()
@@ -432,9 +461,12 @@ def render(out, command):
                   ", ".join(map(str, KEY_N)))
         md.append("![scaling](scaling.png)\n")
         md.append(sweep_section(data) + "\n")
-        md.append("M has N² entries (and CRBA is O(N²) in general): it is not expected to be "
+        md.append("M has N² entries (CRBA is O(N²) on a chain): it is not expected to be "
                   "linear. A linear fit with R² near 1 for ID, FD (ABA), G and C is the issue's "
-                  "linear-growth target.\n")
+                  "linear-growth target; [analysis.md](analysis.md) says why casadyn compiled "
+                  "falls short of it (code size past the instruction cache, and the optimisation "
+                  "level dropping to -O1 above 10 000 instructions).\n")
+        md.append(code_size_section() + "\n")
     with open(os.path.join(out, "README.md"), "w") as fh:
         fh.write("\n".join(md))
     print("wrote", os.path.join(out, "README.md"))
