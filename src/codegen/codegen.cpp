@@ -278,7 +278,7 @@ GenerateResult generate(const Model& model, const GenerateOptions& options,
     if (progress) progress(step, seconds);
   };
   const std::vector<std::string> names = generate_function_names(model, options);
-  const std::string robot = c_identifier(model.name);
+  const std::string robot = robot_identifier(model.name);
   const fs::path dir = options.out_dir;
   fs::create_directories(dir);
   ScratchDir scratch;

@@ -55,8 +55,13 @@ std::string c_identifier(const std::string& name) {
                     (ch >= '0' && ch <= '9') || ch == '_';
     if (!ok) ch = '_';
   }
-  if (id.empty() || (id[0] >= '0' && id[0] <= '9')) id = "_" + id;
   return id;
+}
+
+std::string robot_identifier(const std::string& robot_name) {
+  std::string id = c_identifier(robot_name);
+  const bool letter = !id.empty() && ((id[0] >= 'a' && id[0] <= 'z') || (id[0] >= 'A' && id[0] <= 'Z'));
+  return letter ? id : "robot_" + id;
 }
 
 int Model::frame_index(const std::string& frame_name) const {

@@ -102,7 +102,12 @@ urdf::Vec3 rpy_of(const Mat3<double>& R);
 Mat3<double> rotation_of_rpy(const urdf::Vec3& rpy);
 Transform<double> transform_of(const urdf::Origin& origin);
 
-// A C identifier for a name: characters other than letters, digits and '_' become '_'.
+// A name made into C identifier characters (DESIGN.md): characters other than letters,
+// digits and '_' become '_'. Used after a prefix (pose_<link>), so it may start with a digit.
 std::string c_identifier(const std::string& name);
+
+// The robot's name as the C identifier of generated files and symbols: c_identifier, and
+// "robot_" in front where that does not start with a letter (CasADi's rule for names).
+std::string robot_identifier(const std::string& robot_name);
 
 }  // namespace casadyn
