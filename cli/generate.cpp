@@ -1,5 +1,6 @@
 // `casadyn generate URDF --out DIR [--floating] [--functions LIST] [--frames LIST]
-// [--derivatives] [--no-compile] [--cflags FLAGS] [--prefix P]`: manifest.json, <robot>.c,
+// [--derivatives] [--no-compile] [--cflags FLAGS] [--prefix P]
+// [--max-instructions N]`: manifest.json, <robot>.c,
 // <robot>.h, lib<robot>.so and <function>.casadi in DIR (DESIGN.md "Command line").
 #include <algorithm>
 #include <cctype>
@@ -21,6 +22,7 @@ namespace {
 struct GenerateCliOptions {
   std::string urdf, out, functions, frames, prefix;
   std::string cflags;
+  long long max_instructions = GenerateOptions().max_instructions;
   bool floating = false, derivatives = false, no_compile = false, no_cse = false;
 };
 
@@ -51,6 +53,7 @@ void progress_line(const std::string& step, double seconds) {
 int run_generate(const GenerateCliOptions& o) {
   if (!o.prefix.empty() && !is_c_identifier(o.prefix))
     throw UsageError("--prefix must be a C identifier: '" + o.prefix + "'");
+  if (o.max_instructions < 0) throw UsageError("--max-instructions must be 0 (no limit) or more");
   const auto t = std::chrono::steady_clock::now();
   ModelOptions model_options;
   model_options.floating_base = o.floating;
@@ -70,6 +73,7 @@ int run_generate(const GenerateCliOptions& o) {
     options.lower_optimisation_for_large = false;
   }
   options.prefix = o.prefix;
+  options.max_instructions = o.max_instructions;
   options.urdf_path = o.urdf;
   options.model_fields_json = model_json(model).dump();
   try {
@@ -116,6 +120,10 @@ Command add_generate(CLI::App& app) {
                   "C compiler flags for every function (default: -O3, -O1/-O0 for large ones)")
       ->allow_extra_args(false);
   cmd->add_option("--prefix", o->prefix, "Prefix for every exported C symbol");
+  cmd->add_option("--max-instructions", o->max_instructions,
+                  "Refuse where the functions would total more instructions than this "
+                  "(0: no limit)")
+      ->capture_default_str();
   return {cmd, [o] { return run_generate(*o); }};
 }
 

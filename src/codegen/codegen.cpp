@@ -200,6 +200,7 @@ struct Built {
   std::string name;
   casadi::Function f;
   std::string cflags;
+  double estimate = 0;  // estimate_instructions
 };
 
 // Compiled against symbolic, at one random point.
@@ -227,6 +228,22 @@ void check(const casadi::Function& compiled, const casadi::Function& symbolic, s
   }
 }
 
+// `amount`: "about 1960000" (the estimate) or "at least 1318" (the functions built so far).
+std::string limit_message(const std::string& amount, long long limit) {
+  return "the functions asked for would be " + amount + " instructions (limit " +
+         std::to_string(limit) +
+         "): the C code would take too long to compile; lift the limit with --max-instructions N "
+         "(0: no limit), or ask for fewer functions/derivatives";
+}
+
+// Three significant digits, written out: "1960000".
+std::string about(double instructions) {
+  char g[32], n[64];
+  std::snprintf(g, sizeof g, "%.3g", instructions);
+  std::snprintf(n, sizeof n, "about %.0f", std::stod(g));
+  return n;
+}
+
 GenerateResult cached_result(const fs::path& dir, const std::vector<std::string>& files) {
   GenerateResult result;
   result.cached = true;
@@ -241,7 +258,87 @@ GenerateResult cached_result(const fs::path& dir, const std::vector<std::string>
   return result;
 }
 
+
+// The model's size as the estimator uses it: depth[i] is the number of velocity coordinates on
+// the path from the world to body i, own joint included.
+struct TreeSize {
+  double nv = 0, nq = 0, nb = 0;
+  double sum_depth = 0;     // sum over bodies of depth (mass_matrix, coriolis_matrix work)
+  double mass_entries = 0;  // structural non-zeros of the mass matrix
+  double sum_depth2 = 0;    // sum of depth^2 (the Cholesky factorisation of forward_dynamics_crba)
+  std::vector<double> depth;
+};
+
+TreeSize tree_size(const Model& model) {
+  TreeSize t;
+  t.nv = model.nv, t.nq = model.nq, t.nb = model.nb();
+  t.depth.resize(model.bodies.size());
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    const Body& b = model.bodies[i];
+    const double own = b.joint.nv;
+    t.depth[i] = own + (b.parent >= 0 ? t.depth[static_cast<std::size_t>(b.parent)] : 0.0);
+    t.sum_depth += t.depth[i];
+    t.mass_entries += own * (2 * t.depth[i] - own);
+    t.sum_depth2 += t.depth[i] * t.depth[i];
+  }
+  return t;
+}
+
+// The estimate for a function name (see estimate_instructions) given the tree's size.
+double estimate(const Model& model, const TreeSize& t, const std::string& name) {
+  const bool derivative = ends_with(name, kDerivatives);
+  const std::string base = derivative ? name.substr(0, name.size() - kDerivatives.size()) : name;
+  // Instructions of the function itself, and the input entries its derivative effectively
+  // depends on, as vectors of nv (a tree's coupling: each output entry depends on its body's
+  // ancestors and descendants, mass_entries / nv of them on average).
+  double f = 0, inputs = 0, ratio = 0;
+  const double coupling = t.nv > 0 ? t.mass_entries / t.nv : 0;
+  const double id = 140 * t.nv;
+  if (base == "inverse_dynamics" || base == "coriolis") {
+    f = id, inputs = (base == "coriolis" ? 2 : 3) * coupling, ratio = base == "coriolis" ? 0.65 : 0.43;
+  } else if (base == "inverse_dynamics_fext") {
+    f = id + 10 * t.nb, inputs = 3 * coupling, ratio = 0.43;  // linear in f_ext: cheap
+  } else if (base == "forward_dynamics" || base == "forward_dynamics_fext") {
+    f = 220 * t.nv + 6.3 * t.sum_depth + (base == "forward_dynamics_fext" ? 10 * t.nb : 0),
+    inputs = 3 * coupling, ratio = base == "forward_dynamics_fext" ? 0.4 : 0.35;
+  } else if (base == "forward_dynamics_crba") {
+    f = id + 20 * t.sum_depth + t.sum_depth2, inputs = 3 * coupling, ratio = 0.39;
+  } else if (base == "mass_matrix") {
+    f = 20 * t.sum_depth + t.mass_entries, inputs = coupling, ratio = 0.5;
+  } else if (base == "coriolis_matrix") {
+    f = 316 * t.nv + 42.6 * t.sum_depth, inputs = 2 * coupling, ratio = 0.8;
+  } else if (base == "gravity") {
+    f = 12 * t.nv + 0.7 * t.sum_depth, inputs = coupling, ratio = 0.45;
+    // Scalar and 3-vector outputs: their derivatives are a small multiple of the function.
+  } else if (base == "potential_energy") {
+    f = 16 * t.nv, inputs = 1, ratio = 0.6;
+  } else if (base == "kinetic_energy") {
+    f = 50 * t.nv, inputs = 1, ratio = 1;
+  } else if (base == "center_of_mass") {
+    f = 40 * t.nv, inputs = 1, ratio = 0.8;
+  } else {
+    for (const char* prefix : {"jacobian_local_", "jacobian_", "pose_"}) {
+      const std::string p = prefix;
+      if (base.rfind(p, 0) != 0) continue;
+      double depth = 0;
+      for (const Frame& frame : model.frames)
+        if (c_identifier(frame.name) == base.substr(p.size())) {
+          depth = frame.body >= 0 ? t.depth[static_cast<std::size_t>(frame.body)] : 0.0;
+          break;
+        }
+      const double per = p == "pose_" ? 30 : p == "jacobian_" ? 45 : 70;
+      f = 20 + per * depth, inputs = depth, ratio = p == "pose_" ? 0.55 : p == "jacobian_" ? 1.0 : 1.3;
+      break;
+    }
+  }
+  return derivative ? f + ratio * f * inputs : f;
+}
+
 }  // namespace
+
+double estimate_instructions(const Model& model, const std::string& name) {
+  return estimate(model, tree_size(model), name);
+}
 
 std::vector<std::string> generate_function_names(const Model& model, const GenerateOptions& options) {
   const SymbolicDynamics dynamics(model);
@@ -278,6 +375,23 @@ GenerateResult generate(const Model& model, const GenerateOptions& options,
     if (progress) progress(step, seconds);
   };
   const std::vector<std::string> names = generate_function_names(model, options);
+  // The resource limit, before anything is built: an estimate from the model's size alone (a
+  // huge model's Data<SX> and nv x nv matrices alone could exhaust memory).
+  std::vector<double> estimates;
+  {
+    const TreeSize tree = tree_size(model);
+    double total = 0;
+    for (const std::string& name : names) {
+      estimates.push_back(estimate(model, tree, name));
+      // Left out of the default set anyway where this big (decided on the real count below).
+      if (options.functions.empty() && is_matrix_derivative(name) &&
+          estimates.back() > double(options.default_matrix_derivative_limit))
+        continue;
+      total += estimates.back();
+    }
+    if (options.max_instructions > 0 && total > double(options.max_instructions))
+      throw InstructionLimitError(limit_message(about(total), options.max_instructions));
+  }
   const std::string robot = robot_identifier(model.name);
   const fs::path dir = options.out_dir;
   fs::create_directories(dir);
@@ -296,7 +410,8 @@ GenerateResult generate(const Model& model, const GenerateOptions& options,
       {"functions", names}, {"compile", options.compile}, {"cse", options.cse}, {"cflags", options.cflags},
       {"lower", options.lower_optimisation_for_large}, {"o1_above", options.o1_above},
       {"o0_above", options.o0_above}, {"o0_outputs", options.o0_outputs_above}, {"default_set", options.functions.empty()},
-      {"matrix_limit", options.default_matrix_derivative_limit}, {"prefix", options.prefix},
+      {"matrix_limit", options.default_matrix_derivative_limit},
+      {"max_instructions", options.max_instructions}, {"prefix", options.prefix},
       {"compiler_command", options.compiler}, {"model_fields", options.model_fields_json},
       {"seed", options.seed}, {"tolerance", options.check_tolerance}};
   const std::string key = sha256_hex(key_fields.dump());
@@ -322,6 +437,7 @@ GenerateResult generate(const Model& model, const GenerateOptions& options,
   CompilePool pool(options.compile ? jobs : 0);
   Clock::time_point t_compile;
   std::vector<Built> built;
+  long long total_instructions = 0;  // of the functions kept so far
   for (const std::string& name : names) {
     const Clock::time_point t = Clock::now();
     casadi::Function f;
@@ -342,6 +458,11 @@ GenerateResult generate(const Model& model, const GenerateOptions& options,
                                 " instructions; name it in --functions to generate it");
       continue;
     }
+    total_instructions += f.n_instructions();
+    if (options.max_instructions > 0 && total_instructions > options.max_instructions)
+      throw InstructionLimitError(limit_message("at least " + std::to_string(total_instructions),
+                                               options.max_instructions) +
+                                  " (counted after building " + name + ")");
     std::string cflags = options.cflags;
     if (options.lower_optimisation_for_large) {
       casadi_int output_entries = 0;
@@ -365,7 +486,7 @@ GenerateResult generate(const Model& model, const GenerateOptions& options,
                    shell_quote(c.string()),
                scratch.path / (f.name() + ".log"));
     }
-    built.push_back({name, f, cflags});
+    built.push_back({name, f, cflags, estimates[std::size_t(&name - names.data())]});
   }
   report("building " + std::to_string(built.size()) + " functions", seconds_since(t_all));
   if (built.empty()) throw std::invalid_argument("no function to generate");
@@ -459,7 +580,8 @@ GenerateResult generate(const Model& model, const GenerateOptions& options,
                {"inputs", io_json(b.f, true)},
                {"outputs", io_json(b.f, false)},
                {"n_instructions", b.f.n_instructions()},
-               {"n_nodes", b.f.n_nodes()}};
+               {"n_nodes", b.f.n_nodes()},
+               {"n_instructions_estimate", static_cast<long long>(b.estimate)}};
     if (options.compile) f["cflags"] = b.cflags;
     f["file"] = b.f.name() + ".casadi";
     functions.push_back(std::move(f));

@@ -45,6 +45,12 @@ struct GenerateOptions {
   // In the default set (`functions` empty), derivatives of matrix outputs (mass_matrix,
   // coriolis_matrix) bigger than this many instructions are left out, with a message.
   long default_matrix_derivative_limit = 400000;
+  // Resource limit (docs/generate.md "Resource limits"): the total instructions of the functions
+  // generated. generate() refuses (InstructionLimitError) where an estimate from the model's size
+  // alone, made before any function is built, exceeds it, and again where the real count of the
+  // functions built so far does. 0: no limit. Talos floating, default set with derivatives:
+  // 1.96 M instructions, a few minutes of compiling.
+  long long max_instructions = 5000000;
   std::string prefix;     // prepended to every exported C symbol (and function name)
   // The URDF path as given (manifest "urdf"). The content hashed is that of model.urdf_file
   // (this path where the model has none).
@@ -63,12 +69,19 @@ struct GeneratedFunction {
   long long n_nodes = 0, n_instructions = 0;
 };
 
+
 struct GenerateResult {
   bool cached = false;  // the cache key matched: nothing was regenerated
   std::vector<GeneratedFunction> functions;
   std::vector<std::string> files;      // written into out_dir (file names)
   std::vector<std::string> left_out;   // messages on functions left out of the default set
 };
+
+// A rough estimate of a function's n_instructions (with CSE) from the model's size alone (nv,
+// nb, the depth of each body in the tree), without building anything: coefficients fitted on
+// UR5, Panda, a 60-DOF chain and Talos (docs/generate.md "Resource limits"). `name` as in
+// generate_function_names; an unknown name estimates 0.
+double estimate_instructions(const Model& model, const std::string& name);
 
 // One step done ("compiling libur5.so", seconds). Steps: building each function, code
 // generation, compiling, checking, saving.
@@ -80,11 +93,19 @@ class CodegenError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The functions asked for are over GenerateOptions::max_instructions (the message names the
+// CLI option --max-instructions that lifts the limit).
+class InstructionLimitError : public CodegenError {
+ public:
+  using CodegenError::CodegenError;
+};
+
 // Writes into options.out_dir (created if missing) manifest.json, <robot>.c, <robot>.h,
 // lib<robot>.so (compile) and <function>.casadi, each atomically, and last the cache key file
 // .casadyn-cache. Touches no other file. Throws std::invalid_argument for an unknown function
 // or link name, ModelError for a forward-dynamics function asked of a singular model,
-// CodegenError where compiling or the check fails.
+// CodegenError where compiling or the check fails, InstructionLimitError over
+// options.max_instructions (before building anything where the estimate is over).
 GenerateResult generate(const Model& model, const GenerateOptions& options,
                         const GenerateProgress& progress = {});
 

@@ -1,0 +1,88 @@
+"""Resource limits of `casadyn generate` (issue 5, item 4; docs/generate.md "Resource limits"):
+a request whose C code would be too big to compile is refused with exit 1 and a message naming
+--max-instructions, before anything is built where the model's size alone says so.
+
+Run with the project's Python: .venv/bin/python -m pytest tests/hostile
+"""
+import os
+import pathlib
+import subprocess
+import sysconfig
+import time
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+BIN = os.environ.get("CASADYN_BIN", str(ROOT / "build" / "casadyn"))
+UR5 = str(ROOT / "models" / "paper" / "ur5_mod.urdf")
+PANDA = (pathlib.Path(sysconfig.get_paths()["purelib"]) / "cmeel.prefix/share/example-robot-data"
+         / "robots/panda_description/urdf/panda.urdf")
+
+
+def run(*args, timeout=60):
+    return subprocess.run([BIN, *map(str, args)], capture_output=True, timeout=timeout)
+
+
+def chain(path, links):
+    inertial = ('<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" '
+                'iyz="0" izz="0.01"/></inertial>')
+    parts = ['<robot name="chain">']
+    for i in range(links):
+        parts.append(f'<link name="l{i}">{inertial}</link>')
+        if i:
+            parts.append(f'<joint name="j{i}" type="continuous"><parent link="l{i - 1}"/>'
+                         f'<child link="l{i}"/><origin xyz="0 0 0.01"/><axis xyz="0 1 0"/></joint>')
+    parts.append("</robot>")
+    path.write_text("\n".join(parts))
+    return path
+
+
+def assert_refused(r, out):
+    stderr = r.stderr.decode(errors="replace")
+    assert r.returncode == 1, f"exit {r.returncode}: {stderr[-2000:]}"
+    assert "--max-instructions" in stderr and "instructions (limit" in stderr, stderr[-2000:]
+    assert not out.exists() or not any(out.iterdir()), "a refused run wrote files"
+    return stderr
+
+
+def test_long_chain_with_derivatives_is_refused_fast(tmp_path):
+    urdf = chain(tmp_path / "chain.urdf", 2000)
+    out = tmp_path / "out"
+    t = time.monotonic()
+    r = run("generate", urdf, "--derivatives", "--out", out, timeout=20)
+    assert time.monotonic() - t < 10
+    stderr = assert_refused(r, out)
+    assert "limit 5000000" in stderr  # the documented default
+
+
+def test_ur5_over_an_explicit_limit(tmp_path):
+    out = tmp_path / "out"
+    stderr = assert_refused(run("generate", UR5, "--out", out, "--no-compile",
+                                "--max-instructions", "1000"), out)
+    assert "about " in stderr  # refused by the estimate, before building
+
+
+@pytest.mark.skipif(not PANDA.exists(), reason="example-robot-data not installed")
+def test_real_count_over_the_limit(tmp_path):
+    # Panda's inverse_dynamics: estimated 1260, really 1318 instructions: the estimate lets it
+    # through, the count after building refuses it.
+    out = tmp_path / "out"
+    stderr = assert_refused(run("generate", PANDA, "--functions", "inverse_dynamics", "--out", out,
+                                "--no-compile", "--max-instructions", "1300"), out)
+    assert "at least" in stderr and "after building inverse_dynamics" in stderr
+
+
+def test_no_limit_and_limit_in_cache_key(tmp_path):
+    out = tmp_path / "out"
+    args = ["generate", UR5, "--functions", "gravity", "--out", out, "--no-compile"]
+    r = run(*args, "--max-instructions", "0")
+    assert r.returncode == 0, r.stderr.decode()[-2000:]
+    r = run(*args, "--max-instructions", "0")
+    assert b"up to date" in r.stderr
+    r = run(*args)  # another limit: another cache key
+    assert r.returncode == 0 and b"up to date" not in r.stderr, r.stderr.decode()[-2000:]
+
+
+def test_negative_limit_is_bad_usage(tmp_path):
+    r = run("generate", UR5, "--out", tmp_path / "out", "--max-instructions", "-1")
+    assert r.returncode == 2 and b"--max-instructions" in r.stderr
