@@ -86,7 +86,6 @@ int Model::body_of_joint(const std::string& joint_name) const {
   return -1;
 }
 
-bool Model::supports(int i, int j) const { return j >= i && j < subtree_end_[i]; }
 
 void Model::require_forward_dynamics() const {
   if (!singular_.empty())
@@ -231,19 +230,9 @@ class ModelBuilder {
     body_line_.push_back(joint.line);
   }
 
-  // Subtree ranges, massless-body warnings, and the structurally singular joints.
+  // Massless-body warnings, and the structurally singular joints.
   void finish() {
     const int nb = model_.nb();
-    model_.subtree_end_.assign(nb, 0);
-    for (int i = nb - 1; i >= 0; --i) {
-      if (model_.subtree_end_[i] == 0) model_.subtree_end_[i] = i + 1;
-      const int p = model_.bodies[i].parent;
-      if (p >= 0 && model_.subtree_end_[p] < model_.subtree_end_[i])
-        model_.subtree_end_[p] = model_.subtree_end_[i];
-    }
-    for (int i = 0; i < nb; ++i) {
-      if (model_.subtree_end_[i] == 0) model_.subtree_end_[i] = i + 1;
-    }
     // Composite rigid inertia of each subtree at q = 0, expressed in its body frame.
     std::vector<Inertia<double>> composite(nb);
     std::vector<bool> leaf(nb, true);

@@ -12,6 +12,8 @@ import subprocess
 
 import pytest
 
+from urdf_chains import write_chain
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BIN = os.environ.get("CASADYN_BIN", str(ROOT / "build" / "casadyn"))
 UR5 = str(ROOT / "models" / "paper" / "ur5_mod.urdf")
@@ -48,19 +50,7 @@ def good_sample(n=6):
 @pytest.fixture(scope="module")
 def long_chain(tmp_path_factory):
     """A chain of CHAIN_LINKS links and CHAIN_LINKS - 1 revolute joints, each link 1 kg."""
-    path = tmp_path_factory.mktemp("chain") / "chain.urdf"
-    inertial = ('<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" '
-                'iyz="0" izz="0.01"/></inertial>')
-    parts = ['<robot name="long_chain">']
-    for i in range(CHAIN_LINKS):
-        parts.append(f'<link name="l{i}">{inertial}</link>')
-        if i:
-            parts.append(f'<joint name="j{i}" type="continuous"><parent link="l{i - 1}"/>'
-                         f'<child link="l{i}"/><origin xyz="0 0 0.01"/><axis xyz="0 1 0"/>'
-                         '</joint>')
-    parts.append("</robot>")
-    path.write_text("\n".join(parts))
-    return path
+    return write_chain(tmp_path_factory.mktemp("chain") / "chain.urdf", CHAIN_LINKS, "long_chain")
 
 
 def test_long_chain_info(long_chain):

@@ -12,6 +12,8 @@ import time
 
 import pytest
 
+from urdf_chains import write_chain
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BIN = os.environ.get("CASADYN_BIN", str(ROOT / "build" / "casadyn"))
 UR5 = str(ROOT / "models" / "paper" / "ur5_mod.urdf")
@@ -23,18 +25,6 @@ def run(*args, timeout=60):
     return subprocess.run([BIN, *map(str, args)], capture_output=True, timeout=timeout)
 
 
-def chain(path, links):
-    inertial = ('<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" '
-                'iyz="0" izz="0.01"/></inertial>')
-    parts = ['<robot name="chain">']
-    for i in range(links):
-        parts.append(f'<link name="l{i}">{inertial}</link>')
-        if i:
-            parts.append(f'<joint name="j{i}" type="continuous"><parent link="l{i - 1}"/>'
-                         f'<child link="l{i}"/><origin xyz="0 0 0.01"/><axis xyz="0 1 0"/></joint>')
-    parts.append("</robot>")
-    path.write_text("\n".join(parts))
-    return path
 
 
 def assert_refused(r, out):
@@ -46,7 +36,7 @@ def assert_refused(r, out):
 
 
 def test_long_chain_with_derivatives_is_refused_fast(tmp_path):
-    urdf = chain(tmp_path / "chain.urdf", 2000)
+    urdf = write_chain(tmp_path / "chain.urdf", 2000)
     out = tmp_path / "out"
     t = time.monotonic()
     r = run("generate", urdf, "--derivatives", "--out", out, timeout=20)

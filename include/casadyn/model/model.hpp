@@ -82,8 +82,6 @@ class Model {
   // Links that are no joint's parent, in file order.
   std::vector<std::string> leaf_links() const;
   int body_of_joint(const std::string& joint_name) const;
-  // Whether body j is in the subtree of body i (i is an ancestor of j, or j itself).
-  bool supports(int i, int j) const;
 
   // Throws ModelError naming the joint where forward dynamics is structurally singular
   // (d = S^T IA S vanishes at every configuration).
@@ -93,7 +91,6 @@ class Model {
 
  private:
   std::vector<std::string> singular_;
-  std::vector<int> subtree_end_;  // bodies i..subtree_end_[i]-1 form the subtree of i
   friend class ModelBuilder;
 };
 

@@ -101,7 +101,6 @@ struct Transform {
   friend Transform operator*(const Transform& a, const Transform& b) {
     return {a.R * b.R, a.R * b.p + a.p};
   }
-  Transform inverse() const { return {R.transpose(), -R.transpose_times(p)}; }
 
   // A motion in child coordinates, expressed in the parent frame.
   Motion<Scalar> act(const Motion<Scalar>& m) const {
