@@ -27,7 +27,7 @@ find_package(CLI11 CONFIG REQUIRED)
 
 # Layers 1-4: the URDF reader, spatial algebra, model and algorithms on double. No CasADi.
 file(GLOB CASADYN_CORE_SOURCES CONFIGURE_DEPENDS
-  src/urdf/*.cpp src/model/*.cpp src/algorithms/*.cpp)
+  src/urdf/*.cpp src/model/*.cpp src/algorithms/*.cpp src/catalogue/*.cpp)
 add_library(casadyn_core ${CASADYN_CORE_SOURCES})
 add_library(casadyn::core ALIAS casadyn_core)
 set_target_properties(casadyn_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
@@ -44,8 +44,8 @@ add_library(casadyn ${CASADYN_SOURCES})
 add_library(casadyn::casadyn ALIAS casadyn)
 set_target_properties(casadyn PROPERTIES EXPORT_NAME casadyn POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(casadyn PUBLIC casadyn_core casadi::casadi)
-# nlohmann_json is header-only and used inside src/codegen only (manifest.json).
-target_link_libraries(casadyn PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+# nlohmann_json (header-only): the manifest in codegen/manifest.hpp.
+target_link_libraries(casadyn PUBLIC $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_compile_options(casadyn PRIVATE -Wall -Wextra)
 
 # Layer 7: the command-line tool.

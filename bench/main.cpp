@@ -30,7 +30,7 @@
 #include <thread>
 #include <vector>
 
-#include "casadyn/algorithms/algorithms.hpp"
+#include "casadyn/catalogue/names.hpp"
 #include "casadyn/codegen/codegen.hpp"
 #include "casadyn/symbolic/dynamics.hpp"
 #include "casadyn/symbolic/version.hpp"
@@ -43,12 +43,26 @@ namespace cb = casadyn::bench;
 
 namespace {
 
-const std::vector<std::string> kDynamics = {
-    "inverse_dynamics", "forward_dynamics", "forward_dynamics_crba", "mass_matrix", "gravity",
-    "coriolis", "coriolis_matrix", "kinetic_energy", "potential_energy", "center_of_mass"};
-const std::vector<std::string> kDerivativesOf = {"inverse_dynamics", "forward_dynamics",
-                                                 "forward_dynamics_crba", "mass_matrix",
-                                                 "gravity", "coriolis"};
+// The default set: every dynamics function of the catalogue without f_ext, and the derivatives
+// of those with a joint-space vector output (ID, FD, C, G) and of the mass matrix.
+std::vector<std::string> default_functions(bool derivatives) {
+  std::vector<std::string> names, derived;
+  for (const casadyn::FunctionSpec& f : casadyn::catalogue()) {
+    if (f.per_frame || !f.in_default_set) continue;
+    bool fext = false;
+    for (const casadyn::ArgumentSpec& in : f.inputs) fext = fext || std::string(in.name) == "f_ext";
+    if (fext) continue;
+    names.push_back(f.name);
+    const casadyn::Dim& rows = f.outputs[0].rows;
+    const casadyn::Dim& cols = f.outputs[0].cols;
+    const bool joint_vector = rows.of == casadyn::Dim::nv && cols.of == casadyn::Dim::constant;
+    if (joint_vector || f.kind == casadyn::FunctionKind::mass_matrix)
+      derived.push_back(std::string(f.name) + "_derivatives");
+  }
+  if (derivatives) names.insert(names.end(), derived.begin(), derived.end());
+  return names;
+}
+
 const std::vector<std::string> kLibraries = {
     "casadyn-compiled", "casadyn-numeric", "casadyn-casadi-vm", "pinocchio", "kdl",
     "pybullet", "casadyn-compiled-python", "urdf2casadi-compiled"};
@@ -220,28 +234,31 @@ cb::Result time_compiled(const cb::SharedLibrary& lib, const std::string& symbol
   return cb::measure(name, library, options, [&](int i) { return f(in.at(i).data()); });
 }
 
+// The catalogue's evaluation on double (the numeric path of eval and Python), every function
+// but the derivatives.
 std::vector<cb::Result> time_numeric(const casadyn::Model& model, const std::vector<std::string>& names,
                                      const Samples& s, const cb::Options& options) {
   casadyn::Data<double> data(model);
+  const casadyn::FunctionNames function_names(model);
   std::vector<cb::Result> results;
-  const std::string lib = "casadyn-numeric";
-  auto want = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) != names.end(); };
-  auto time = [&](const std::string& n, auto&& call) {
-    if (want(n)) results.push_back(cb::measure(n, lib, options, call));
-  };
-  time("inverse_dynamics", [&](int i) { return casadyn::rnea(model, data, s.q[i], s.v[i], s.a[i])[0]; });
-  if (model.singular_joints().empty()) {
-    time("forward_dynamics", [&](int i) { return casadyn::aba(model, data, s.q[i], s.v[i], s.tau[i])[0]; });
-    time("forward_dynamics_crba",
-         [&](int i) { return casadyn::forward_dynamics_crba(model, data, s.q[i], s.v[i], s.tau[i])[0]; });
+  std::vector<std::vector<double>> out;
+  for (const std::string& name : names) {
+    const casadyn::FunctionName f = function_names.parse(name);
+    if (f.derivative != casadyn::DerivativeForm::none) continue;
+    if (f.spec().needs_forward_dynamics && !model.singular_joints().empty()) continue;
+    std::vector<std::vector<std::vector<double>>> in(std::size_t(s.n));  // per sample, per input
+    for (int i = 0; i < s.n; ++i)
+      for (const casadyn::Argument& arg : casadyn::inputs(model, f))
+        in[std::size_t(i)].push_back(arg.name == "q"     ? s.q[i]
+                                     : arg.name == "v"   ? s.v[i]
+                                     : arg.name == "a"   ? s.a[i]
+                                     : arg.name == "tau" ? s.tau[i]
+                                                         : std::vector<double>(std::size_t(arg.numel()), 0.1));
+    results.push_back(cb::measure(name, "casadyn-numeric", options, [&](int i) {
+      casadyn::evaluate(model, data, f, in[std::size_t(i)], out);
+      return out[0][0];
+    }));
   }
-  time("mass_matrix", [&](int i) { return casadyn::crba(model, data, s.q[i])[0]; });
-  time("gravity", [&](int i) { return casadyn::gravity(model, data, s.q[i])[0]; });
-  time("coriolis", [&](int i) { return casadyn::coriolis(model, data, s.q[i], s.v[i])[0]; });
-  time("coriolis_matrix", [&](int i) { return casadyn::coriolis_matrix(model, data, s.q[i], s.v[i])[0]; });
-  time("kinetic_energy", [&](int i) { return casadyn::kinetic_energy(model, data, s.q[i], s.v[i]); });
-  time("potential_energy", [&](int i) { return casadyn::potential_energy(model, data, s.q[i]); });
-  time("center_of_mass", [&](int i) { return casadyn::center_of_mass(model, data, s.q[i])[0]; });
   return results;
 }
 
@@ -271,7 +288,9 @@ void run_worker(const std::string& command, const std::string& label, std::vecto
 // Returns (function name, symbol).
 std::vector<std::pair<std::string, std::string>> compile_casadi_dir(const fs::path& dir, json& cflags,
                                                                     const std::string& flags_override) {
-  const casadyn::GenerateOptions defaults;
+  const casadyn::CompilePolicy policy = flags_override.empty() ? casadyn::CompilePolicy()
+                                                               : casadyn::CompilePolicy::exactly(flags_override);
+  const std::string compiler = casadyn::GenerateOptions().compiler;
   std::vector<std::pair<std::string, std::string>> functions;
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir))
@@ -282,16 +301,13 @@ std::vector<std::pair<std::string, std::string>> compile_casadi_dir(const fs::pa
   for (const fs::path& file : files) {
     const casadi::Function f = casadi::Function::load(file.string());
     const std::string name = file.stem().string();
-    std::string flags = defaults.cflags;
-    if (!flags_override.empty()) flags = flags_override;
-    else if (f.n_instructions() > defaults.o0_above) flags = "-O0";
-    else if (f.n_instructions() > defaults.o1_above) flags = "-O1";
+    const std::string flags = casadyn::function_cflags(f, policy);
     cflags[name] = flags;
     casadi::CodeGenerator gen(f.name(), casadi::Dict{{"with_header", false}});
     gen.add(f);
     gen.generate((dir / "").string());
     const fs::path c = dir / (f.name() + ".c"), o = dir / (f.name() + ".o");
-    jobs.push_back(defaults.compiler + " -c -fPIC " + flags + " -o " + quote(o.string()) + " " + quote(c.string()));
+    jobs.push_back(compiler + " -c -fPIC " + flags + " -o " + quote(o.string()) + " " + quote(c.string()));
     objects += " " + quote(o.string());
     functions.emplace_back(name, f.name());
   }
@@ -307,7 +323,7 @@ std::vector<std::pair<std::string, std::string>> compile_casadi_dir(const fs::pa
   }
   for (std::size_t k = 0; k < jobs.size(); ++k)
     if (status[k] != 0) throw std::runtime_error("compiling failed: " + jobs[k]);
-  const std::string link = defaults.compiler + " -shared -fPIC -o " + quote((dir / "lib_bench.so").string()) + objects + " -lm";
+  const std::string link = compiler + " -shared -fPIC -o " + quote((dir / "lib_bench.so").string()) + objects + " -lm";
   if (std::system(link.c_str()) != 0) throw std::runtime_error("linking failed: " + link);
   return functions;
 }
@@ -417,11 +433,9 @@ int main(int argc, char** argv) {
     const std::vector<std::string> libraries = libraries_list.empty() ? kLibraries : split(libraries_list);
     auto uses = [&](const std::string& l) { return std::find(libraries.begin(), libraries.end(), l) != libraries.end(); };
     std::vector<std::string> names = split(functions_list);
-    if (names.empty()) {
-      names = kDynamics;
-      if (!no_derivatives)
-        for (const std::string& n : kDerivativesOf) names.push_back(n + "_derivatives");
-    }
+    if (names.empty()) names = default_functions(!no_derivatives);
+    const casadyn::FunctionNames function_names(model);
+    for (std::string& n : names) n = function_names.plain(function_names.parse(n));  // any spelling
     if (!model.singular_joints().empty())  // no forward dynamics for this model
       names.erase(std::remove_if(names.begin(), names.end(),
                                  [](const std::string& n) { return n.rfind("forward_dynamics", 0) == 0; }),
@@ -450,7 +464,7 @@ int main(int argc, char** argv) {
       g.out_dir = out_dir.string();
       g.functions = names;
       g.urdf_path = urdf;
-      if (!cflags_opt.empty()) g.cflags = cflags_opt, g.lower_optimisation_for_large = false;
+      if (!cflags_opt.empty()) g.policy = casadyn::CompilePolicy::exactly(cflags_opt);
       if (!quiet) std::cerr << "casadyn-bench: generating " << names.size() << " functions into " << out_dir << "\n";
       const casadyn::GenerateResult gen = casadyn::generate(model, g);
       for (const std::string& f : gen.files)

@@ -3,35 +3,25 @@
 // JSON line per sample on stdout, outputs by name (matrices as lists of rows).
 #include <cmath>
 #include <iostream>
-#include <map>
 #include <memory>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "casadyn/algorithms/algorithms.hpp"
+#include "casadyn/catalogue/names.hpp"
 #include "commands.hpp"
 
 namespace casadyn::cli {
 namespace {
 
 using nlohmann::json;
-using Inputs = std::map<std::string, std::vector<double>>;
 
 struct EvalOptions {
   std::string urdf, function;
   bool floating = false;
   std::vector<double> gravity{0.0, 0.0, -9.81};
-};
-
-// A catalogue function on double: its inputs by name, and its outputs for one sample.
-struct Function {
-  std::vector<std::string> inputs;
-  std::function<json(const Inputs&)> evaluate;
-  bool forward_dynamics = false;  // needs a model that is not structurally singular
 };
 
 // A bad sample: the message, without the "stdin:LINE: error: " in front.
@@ -45,128 +35,22 @@ json matrix(const std::vector<double>& m, int rows, int cols) {
   json out = json::array();
   for (int i = 0; i < rows; ++i) {
     json row = json::array();
-    for (int j = 0; j < cols; ++j) row.push_back(m[i + rows * j]);
+    for (int j = 0; j < cols; ++j) row.push_back(m[std::size_t(i + rows * j)]);
     out.push_back(std::move(row));
   }
   return out;
 }
 
-json pose(const Transform<double>& X) {
-  json out = json::array();
-  for (int i = 0; i < 3; ++i) out.push_back({X.R(i, 0), X.R(i, 1), X.R(i, 2), X.p[i]});
-  out.push_back({0.0, 0.0, 0.0, 1.0});
-  return out;
-}
-
-const std::vector<std::string> fixed_names{
-    "inverse_dynamics", "inverse_dynamics_fext",  "forward_dynamics", "forward_dynamics_fext",
-    "forward_dynamics_crba", "mass_matrix",       "coriolis",         "gravity",
-    "coriolis_matrix",  "kinetic_energy",         "potential_energy", "center_of_mass"};
-
-std::vector<std::string> function_names(const Model& model) {
-  std::vector<std::string> names = fixed_names;
-  for (const char* prefix : {"pose_", "jacobian_", "jacobian_local_"})
-    for (const Frame& frame : model.frames) names.push_back(prefix + c_identifier(frame.name));
-  return names;
-}
-
-// The frame whose C identifier is `id` (the first in file order), or -1.
-int frame_of_identifier(const Model& model, const std::string& id) {
-  for (std::size_t i = 0; i < model.frames.size(); ++i)
-    if (c_identifier(model.frames[i].name) == id) return static_cast<int>(i);
-  return -1;
-}
-
-bool starts_with(const std::string& s, const std::string& prefix) {
-  return s.compare(0, prefix.size(), prefix) == 0;
-}
-
-// The function called `name`, computing into `data`; none where the catalogue has no such.
-std::optional<Function> find_function(const Model& m, Data<double>& d, const std::string& name) {
-  const int nv = m.nv;
-  if (name == "inverse_dynamics")
-    return Function{{"q", "v", "a"}, [&m, &d](const Inputs& in) {
-                      return json{{"tau", rnea(m, d, in.at("q"), in.at("v"), in.at("a"))}};
-                    }};
-  if (name == "inverse_dynamics_fext")
-    return Function{{"q", "v", "a", "f_ext"}, [&m, &d](const Inputs& in) {
-                      return json{{"tau", rnea(m, d, in.at("q"), in.at("v"), in.at("a"),
-                                               &in.at("f_ext"))}};
-                    }};
-  if (name == "forward_dynamics")
-    return Function{{"q", "v", "tau"},
-                    [&m, &d](const Inputs& in) {
-                      return json{{"a", aba(m, d, in.at("q"), in.at("v"), in.at("tau"))}};
-                    },
-                    true};
-  if (name == "forward_dynamics_fext")
-    return Function{{"q", "v", "tau", "f_ext"},
-                    [&m, &d](const Inputs& in) {
-                      return json{{"a", aba(m, d, in.at("q"), in.at("v"), in.at("tau"),
-                                            &in.at("f_ext"))}};
-                    },
-                    true};
-  if (name == "forward_dynamics_crba")
-    return Function{{"q", "v", "tau"},
-                    [&m, &d](const Inputs& in) {
-                      return json{{"a", forward_dynamics_crba(m, d, in.at("q"), in.at("v"),
-                                                              in.at("tau"))}};
-                    },
-                    true};
-  if (name == "mass_matrix")
-    return Function{{"q"}, [&m, &d, nv](const Inputs& in) {
-                      return json{{"M", matrix(crba(m, d, in.at("q")), nv, nv)}};
-                    }};
-  if (name == "coriolis")
-    return Function{{"q", "v"}, [&m, &d](const Inputs& in) {
-                      return json{{"c", coriolis(m, d, in.at("q"), in.at("v"))}};
-                    }};
-  if (name == "gravity")
-    return Function{{"q"}, [&m, &d](const Inputs& in) {
-                      return json{{"g", gravity(m, d, in.at("q"))}};
-                    }};
-  if (name == "coriolis_matrix")
-    return Function{{"q", "v"}, [&m, &d, nv](const Inputs& in) {
-                      return json{{"C", matrix(coriolis_matrix(m, d, in.at("q"), in.at("v")),
-                                               nv, nv)}};
-                    }};
-  if (name == "kinetic_energy")
-    return Function{{"q", "v"}, [&m, &d](const Inputs& in) {
-                      return json{{"T", kinetic_energy(m, d, in.at("q"), in.at("v"))}};
-                    }};
-  if (name == "potential_energy")
-    return Function{{"q"}, [&m, &d](const Inputs& in) {
-                      return json{{"U", potential_energy(m, d, in.at("q"))}};
-                    }};
-  if (name == "center_of_mass")
-    return Function{{"q"}, [&m, &d](const Inputs& in) {
-                      const Vec3<double> com = center_of_mass(m, d, in.at("q"));
-                      return json{{"com", {com[0], com[1], com[2]}}};
-                    }};
-
-  // Frame functions. "jacobian_local_X" is the local Jacobian of X where a frame X exists,
-  // else the world Jacobian of a frame called "local_X".
-  if (starts_with(name, "pose_")) {
-    const int frame = frame_of_identifier(m, name.substr(5));
-    if (frame >= 0)
-      return Function{{"q"}, [&m, &d, frame](const Inputs& in) {
-                        forward_kinematics(m, d, in.at("q"));
-                        return json{{"T", pose(frame_pose(m, d, frame))}};
-                      }};
+json output_json(const Argument& out, const std::vector<double>& value) {
+  switch (out.shape) {
+    case Argument::scalar:
+      return value.at(0);
+    case Argument::vector:
+      return value;
+    case Argument::matrix:
+      break;
   }
-  using Prefix = std::pair<std::string, JacobianFrame>;
-  const Prefix jacobians[] = {{"jacobian_local_", JacobianFrame::local},
-                              {"jacobian_", JacobianFrame::world}};
-  for (const auto& [prefix, axes] : jacobians) {
-    if (!starts_with(name, prefix)) continue;
-    const int frame = frame_of_identifier(m, name.substr(prefix.size()));
-    if (frame >= 0)
-      return Function{{"q"}, [&m, &d, nv, frame, axes = axes](const Inputs& in) {
-                        return json{{"J", matrix(frame_jacobian(m, d, in.at("q"), frame, axes),
-                                                 6, nv)}};
-                      }};
-  }
-  return std::nullopt;
+  return matrix(value, out.rows, out.cols);
 }
 
 // At most 40 characters of a text quoted in a message (a line may be megabytes).
@@ -218,7 +102,9 @@ std::string without_id(const std::string& message) {
   return end == std::string::npos ? message : message.substr(end + 2);
 }
 
-Inputs parse_sample(const std::string& line, const Function& function, const Model& model) {
+// The sample's inputs, in the function's order.
+std::vector<std::vector<double>> parse_sample(const std::string& line,
+                                              const std::vector<Argument>& inputs) {
   json sample;
   try {
     sample = json::parse(line);
@@ -230,23 +116,23 @@ Inputs parse_sample(const std::string& line, const Function& function, const Mod
   }
   if (!sample.is_object()) throw SampleError("a sample must be a JSON object of inputs");
   std::string expected;
-  for (const std::string& name : function.inputs) expected += (expected.empty() ? "" : ", ") + name;
+  for (const Argument& in : inputs) expected += (expected.empty() ? "" : ", ") + in.name;
   for (const auto& item : sample.items()) {
     bool known = false;
-    for (const std::string& name : function.inputs) known = known || item.key() == name;
-    if (!known) throw SampleError("unknown input '" + shortened(item.key()) + "' (inputs: " + expected + ")");
+    for (const Argument& in : inputs) known = known || item.key() == in.name;
+    if (!known)
+      throw SampleError("unknown input '" + shortened(item.key()) + "' (inputs: " + expected + ")");
   }
-  Inputs inputs;
-  for (const std::string& name : function.inputs) {
-    const auto it = sample.find(name);
+  std::vector<std::vector<double>> values;
+  for (const Argument& in : inputs) {
+    const auto it = sample.find(in.name);
     if (it == sample.end())
-      throw SampleError("missing input '" + name + "' (inputs: " + expected + ")");
-    if (name == "f_ext")
-      inputs[name] = wrenches_input(*it, model.nb());
-    else
-      inputs[name] = vector_input(*it, name, name == "q" ? model.nq : model.nv);
+      throw SampleError("missing input '" + in.name + "' (inputs: " + expected + ")");
+    // f_ext, the one matrix input: a list of wrenches (its columns)
+    values.push_back(in.shape == Argument::matrix ? wrenches_input(*it, in.cols)
+                                                  : vector_input(*it, in.name, in.rows));
   }
-  return inputs;
+  return values;
 }
 
 bool blank(const std::string& line) {
@@ -260,13 +146,18 @@ int run_eval(const EvalOptions& options) {
   const Model model = load_model(options.urdf, model_options);
   Data<double> data(model);
 
-  const std::optional<Function> function = find_function(model, data, options.function);
-  if (!function) {
-    std::string message = "unknown function '" + options.function + "'; the functions are:";
-    for (const std::string& name : function_names(model)) message += "\n  " + name;
-    throw UsageError(message);
+  const FunctionNames names(model);
+  FunctionName function;
+  try {
+    function = names.parse(options.function);
+  } catch (const FunctionNameError& e) {
+    throw UsageError(e.what());
   }
-  if (function->forward_dynamics) {
+  if (function.derivative != DerivativeForm::none)
+    throw UsageError("'" + options.function +
+                     "': derivatives are not on the numeric path yet; generate them "
+                     "(casadyn generate --functions " + names.spelled(function) + ")");
+  if (function.spec().needs_forward_dynamics) {
     try {
       model.require_forward_dynamics();
     } catch (const ModelError& e) {
@@ -274,13 +165,19 @@ int run_eval(const EvalOptions& options) {
       return 1;
     }
   }
+  const std::vector<Argument> inputs = casadyn::inputs(model, function);
+  const std::vector<Argument> outputs = casadyn::outputs(model, function);
 
   std::string line;
+  std::vector<std::vector<double>> values;
   for (int line_number = 1; std::getline(std::cin, line); ++line_number) {
     if (blank(line)) continue;
     try {
-      const Inputs inputs = parse_sample(line, *function, model);
-      std::cout << function->evaluate(inputs).dump() << '\n' << std::flush;
+      evaluate(model, data, function, parse_sample(line, inputs), values);
+      json answer = json::object();
+      for (std::size_t k = 0; k < outputs.size(); ++k)
+        answer[outputs[k].name] = output_json(outputs[k], values[k]);
+      std::cout << answer.dump() << '\n' << std::flush;
     } catch (const std::exception& e) {
       // SampleError, and NumericError where a sample makes the dynamics singular.
       std::cerr << "stdin:" << line_number << ": error: " << e.what() << '\n';

@@ -14,7 +14,6 @@
 
 #include "casadyn/codegen/codegen.hpp"
 #include "commands.hpp"
-#include "model_json.hpp"
 
 namespace casadyn::cli {
 namespace {
@@ -68,17 +67,13 @@ int run_generate(const GenerateCliOptions& o) {
   options.derivatives = o.derivatives;
   options.compile = !o.no_compile;
   options.cse = !o.no_cse;
-  if (!o.cflags.empty()) {
-    options.cflags = o.cflags;  // exactly these flags for every function
-    options.lower_optimisation_for_large = false;
-  }
+  if (!o.cflags.empty()) options.policy = CompilePolicy::exactly(o.cflags);
   options.prefix = o.prefix;
   options.max_instructions = o.max_instructions;
   options.urdf_path = o.urdf;
-  options.model_fields_json = model_json(model).dump();
   try {
-    generate_function_names(model, options);  // unknown function or link names: bad usage
-  } catch (const std::invalid_argument& e) {
+    generate_functions(model, options);  // unknown or ambiguous names, unknown links: bad usage
+  } catch (const FunctionNameError& e) {
     throw UsageError(e.what());
   }
 

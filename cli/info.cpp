@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "model_json.hpp"
+#include "casadyn/codegen/manifest.hpp"
 
 namespace casadyn::cli {
 namespace {
@@ -120,7 +120,7 @@ int run_info(const InfoOptions& options) {
   model_options.strict = options.strict;
   const Model model = load_model(options.urdf, model_options);
   if (options.json)
-    std::cout << model_json(model).dump(2) << '\n';
+    std::cout << model_manifest(model).dump(2) << '\n';
   else
     print_info(model, std::cout);
   return 0;

@@ -48,22 +48,6 @@ Transform<double> transform_of(const urdf::Origin& origin) {
   return X;
 }
 
-std::string c_identifier(const std::string& name) {
-  std::string id = name;
-  for (char& ch : id) {
-    const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
-                    (ch >= '0' && ch <= '9') || ch == '_';
-    if (!ok) ch = '_';
-  }
-  return id;
-}
-
-std::string robot_identifier(const std::string& robot_name) {
-  std::string id = c_identifier(robot_name);
-  const bool letter = !id.empty() && ((id[0] >= 'a' && id[0] <= 'z') || (id[0] >= 'A' && id[0] <= 'Z'));
-  return letter ? id : "robot_" + id;
-}
-
 int Model::frame_index(const std::string& frame_name) const {
   for (std::size_t i = 0; i < frames.size(); ++i)
     if (frames[i].name == frame_name) return static_cast<int>(i);
@@ -85,7 +69,6 @@ int Model::body_of_joint(const std::string& joint_name) const {
     if (bodies[i].joint.name == joint_name) return static_cast<int>(i);
   return -1;
 }
-
 
 void Model::require_forward_dynamics() const {
   if (!singular_.empty())
@@ -183,47 +166,8 @@ class ModelBuilder {
     body.name = joint.child;
     body.parent = parent;
     body.X_parent_joint = X_parent_joint;
-    JointModel& jm = body.joint;
-    jm.name = joint.name;
-    jm.urdf_type = joint.type;
-    jm.axis = {joint.axis[0], joint.axis[1], joint.axis[2]};
-    jm.limit = joint.limit;
-    jm.damping = joint.damping;
-    jm.friction = joint.friction;
-    jm.idx_q = model_.nq;
-    jm.idx_v = model_.nv;
-    switch (joint.type) {
-      case urdf::JointType::revolute:
-      case urdf::JointType::continuous:
-        jm.kind = JointKind::revolute, jm.nq = jm.nv = 1;
-        jm.S[0].ang = jm.axis;
-        break;
-      case urdf::JointType::prismatic:
-        jm.kind = JointKind::prismatic, jm.nq = jm.nv = 1;
-        jm.S[0].lin = jm.axis;
-        break;
-      case urdf::JointType::floating:
-        jm.kind = JointKind::floating, jm.nq = 7, jm.nv = 6;
-        for (int k = 0; k < 6; ++k) jm.S[k][k] = 1.0;
-        break;
-      case urdf::JointType::planar: {
-        jm.kind = JointKind::planar, jm.nq = jm.nv = 3;
-        const Vec3<double>& n = jm.axis;
-        // e1: the joint frame's x axis projected onto the plane (its y axis if x is parallel to n)
-        Vec3<double> x{1.0, 0.0, 0.0};
-        Vec3<double> e1 = x - dot(x, n) * n;
-        if (std::sqrt(dot(e1, e1)) < 1e-9) {
-          x = {0.0, 1.0, 0.0};
-          e1 = x - dot(x, n) * n;
-        }
-        jm.e1 = (1.0 / std::sqrt(dot(e1, e1))) * e1;
-        jm.e2 = cross(n, jm.e1);
-        jm.S[0].lin = jm.e1, jm.S[1].lin = jm.e2, jm.S[2].ang = n;
-        break;
-      }
-      case urdf::JointType::fixed:
-        break;
-    }
+    body.joint = make_joint(joint, model_.nq, model_.nv);
+    const JointModel& jm = body.joint;
     model_.nq += jm.nq;
     model_.nv += jm.nv;
     model_.bodies.push_back(std::move(body));

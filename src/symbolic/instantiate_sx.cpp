@@ -1,7 +1,10 @@
-// The algorithms on casadi::SX, compiled once.
+// The algorithms and the catalogue's evaluation on casadi::SX, compiled once.
 #include "casadyn/algorithms/algorithms_impl.hpp"
+#include "casadyn/catalogue/evaluate.hxx"
 #include "casadyn/symbolic/casadi_scalar.hpp"
 
 namespace casadyn {
 CASADYN_ALGORITHMS(, casadi::SX)
+template void evaluate(const Model&, Data<casadi::SX>&, const FunctionName&,
+                       const std::vector<Vector<casadi::SX>>&, std::vector<Vector<casadi::SX>>&);
 }  // namespace casadyn

@@ -50,7 +50,7 @@ const Vector<Scalar>& forward_dynamics_crba(const Model& model, Data<Scalar>& da
                                             const Vector<Scalar>& q, const Vector<Scalar>& v,
                                             const Vector<Scalar>& tau);
 
-// The tree-sparse factorisation M = L^T D L of data.M (after crba) into data.C, and the solve
+// The tree-sparse factorisation M = L^T D L of data.M (after crba) into data.ltdl, and the solve
 // x <- M^-1 x with it (RBDA table 6.3). On double, a pivot that is not positive throws.
 template <class Scalar>
 void ltdl_factor(const Model& model, Data<Scalar>& data);

@@ -6,5 +6,6 @@
 #include "casadyn/algorithms/coriolis_matrix.hxx"
 #include "casadyn/algorithms/crba.hxx"
 #include "casadyn/algorithms/data.hxx"
+#include "casadyn/algorithms/energy.hxx"
 #include "casadyn/algorithms/kinematics.hxx"
 #include "casadyn/algorithms/rnea.hxx"

@@ -2,7 +2,8 @@
 #pragma once
 
 #include "casadyn/algorithms/algorithms.hpp"
-#include "casadyn/algorithms/jcalc.hxx"
+#include "casadyn/algorithms/checks.hpp"
+#include "casadyn/model/jcalc.hxx"
 
 namespace casadyn {
 
@@ -98,24 +99,6 @@ const Vector<Scalar>& coriolis_matrix(const Model& model, Data<Scalar>& data,
     }
   }
   return data.C;
-}
-
-// T = 1/2 sum_i v_i . I_i v_i
-template <class Scalar>
-Scalar kinetic_energy(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
-                      const Vector<Scalar>& v) {
-  detail::check_size("q", q.size(), model.nq);
-  detail::check_size("v", v.size(), model.nv);
-  Scalar twice_T(0.0);
-  for (int i = 0; i < model.nb(); ++i) {
-    const JointModel& joint = model.bodies[i].joint;
-    const int parent = model.bodies[i].parent;
-    const Transform<Scalar>& X = data.X_parent_body[i] = data.X_parent_joint[i] * jcalc(joint, q);
-    const Motion<Scalar> vJ = joint_motion(joint, data.S[i], v.data() + joint.idx_v);
-    data.v[i] = parent < 0 ? vJ : X.act_inv(data.v[parent]) + vJ;
-    twice_T = twice_T + dot(data.v[i], data.I[i] * data.v[i]);
-  }
-  return Scalar(0.5) * twice_T;
 }
 
 }  // namespace casadyn

@@ -2,7 +2,8 @@
 #pragma once
 
 #include "casadyn/algorithms/algorithms.hpp"
-#include "casadyn/algorithms/jcalc.hxx"
+#include "casadyn/algorithms/checks.hpp"
+#include "casadyn/model/jcalc.hxx"
 #include "casadyn/algorithms/rnea.hxx"
 
 namespace casadyn {
@@ -46,15 +47,15 @@ const Vector<Scalar>& crba(const Model& model, Data<Scalar>& data, const Vector<
 }
 
 // RBDA table 6.3: M = L^T D L with L following the tree (no fill-in). Factorises data.M
-// into data.C: D on the diagonal, L below it on the tree's paths (other entries unused).
+// into data.ltdl: D on the diagonal, L below it on the tree's paths (other entries unused).
 template <class Scalar>
 void ltdl_factor(const Model& model, Data<Scalar>& data) {
   const int n = model.nv;
   const std::vector<int>& lambda = data.parent_dof;
   if (data.M.size() != std::size_t(n) * n)
     throw std::invalid_argument("ltdl_factor: data.M is not the mass matrix (run crba first)");
-  data.C = data.M;
-  auto h = [&](int r, int c) -> Scalar& { return data.C[std::size_t(c) * n + r]; };
+  data.ltdl = data.M;
+  auto h = [&](int r, int c) -> Scalar& { return data.ltdl[std::size_t(c) * n + r]; };
   for (int k = n - 1; k >= 0; --k) {
     ScalarTraits<Scalar>::check_positive(
         h(k, k), [k] { return "mass matrix is not positive definite at dof " + std::to_string(k); });
@@ -72,7 +73,7 @@ template <class Scalar>
 void ltdl_solve(const Model& model, const Data<Scalar>& data, Scalar* x) {
   const int n = model.nv;
   const std::vector<int>& lambda = data.parent_dof;
-  auto h = [&](int r, int c) -> const Scalar& { return data.C[std::size_t(c) * n + r]; };
+  auto h = [&](int r, int c) -> const Scalar& { return data.ltdl[std::size_t(c) * n + r]; };
   for (int i = n - 1; i >= 0; --i)  // L^-T
     for (int j = lambda[i]; j >= 0; j = lambda[j]) x[j] = x[j] - h(i, j) * x[i];
   for (int i = 0; i < n; ++i) x[i] = x[i] / h(i, i);  // D^-1

@@ -1,6 +1,6 @@
 // The mutable workspace of the algorithms (Pinocchio's Data): everything an algorithm
 // writes, sized once for a model so that the numeric path allocates nothing per call (the
-// dense nv x nv M and C on the first call that needs them).
+// dense nv x nv M, its factor and C on the first call that needs them).
 #pragma once
 
 #include <array>
@@ -23,27 +23,33 @@ struct Data {
   std::vector<int> parent_dof;  // lambda(i): the dof before i on the path to the root, or -1
   Motion<Scalar> a_gravity;     // the world's fictitious acceleration, -g
 
-  // Kinematics
-  std::vector<Transform<Scalar>> X_parent_body;  // body i in its parent (i.e. liMi)
-  std::vector<Transform<Scalar>> X_world_body;   // body i in the world (oMi)
-  std::vector<Motion<Scalar>> v, a;              // body velocities, accelerations (body frame)
-  std::vector<Force<Scalar>> f;                  // body forces (body frame)
+  // Kinematics, written by every algorithm that walks the tree
+  std::vector<Transform<Scalar>> X_parent_body;  // ^{lambda(i)}X_i: body i in its parent (liMi)
+  std::vector<Transform<Scalar>> X_world_body;   // ^0X_i: body i in the world (oMi)
+  std::vector<Motion<Scalar>> v, a;              // v_i, a_i: body velocities, accelerations
+  std::vector<Force<Scalar>> f;                  // f_i: body forces (RNEA), body frame
 
-  // Articulated-body algorithm
-  std::vector<ArticulatedInertia<Scalar>> IA;
-  std::vector<Force<Scalar>> pA;
-  std::vector<Motion<Scalar>> c;
-  std::vector<std::array<Force<Scalar>, 6>> U;
-  std::vector<std::array<Scalar, 36>> Dinv;  // nv x nv per joint, column-major
-  std::vector<std::array<Scalar, 6>> u;
+  // Articulated-body algorithm (RBDA table 7.1)
+  std::vector<ArticulatedInertia<Scalar>> IA;  // I^A_i: articulated-body inertia
+  std::vector<Force<Scalar>> pA;               // p^A_i: articulated bias force
+  std::vector<Motion<Scalar>> c;               // c_i = v_i x vJ_i: velocity-product acceleration
+  std::vector<std::array<Force<Scalar>, 6>> U;  // U_i = I^A_i S_i, one force per dof
+  std::vector<std::array<Scalar, 36>> Dinv;     // D_i^-1 = (S_i^T U_i)^-1, nv x nv, column-major
+  std::vector<std::array<Scalar, 6>> u;         // u_i = tau_i - S_i^T p^A_i
 
-  // Composite rigid-body and Coriolis-matrix quantities
-  std::vector<Inertia<Scalar>> Ic;
-  std::vector<std::array<Scalar, 36>> Bc;  // world-frame 6x6 per body, column-major
-  std::vector<Motion<Scalar>> Jw, dJw;     // world-frame joint axes and their rates, per dof
+  // Composite rigid-body algorithm (RBDA table 6.2) and the Coriolis matrix
+  std::vector<Inertia<Scalar>> Ic;          // I^c_i: composite inertia of the subtree at i
+  std::vector<std::array<Scalar, 36>> Bc;   // coriolis_matrix: world-frame 6x6 per body
+  std::vector<Motion<Scalar>> Jw, dJw;      // coriolis_matrix: world joint axes and their rates
 
-  // Outputs: vectors of size nv, matrices column-major
-  std::vector<Scalar> tau, ddq, M, C, J, bias;
+  // Outputs, one meaning each: vectors of size nv, matrices nv x nv column-major.
+  std::vector<Scalar> tau;   // rnea, coriolis, gravity
+  std::vector<Scalar> ddq;   // aba, forward_dynamics_crba
+  std::vector<Scalar> bias;  // forward_dynamics_crba: C(q, v) v + g(q)
+  std::vector<Scalar> M;     // crba: H, the joint-space inertia matrix
+  std::vector<Scalar> ltdl;  // ltdl_factor: M = L^T D L (RBDA table 6.3), read by ltdl_solve
+  std::vector<Scalar> C;     // coriolis_matrix
+  std::vector<Scalar> J;     // frame_jacobian: 6 x nv
 };
 
 }  // namespace casadyn

@@ -2,7 +2,8 @@
 #pragma once
 
 #include "casadyn/algorithms/algorithms.hpp"
-#include "casadyn/algorithms/jcalc.hxx"
+#include "casadyn/algorithms/checks.hpp"
+#include "casadyn/model/jcalc.hxx"
 
 namespace casadyn {
 
@@ -62,13 +63,6 @@ template <class Scalar>
 Vec3<Scalar> center_of_mass(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q) {
   const Inertia<Scalar> sum = world_inertia_sum(model, data, q);
   return (Scalar(1.0) / sum.mass) * sum.h;
-}
-
-template <class Scalar>
-Scalar potential_energy(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q) {
-  // U = -m g . com = -g . h
-  const Inertia<Scalar> sum = world_inertia_sum(model, data, q);
-  return Scalar(-1.0) * dot(Vec3<Scalar>::cast(model.gravity), sum.h);
 }
 
 }  // namespace casadyn

@@ -2,7 +2,8 @@
 #pragma once
 
 #include "casadyn/algorithms/algorithms.hpp"
-#include "casadyn/algorithms/jcalc.hxx"
+#include "casadyn/algorithms/checks.hpp"
+#include "casadyn/model/jcalc.hxx"
 
 namespace casadyn {
 

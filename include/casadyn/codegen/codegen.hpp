@@ -17,14 +17,16 @@
 #include <string>
 #include <vector>
 
+#include "casadyn/catalogue/names.hpp"
+#include "casadyn/codegen/compile_policy.hpp"
 #include "casadyn/model/model.hpp"
 
 namespace casadyn {
 
 struct GenerateOptions {
   std::string out_dir;
-  // Function names (catalogue names, frame functions, "<name>_derivatives"). Empty: every
-  // dynamics function and the frame functions of `frames`.
+  // Function names, any spelling FunctionNames::parse accepts. Empty: every dynamics
+  // function of the default set and the frame functions of `frames`.
   std::vector<std::string> functions;
   // Link names whose pose_/jacobian_/jacobian_local_ functions are added. Empty: the leaf
   // links where `functions` is empty, none otherwise.
@@ -32,16 +34,7 @@ struct GenerateOptions {
   bool derivatives = false;  // also <name>_derivatives for every function
   bool compile = true;       // lib<robot>.so, loaded back and checked
   bool cse = true;           // CasADi's common subexpression elimination on every function
-  std::string cflags = "-O3";
-  // Where true (the default flags), a function with more than o1_above instructions is
-  // compiled with -O1 instead of the -O level of cflags, and one with more than o0_above with
-  // -O0: GCC's optimisers grow faster than linearly on CasADi's long straight-line code.
-  bool lower_optimisation_for_large = true;
-  // Also -O0 for a function writing more than o0_outputs_above output entries: CasADi guards
-  // every output store with its own branch, and GCC's -O1 takes minutes on 50 000 of them
-  // (Talos mass_matrix_derivatives: 56 316 entries, over 80 s of CPU at -O1, 8.5 s at -O0;
-  // its 32 frame-Jacobian derivatives have 8 892 entries each).
-  long o1_above = 10000, o0_above = 150000, o0_outputs_above = 5000;
+  CompilePolicy policy;      // the flags of each function (codegen/compile_policy.hpp)
   // In the default set (`functions` empty), derivatives of matrix outputs (mass_matrix,
   // coriolis_matrix) bigger than this many instructions are left out, with a message.
   long default_matrix_derivative_limit = 400000;
@@ -51,13 +44,10 @@ struct GenerateOptions {
   // functions built so far does. 0: no limit. Talos floating, default set with derivatives:
   // 1.96 M instructions, a few minutes of compiling.
   long long max_instructions = 5000000;
-  std::string prefix;     // prepended to every exported C symbol (and function name)
+  std::string prefix;  // prepended to every exported C symbol (and function name)
   // The URDF path as given (manifest "urdf"). The content hashed is that of model.urdf_file
   // (this path where the model has none).
   std::string urdf_path;
-  // The model fields of the manifest as one JSON object (the CLI's model_json). Empty: robot,
-  // floating_base, gravity, nq, nv only.
-  std::string model_fields_json;
   std::string compiler = "cc";
   int jobs = 0;                    // parallel compiler processes; 0: the hardware threads
   unsigned seed = 20240531;        // the random point of the check
@@ -69,7 +59,6 @@ struct GeneratedFunction {
   long long n_nodes = 0, n_instructions = 0;
 };
 
-
 struct GenerateResult {
   bool cached = false;  // the cache key matched: nothing was regenerated
   std::vector<GeneratedFunction> functions;
@@ -79,9 +68,8 @@ struct GenerateResult {
 
 // A rough estimate of a function's n_instructions (with CSE) from the model's size alone (nv,
 // nb, the depth of each body in the tree), without building anything: coefficients fitted on
-// UR5, Panda, a 60-DOF chain and Talos (docs/generate.md "Resource limits"). `name` as in
-// generate_function_names; an unknown name estimates 0.
-double estimate_instructions(const Model& model, const std::string& name);
+// UR5, Panda, a 60-DOF chain and Talos (docs/generate.md "Resource limits").
+double estimate_instructions(const Model& model, const FunctionName& f);
 
 // One step done ("compiling libur5.so", seconds). Steps: building each function, code
 // generation, compiling, checking, saving.
@@ -102,15 +90,16 @@ class InstructionLimitError : public CodegenError {
 
 // Writes into options.out_dir (created if missing) manifest.json, <robot>.c, <robot>.h,
 // lib<robot>.so (compile) and <function>.casadi, each atomically, and last the cache key file
-// .casadyn-cache. Touches no other file. Throws std::invalid_argument for an unknown function
+// .casadyn-cache. Touches no other file. Throws FunctionNameError (an invalid_argument) for an unknown function
 // or link name, ModelError for a forward-dynamics function asked of a singular model,
 // CodegenError where compiling or the check fails, InstructionLimitError over
 // options.max_instructions (before building anything where the estimate is over).
 GenerateResult generate(const Model& model, const GenerateOptions& options,
                         const GenerateProgress& progress = {});
 
-// The function names generate() would build for these options (before the size limits).
-std::vector<std::string> generate_function_names(const Model& model, const GenerateOptions& options);
+// The functions generate() would build for these options (before the size limits). Throws
+// FunctionNameError for an unknown or ambiguous function name or an unknown link.
+std::vector<FunctionName> generate_functions(const Model& model, const GenerateOptions& options);
 
 // SHA-256 of a byte string, lowercase hex.
 std::string sha256_hex(const std::string& bytes);

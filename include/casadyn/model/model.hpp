@@ -8,26 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "casadyn/model/joint.hpp"
 #include "casadyn/spatial/spatial.hpp"
 #include "casadyn/urdf/urdf.hpp"
 
 namespace casadyn {
-
-// The model's closed set of joint kinds (continuous is revolute without limits).
-enum class JointKind { revolute, prismatic, floating, planar };
-
-struct JointModel {
-  std::string name;
-  JointKind kind = JointKind::revolute;
-  urdf::JointType urdf_type = urdf::JointType::revolute;
-  Vec3<double> axis{1.0, 0.0, 0.0};  // unit; the plane normal for planar joints
-  Vec3<double> e1, e2;               // planar: in-plane basis (DESIGN.md)
-  int idx_q = 0, nq = 1, idx_v = 0, nv = 1;
-  // Motion subspace S (6 x nv) in the child frame; constant for every joint kind here.
-  Motion<double> S[6];
-  urdf::Limit limit;
-  double damping = 0, friction = 0;
-};
 
 // A moving body: the links rigidly attached to one moving joint's child, merged.
 struct Body {
@@ -98,13 +83,5 @@ class Model {
 urdf::Vec3 rpy_of(const Mat3<double>& R);
 Mat3<double> rotation_of_rpy(const urdf::Vec3& rpy);
 Transform<double> transform_of(const urdf::Origin& origin);
-
-// A name made into C identifier characters (DESIGN.md): characters other than letters,
-// digits and '_' become '_'. Used after a prefix (pose_<link>), so it may start with a digit.
-std::string c_identifier(const std::string& name);
-
-// The robot's name as the C identifier of generated files and symbols: c_identifier, and
-// "robot_" in front where that does not start with a letter (CasADi's rule for names).
-std::string robot_identifier(const std::string& robot_name);
 
 }  // namespace casadyn

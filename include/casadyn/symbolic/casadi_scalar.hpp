@@ -7,7 +7,11 @@
 #include <casadi/casadi.hpp>
 
 #include "casadyn/algorithms/algorithms.hpp"
+#include "casadyn/catalogue/catalogue.hpp"
 
 namespace casadyn {
 CASADYN_ALGORITHMS(extern, casadi::SX)
+extern template void evaluate(const Model&, Data<casadi::SX>&, const FunctionName&,
+                              const std::vector<Vector<casadi::SX>>&,
+                              std::vector<Vector<casadi::SX>>&);
 }  // namespace casadyn

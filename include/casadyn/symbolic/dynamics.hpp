@@ -1,5 +1,5 @@
-// Layer 5: the function catalogue of DESIGN.md as casadi::Functions, built by running the
-// templated algorithms on casadi::SX, and their derivatives by CasADi's sparse AD.
+// Layer 5: the function catalogue as casadi::Functions, built by running the catalogue's
+// templated evaluation on casadi::SX, and their derivatives by CasADi's sparse AD.
 //
 //   casadyn::Model model = casadyn::Model::from_file("ur5.urdf");
 //   casadyn::SymbolicDynamics dynamics(model);
@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "casadyn/catalogue/names.hpp"
 #include "casadyn/model/model.hpp"
 
 namespace casadyn {
@@ -22,28 +23,32 @@ struct SymbolicOptions {
 class SymbolicDynamics {
  public:
   explicit SymbolicDynamics(Model model, SymbolicOptions options = {});
+  // names() refers to this object's model
+  SymbolicDynamics(const SymbolicDynamics&) = delete;
+  SymbolicDynamics& operator=(const SymbolicDynamics&) = delete;
 
-  // A catalogue function by name: inverse_dynamics, ..., pose_<frame>, jacobian_<frame>,
-  // jacobian_local_<frame>, or any of them followed by "_derivatives". The function's name is
-  // `prefix + name`. Throws std::invalid_argument for an unknown name and ModelError where
-  // forward dynamics is singular for this model.
+  // A catalogue function by any name FunctionNames::parse accepts. The casadi::Function's name
+  // is `prefix` + its plain name. Throws FunctionNameError for an unknown or ambiguous name
+  // and ModelError where forward dynamics is singular for this model.
   casadi::Function function(const std::string& name, const std::string& prefix = "") const;
-
-  // The dynamics functions of the catalogue (no frame functions, no derivatives).
-  static const std::vector<std::string>& dynamics_names();
-  // pose_, jacobian_ and jacobian_local_ names for the given link names.
-  std::vector<std::string> frame_function_names(const std::vector<std::string>& links) const;
+  casadi::Function function(const FunctionName& f, const std::string& prefix = "") const;
+  // The same function under another casadi::Function name (generate: a symbol made unique).
+  casadi::Function function_as(const FunctionName& f, const std::string& function_name) const;
 
   const Model& model() const { return model_; }
+  const FunctionNames& names() const { return names_; }
 
  private:
   struct Expressions;
   // for_derivatives: where there is a choice of expression, pick the one whose Jacobian is smaller
-  Expressions build(const std::string& name, bool for_derivatives = false) const;
-  Expressions derivatives(const std::string& name) const;
-  Expressions forward_dynamics_derivatives_by_id(const std::string& name) const;
+  Expressions build(const FunctionName& f, bool for_derivatives = false) const;
+  Expressions derivatives(const FunctionName& f) const;
+  Expressions forward_dynamics_derivatives_by_id(const FunctionName& f) const;
+  // The raw q columns of a derivative mapped into the tangent space (docs/design.md).
+  void to_tangent(Expressions& d) const;
 
   Model model_;
+  FunctionNames names_;
   SymbolicOptions options_;
 };
 

@@ -1,23 +1,24 @@
-#include "model_json.hpp"
+#include "casadyn/codegen/manifest.hpp"
 
 #include <algorithm>
 #include <optional>
 #include <vector>
 
-namespace casadyn::cli {
+#include "casadyn/catalogue/names.hpp"
+
+namespace casadyn {
+
 namespace {
 
-using nlohmann::json;
-
-json optional_number(const std::optional<double>& x) { return x ? json(*x) : json(nullptr); }
+Json optional_number(const std::optional<double>& x) { return x ? Json(*x) : Json(nullptr); }
 
 // -0 written as 0 (rpy_of gives -0 for a zero pitch).
 double plain(double x) { return x == 0 ? 0.0 : x; }
 
-json vec3(double x, double y, double z) { return json::array({plain(x), plain(y), plain(z)}); }
-json vec3(const Vec3<double>& x) { return vec3(x[0], x[1], x[2]); }
+Json vec3(double x, double y, double z) { return Json::array({plain(x), plain(y), plain(z)}); }
+Json vec3(const Vec3<double>& x) { return vec3(x[0], x[1], x[2]); }
 
-json joint_json(const JointModel& joint) {
+Json joint_json(const JointModel& joint) {
   return {{"name", joint.name},
           {"type", urdf::to_string(joint.urdf_type)},
           {"idx_q", joint.idx_q},
@@ -32,10 +33,31 @@ json joint_json(const JointModel& joint) {
           {"friction", joint.friction}};
 }
 
+Json io_json(const casadi::Function& f, bool inputs) {
+  Json list = Json::array();
+  const casadi_int n = inputs ? f.n_in() : f.n_out();
+  for (casadi_int i = 0; i < n; ++i) {
+    const casadi::Sparsity& sp = inputs ? f.sparsity_in(i) : f.sparsity_out(i);
+    list.push_back({{"name", inputs ? f.name_in(i) : f.name_out(i)},
+                    {"rows", sp.size1()},
+                    {"cols", sp.size2()}});
+  }
+  return list;
+}
+
 }  // namespace
 
-json model_json(const Model& model) {
-  json bodies = json::array(), frames = json::array();
+Json function_manifest(const std::string& name, const casadi::Function& f) {
+  return {{"name", name},
+          {"symbol", f.name()},
+          {"inputs", io_json(f, true)},
+          {"outputs", io_json(f, false)},
+          {"n_instructions", f.n_instructions()},
+          {"n_nodes", f.n_nodes()}};
+}
+
+Json model_manifest(const Model& model) {
+  Json bodies = Json::array(), joints = Json::array(), frames = Json::array();
   std::vector<const JointModel*> joints_in_q_order;
   for (const Body& body : model.bodies) {
     joints_in_q_order.push_back(&body.joint);
@@ -46,26 +68,27 @@ json model_json(const Model& model) {
   }
   std::stable_sort(joints_in_q_order.begin(), joints_in_q_order.end(),
                    [](const JointModel* a, const JointModel* b) { return a->idx_q < b->idx_q; });
-  json joints = json::array();
   for (const JointModel* joint : joints_in_q_order) joints.push_back(joint_json(*joint));
 
-  for (const Frame& frame : model.frames) {
+  const FunctionNames names(model);
+  for (std::size_t i = 0; i < model.frames.size(); ++i) {
+    const Frame& frame = model.frames[i];
     const urdf::Vec3 rpy = rpy_of(frame.X_body_frame.R);
     frames.push_back({{"name", frame.name},
+                      {"identifier", names.identifiers()[i]},
                       {"body", frame.body},
                       {"xyz", vec3(frame.X_body_frame.p)},
                       {"rpy", vec3(rpy[0], rpy[1], rpy[2])}});
   }
-  json warnings = json::array();
+  Json warnings = Json::array();
   for (const urdf::Diagnostic& warning : model.warnings)
     warnings.push_back(warning.format("warning"));
 
-  // (nlohmann::json writes the keys sorted.)
-  return {{"robot", model.name},     {"floating_base", model.floating_base},
+  return {{"robot", model.name},        {"floating_base", model.floating_base},
           {"gravity", vec3(model.gravity)}, {"nq", model.nq},
-          {"nv", model.nv},          {"joints", std::move(joints)},
+          {"nv", model.nv},             {"joints", std::move(joints)},
           {"bodies", std::move(bodies)}, {"frames", std::move(frames)},
           {"warnings", std::move(warnings)}};
 }
 
-}  // namespace casadyn::cli
+}  // namespace casadyn

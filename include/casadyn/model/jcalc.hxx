@@ -1,12 +1,16 @@
-// Joint dispatch, in one place: the joint transform X_J(q) of each joint kind (RBDA table 4.1).
-// The motion subspace S is constant in the child frame for every kind here (Data::S), so the
-// bias c_J = 0 and the algorithms have a single code path.
+// Layer 3: the joint transform X_J(q) of each joint kind (RBDA table 4.1); with
+// model/joint.cpp (nq, nv, S) the only place that dispatches on the joint kind. S is constant
+// in the child frame for every kind here, so the bias c_J = 0 and the algorithms have a single
+// code path.
 #pragma once
 
-#include <stdexcept>
-#include <string>
+#include <array>
+#include <cmath>
+#include <vector>
 
-#include "casadyn/algorithms/data.hpp"
+#include "casadyn/model/joint.hpp"
+#include "casadyn/spatial/scalar.hpp"
+#include "casadyn/spatial/spatial.hpp"
 
 namespace casadyn {
 
@@ -47,17 +51,11 @@ Mat3<Scalar> rotation_of_quaternion(const Scalar& x, const Scalar& y, const Scal
   return R;
 }
 
-inline void check_size(const char* what, std::size_t size, int expected) {
-  if (size != static_cast<std::size_t>(expected))
-    throw std::invalid_argument(std::string(what) + " has " + std::to_string(size) +
-                                " entries, expected " + std::to_string(expected));
-}
-
 }  // namespace detail
 
 // X_J: the child frame in the joint frame at joint position q.
 template <class Scalar>
-Transform<Scalar> jcalc(const JointModel& joint, const Vector<Scalar>& q) {
+Transform<Scalar> jcalc(const JointModel& joint, const std::vector<Scalar>& q) {
   const Scalar* qj = q.data() + joint.idx_q;
   Transform<Scalar> X;
   switch (joint.kind) {
@@ -79,6 +77,45 @@ Transform<Scalar> jcalc(const JointModel& joint, const Vector<Scalar>& q) {
       break;
   }
   return X;
+}
+
+// d integrate(q, dv) / d dv at dv = 0 for one joint: its nq x nv block, column-major into
+// `block` (docs/design.md "Configuration space"): the identity for additive joints; for a
+// floating joint dp/dv_lin = R(quat) and dquat/domega = 1/2 (w E + [xyz]x; -xyz^T) (quat (x) [omega/2; 1]
+// to first order); for a planar joint d[x y]/d[vx vy] = R2(theta).
+template <class Scalar>
+void tangent_map(const JointModel& joint, const std::vector<Scalar>& q, Scalar* block) {
+  const int nq = joint.nq;
+  for (int k = 0; k < joint.nq * joint.nv; ++k) block[k] = Scalar(0.0);
+  auto at = [&](int r, int c) -> Scalar& { return block[c * nq + r]; };
+  const Scalar* qj = q.data() + joint.idx_q;
+  switch (joint.kind) {
+    case JointKind::revolute:
+    case JointKind::prismatic:
+      at(0, 0) = Scalar(1.0);
+      break;
+    case JointKind::floating: {
+      const Mat3<Scalar> R = detail::rotation_of_quaternion(qj[3], qj[4], qj[5], qj[6]);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) at(r, c) = R(r, c);
+      const Scalar half(0.5), x = qj[3], y = qj[4], z = qj[5], w = qj[6];
+      const Scalar xyz[3] = {x, y, z};
+      for (int c = 0; c < 3; ++c) {
+        // d xyz / d omega_c = 1/2 (w e_c + xyz x e_c); d w / d omega_c = -1/2 xyz_c
+        at(3 + c, 3 + c) = half * w;
+        at(6, 3 + c) = Scalar(-1.0) * half * xyz[c];
+      }
+      at(3, 4) = Scalar(-1.0) * half * z, at(3, 5) = half * y;  // xyz x e_y, xyz x e_z: x rows
+      at(4, 3) = half * z, at(4, 5) = Scalar(-1.0) * half * x;
+      at(5, 3) = Scalar(-1.0) * half * y, at(5, 4) = half * x;
+      break;
+    }
+    case JointKind::planar: {
+      const Scalar c = ScalarTraits<Scalar>::cos(qj[2]), s = ScalarTraits<Scalar>::sin(qj[2]);
+      at(0, 0) = c, at(0, 1) = Scalar(-1.0) * s, at(1, 0) = s, at(1, 1) = c, at(2, 2) = Scalar(1.0);
+      break;
+    }
+  }
 }
 
 // S qd: the joint's velocity (or S qdd, its acceleration) in the child frame.

@@ -1,0 +1,111 @@
+// The function catalogue (docs/design.md "Function catalogue"), in one place: each function's
+// name, inputs and outputs with their shapes, what it needs of the model, and one templated
+// evaluation that serves the numeric path (double: eval, the bench, Python) and the symbolic
+// one (casadi::SX: SymbolicDynamics). Every user of function names goes through this header and
+// catalogue/names.hpp.
+//
+//   const casadyn::FunctionNames names(model);
+//   const casadyn::FunctionName f = names.parse("jacobian_local:tool0");
+//   casadyn::Data<double> data(model);
+//   std::vector<std::vector<double>> out;
+//   casadyn::evaluate(model, data, f, {q}, out);  // out[0]: the 6 x nv Jacobian, column-major
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "casadyn/algorithms/algorithms.hpp"
+
+namespace casadyn {
+
+// Every kind of catalogue function. Frame kinds take a frame (pose_<frame>, ...).
+enum class FunctionKind {
+  inverse_dynamics,
+  inverse_dynamics_fext,
+  forward_dynamics,
+  forward_dynamics_fext,
+  forward_dynamics_crba,
+  mass_matrix,
+  coriolis,
+  gravity,
+  coriolis_matrix,
+  kinetic_energy,
+  potential_energy,
+  center_of_mass,
+  pose,
+  jacobian,
+  jacobian_local,
+};
+
+// A size in terms of the model: a constant, or nq, nv, nb.
+struct Dim {
+  enum Of { constant, nq, nv, nb } of = constant;
+  int value = 1;  // for constant
+  int resolve(const Model& model) const;
+};
+
+// An input or output of a catalogue function, its shape in the model's terms.
+struct ArgumentSpec {
+  const char* name;
+  Dim rows, cols;
+};
+
+// An input or output for a given model: name, rows, cols (column-major storage), and what it
+// is whatever the model's sizes (a 6 x nv Jacobian stays a matrix where nv = 1).
+struct Argument {
+  enum Shape { scalar, vector, matrix };
+  std::string name;
+  int rows = 1, cols = 1;
+  Shape shape = matrix;
+  int numel() const { return rows * cols; }
+};
+
+struct FunctionSpec {
+  FunctionKind kind;
+  const char* name;  // "inverse_dynamics", "jacobian_local", ...
+  bool per_frame;    // takes a frame: the plain name is name + "_" + the frame's identifier
+  std::vector<ArgumentSpec> inputs, outputs;
+  bool needs_forward_dynamics;  // refused (ModelError) where the model is structurally singular
+  bool in_default_set;  // generate's default set (frame kinds: for each frame of --frames)
+};
+
+// The whole catalogue, in the order of docs/design.md.
+const std::vector<FunctionSpec>& catalogue();
+const FunctionSpec& spec(FunctionKind kind);
+
+// Which derivative a name asks for: none, "_derivatives" (q in the tangent space: nv columns)
+// or "_derivatives_raw" (q's raw nq entries).
+enum class DerivativeForm { none, tangent, raw };
+
+// A parsed function name (catalogue/names.hpp makes and prints them).
+struct FunctionName {
+  FunctionKind kind = FunctionKind::inverse_dynamics;
+  int frame = -1;  // index in Model::frames for frame kinds, else -1
+  DerivativeForm derivative = DerivativeForm::none;
+
+  const FunctionSpec& spec() const { return casadyn::spec(kind); }
+  FunctionName base() const { return {kind, frame, DerivativeForm::none}; }
+  friend bool operator==(const FunctionName& a, const FunctionName& b) {
+    return a.kind == b.kind && a.frame == b.frame && a.derivative == b.derivative;
+  }
+};
+
+// The function's inputs and outputs for a model. A derivative has the base's inputs and one
+// output per (output, input) pair, outputs outer, named d<out>_d<in>, rows = the output's
+// entries, columns = the input's entries (nv for q in the tangent form).
+std::vector<Argument> inputs(const Model& model, const FunctionName& f);
+std::vector<Argument> outputs(const Model& model, const FunctionName& f);
+
+// Evaluates the base function (f.derivative is ignored): `in` holds the inputs in catalogue
+// order, each column-major of its size; `out` receives the outputs likewise (resized; on double
+// it allocates only on the first call with a given `out`). Throws std::invalid_argument for an
+// input of the wrong size and ModelError where the function needs forward dynamics and the
+// model is singular.
+template <class Scalar>
+void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
+              const std::vector<Vector<Scalar>>& in, std::vector<Vector<Scalar>>& out);
+
+extern template void evaluate(const Model&, Data<double>&, const FunctionName&,
+                              const std::vector<Vector<double>>&, std::vector<Vector<double>>&);
+
+}  // namespace casadyn

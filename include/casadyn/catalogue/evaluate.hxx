@@ -1,0 +1,88 @@
+// The catalogue's evaluation, templated on the scalar: each function as the algorithm calls
+// of docs/design.md's table. Compiled for double in src/catalogue/instantiate.cpp and for
+// casadi::SX in src/symbolic/instantiate_sx.cpp.
+#pragma once
+
+#include "casadyn/algorithms/algorithms_impl.hpp"
+#include "casadyn/algorithms/checks.hpp"
+#include "casadyn/catalogue/catalogue.hpp"
+
+namespace casadyn {
+
+namespace detail {
+
+template <class Scalar>
+void assign_pose(const Transform<Scalar>& X, Vector<Scalar>& T) {
+  T.assign(16, Scalar(0.0));  // 4 x 4, column-major
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) T[std::size_t(4 * c + r)] = X.R(r, c);
+    T[std::size_t(12 + r)] = X.p[r];
+  }
+  T[15] = Scalar(1.0);
+}
+
+}  // namespace detail
+
+template <class Scalar>
+void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
+              const std::vector<Vector<Scalar>>& in, std::vector<Vector<Scalar>>& out) {
+  const FunctionSpec& s = f.spec();
+  detail::check_size("inputs", in.size(), int(s.inputs.size()));
+  if (s.needs_forward_dynamics) model.require_forward_dynamics();
+  out.resize(s.outputs.size());
+  Vector<Scalar>& y = out[0];
+  auto scalar = [&y](const Scalar& x) { y.assign(1, x); };
+  using K = FunctionKind;
+  switch (f.kind) {
+    case K::inverse_dynamics:
+      y = rnea(model, data, in[0], in[1], in[2]);
+      break;
+    case K::inverse_dynamics_fext:
+      y = rnea(model, data, in[0], in[1], in[2], &in[3]);
+      break;
+    case K::forward_dynamics:
+      y = aba(model, data, in[0], in[1], in[2]);
+      break;
+    case K::forward_dynamics_fext:
+      y = aba(model, data, in[0], in[1], in[2], &in[3]);
+      break;
+    case K::forward_dynamics_crba:
+      y = forward_dynamics_crba(model, data, in[0], in[1], in[2]);
+      break;
+    case K::mass_matrix:
+      y = crba(model, data, in[0]);
+      break;
+    case K::coriolis:
+      y = coriolis(model, data, in[0], in[1]);
+      break;
+    case K::gravity:
+      y = gravity(model, data, in[0]);
+      break;
+    case K::coriolis_matrix:
+      y = coriolis_matrix(model, data, in[0], in[1]);
+      break;
+    case K::kinetic_energy:
+      scalar(kinetic_energy(model, data, in[0], in[1]));
+      break;
+    case K::potential_energy:
+      scalar(potential_energy(model, data, in[0]));
+      break;
+    case K::center_of_mass: {
+      const Vec3<Scalar> com = center_of_mass(model, data, in[0]);
+      y.assign({com[0], com[1], com[2]});
+      break;
+    }
+    case K::pose:
+      forward_kinematics(model, data, in[0]);
+      detail::assign_pose(frame_pose(model, data, f.frame), y);
+      break;
+    case K::jacobian:
+    case K::jacobian_local: {
+      const JacobianFrame axes = f.kind == K::jacobian ? JacobianFrame::world : JacobianFrame::local;
+      y = frame_jacobian(model, data, in[0], f.frame, axes);
+      break;
+    }
+  }
+}
+
+}  // namespace casadyn

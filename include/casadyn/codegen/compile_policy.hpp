@@ -1,0 +1,38 @@
+// Which C compiler flags each generated function gets (docs/generate.md): the one policy that
+// casadyn::generate and the benchmark both use.
+#pragma once
+
+#include <casadi/casadi.hpp>
+
+#include <string>
+
+namespace casadyn {
+
+struct CompilePolicy {
+  std::string cflags = "-O3";
+  // Where true (the default flags), a function with more than o1_above instructions is
+  // compiled with -O1 instead of the -O level of cflags, and one with more than o0_above with
+  // -O0: GCC's optimisers grow faster than linearly on CasADi's long straight-line code.
+  bool lower_optimisation_for_large = true;
+  // Also -O0 for a function writing more than o0_outputs_above output entries: CasADi guards
+  // every output store with its own branch, and GCC's -O1 takes minutes on 50 000 of them
+  // (Talos mass_matrix_derivatives: 56 316 entries, over 80 s of CPU at -O1, 8.5 s at -O0;
+  // its 32 frame-Jacobian derivatives have 8 892 entries each).
+  long o1_above = 10000, o0_above = 150000, o0_outputs_above = 5000;
+
+  // Exactly these flags for every function (the CLI's --cflags).
+  static CompilePolicy exactly(const std::string& flags) {
+    CompilePolicy p;
+    p.cflags = flags;
+    p.lower_optimisation_for_large = false;
+    return p;
+  }
+};
+
+// The flags `f` is compiled with under `policy`.
+std::string function_cflags(const casadi::Function& f, const CompilePolicy& policy);
+
+// cflags with its -O options replaced by `level` ("-O1").
+std::string with_optimisation(const std::string& cflags, const std::string& level);
+
+}  // namespace casadyn

@@ -1,0 +1,25 @@
+// The model fields of manifest.json and of `casadyn info --json` (docs/design.md
+// "manifest.json"), made from the model by the library for every caller.
+#pragma once
+
+#include <casadi/casadi.hpp>
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "casadyn/model/model.hpp"
+
+namespace casadyn {
+
+using Json = nlohmann::ordered_json;
+
+// {robot, floating_base, gravity, nq, nv, joints, bodies, frames, warnings}: joints in q
+// order, bodies with their parent index, frames with their body, placement and C identifier
+// (catalogue/names.hpp), warnings as "FILE:LINE: warning: message".
+Json model_manifest(const Model& model);
+
+// The functions[] entry of a generated function: name (the catalogue's plain name), symbol,
+// inputs and outputs with their shapes, n_instructions and n_nodes.
+Json function_manifest(const std::string& name, const casadi::Function& f);
+
+}  // namespace casadyn

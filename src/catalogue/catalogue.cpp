@@ -1,0 +1,95 @@
+#include "casadyn/catalogue/catalogue.hpp"
+
+#include <stdexcept>
+
+namespace casadyn {
+
+namespace {
+
+constexpr Dim k1{Dim::constant, 1}, k3{Dim::constant, 3}, k4{Dim::constant, 4},
+    k6{Dim::constant, 6}, kNq{Dim::nq, 0}, kNv{Dim::nv, 0}, kNb{Dim::nb, 0};
+
+// The arguments that several functions share (a and tau are inputs of some, outputs of others).
+const ArgumentSpec q{"q", kNq, k1}, v{"v", kNv, k1}, a{"a", kNv, k1}, tau{"tau", kNv, k1},
+    f_ext{"f_ext", k6, kNb};
+
+}  // namespace
+
+int Dim::resolve(const Model& model) const {
+  switch (of) {
+    case constant:
+      return value;
+    case nq:
+      return model.nq;
+    case nv:
+      return model.nv;
+    case nb:
+      return model.nb();
+  }
+  return value;
+}
+
+const std::vector<FunctionSpec>& catalogue() {
+  using K = FunctionKind;
+  // kind, name, per_frame, inputs, outputs, needs_forward_dynamics, in_default_set
+  static const std::vector<FunctionSpec> table = {
+      {K::inverse_dynamics, "inverse_dynamics", false, {q, v, a}, {tau}, false, true},
+      {K::inverse_dynamics_fext, "inverse_dynamics_fext", false, {q, v, a, f_ext}, {tau}, false,
+       true},
+      {K::forward_dynamics, "forward_dynamics", false, {q, v, tau}, {a}, true, true},
+      {K::forward_dynamics_fext, "forward_dynamics_fext", false, {q, v, tau, f_ext}, {a},
+       true, true},
+      {K::forward_dynamics_crba, "forward_dynamics_crba", false, {q, v, tau}, {a}, true, true},
+      {K::mass_matrix, "mass_matrix", false, {q}, {{"M", kNv, kNv}}, false, true},
+      {K::coriolis, "coriolis", false, {q, v}, {{"c", kNv, k1}}, false, true},
+      {K::gravity, "gravity", false, {q}, {{"g", kNv, k1}}, false, true},
+      {K::coriolis_matrix, "coriolis_matrix", false, {q, v}, {{"C", kNv, kNv}}, false, true},
+      {K::kinetic_energy, "kinetic_energy", false, {q, v}, {{"T", k1, k1}}, false, true},
+      {K::potential_energy, "potential_energy", false, {q}, {{"U", k1, k1}}, false, true},
+      {K::center_of_mass, "center_of_mass", false, {q}, {{"com", k3, k1}}, false, true},
+      {K::pose, "pose", true, {q}, {{"T", k4, k4}}, false, true},
+      {K::jacobian, "jacobian", true, {q}, {{"J", k6, kNv}}, false, true},
+      {K::jacobian_local, "jacobian_local", true, {q}, {{"J", k6, kNv}}, false, true},
+  };
+  return table;
+}
+
+const FunctionSpec& spec(FunctionKind kind) {
+  for (const FunctionSpec& s : catalogue())
+    if (s.kind == kind) return s;
+  throw std::logic_error("catalogue: a function kind without an entry");
+}
+
+namespace {
+
+Argument resolve(const Model& model, const ArgumentSpec& s) {
+  const auto one = [](const Dim& d) { return d.of == Dim::constant && d.value == 1; };
+  const Argument::Shape shape = !one(s.cols) ? Argument::matrix
+                                : one(s.rows) ? Argument::scalar
+                                              : Argument::vector;
+  return {s.name, s.rows.resolve(model), s.cols.resolve(model), shape};
+}
+
+}  // namespace
+
+std::vector<Argument> inputs(const Model& model, const FunctionName& f) {
+  std::vector<Argument> args;
+  for (const ArgumentSpec& s : f.spec().inputs) args.push_back(resolve(model, s));
+  return args;
+}
+
+std::vector<Argument> outputs(const Model& model, const FunctionName& f) {
+  std::vector<Argument> outs;
+  for (const ArgumentSpec& s : f.spec().outputs) outs.push_back(resolve(model, s));
+  if (f.derivative == DerivativeForm::none) return outs;
+  std::vector<Argument> derivatives;
+  for (const Argument& out : outs)
+    for (const Argument& in : inputs(model, f)) {
+      const bool tangent = f.derivative == DerivativeForm::tangent && in.name == "q";
+      derivatives.push_back({"d" + out.name + "_d" + in.name, out.numel(),
+                             tangent ? model.nv : in.numel(), Argument::matrix});
+    }
+  return derivatives;
+}
+
+}  // namespace casadyn

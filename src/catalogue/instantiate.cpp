@@ -1,0 +1,7 @@
+// The catalogue's evaluation on double, compiled once.
+#include "casadyn/catalogue/evaluate.hxx"
+
+namespace casadyn {
+template void evaluate(const Model&, Data<double>&, const FunctionName&,
+                       const std::vector<Vector<double>>&, std::vector<Vector<double>>&);
+}  // namespace casadyn

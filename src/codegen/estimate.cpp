@@ -1,0 +1,105 @@
+#include "estimate.hpp"
+
+#include <cstdio>
+
+#include "casadyn/codegen/codegen.hpp"
+
+namespace casadyn {
+
+namespace codegen {
+
+TreeSize::TreeSize(const Model& model) {
+  nv = model.nv, nq = model.nq, nb = model.nb();
+  depth.resize(model.bodies.size());
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    const Body& b = model.bodies[i];
+    const double own = b.joint.nv;
+    depth[i] = own + (b.parent >= 0 ? depth[static_cast<std::size_t>(b.parent)] : 0.0);
+    sum_depth += depth[i];
+    mass_entries += own * (2 * depth[i] - own);
+    sum_depth2 += depth[i] * depth[i];
+  }
+}
+
+// Coefficients fitted on UR5, Panda, a 60-DOF chain and Talos (docs/generate.md).
+double estimate(const Model& model, const TreeSize& t, const FunctionName& name) {
+  // Instructions of the function itself, and the input entries its derivative effectively
+  // depends on, as vectors of nv (a tree's coupling: each output entry depends on its body's
+  // ancestors and descendants, mass_entries / nv of them on average).
+  double f = 0, inputs = 0, ratio = 0;
+  const double coupling = t.nv > 0 ? t.mass_entries / t.nv : 0;
+  const double id = 140 * t.nv;
+  using K = FunctionKind;
+  switch (name.kind) {
+    case K::inverse_dynamics:
+      f = id, inputs = 3 * coupling, ratio = 0.43;
+      break;
+    case K::coriolis:
+      f = id, inputs = 2 * coupling, ratio = 0.65;
+      break;
+    case K::inverse_dynamics_fext:
+      f = id + 10 * t.nb, inputs = 3 * coupling, ratio = 0.43;  // linear in f_ext: cheap
+      break;
+    case K::forward_dynamics:
+      f = 220 * t.nv + 6.3 * t.sum_depth, inputs = 3 * coupling, ratio = 0.35;
+      break;
+    case K::forward_dynamics_fext:
+      f = 220 * t.nv + 6.3 * t.sum_depth + 10 * t.nb, inputs = 3 * coupling, ratio = 0.4;
+      break;
+    case K::forward_dynamics_crba:
+      f = id + 20 * t.sum_depth + t.sum_depth2, inputs = 3 * coupling, ratio = 0.39;
+      break;
+    case K::mass_matrix:
+      f = 20 * t.sum_depth + t.mass_entries, inputs = coupling, ratio = 0.5;
+      break;
+    case K::coriolis_matrix:
+      f = 316 * t.nv + 42.6 * t.sum_depth, inputs = 2 * coupling, ratio = 0.8;
+      break;
+    case K::gravity:
+      f = 12 * t.nv + 0.7 * t.sum_depth, inputs = coupling, ratio = 0.45;
+      break;
+    // Scalar and 3-vector outputs: their derivatives are a small multiple of the function.
+    case K::potential_energy:
+      f = 16 * t.nv, inputs = 1, ratio = 0.6;
+      break;
+    case K::kinetic_energy:
+      f = 50 * t.nv, inputs = 1, ratio = 1;
+      break;
+    case K::center_of_mass:
+      f = 40 * t.nv, inputs = 1, ratio = 0.8;
+      break;
+    case K::pose:
+    case K::jacobian:
+    case K::jacobian_local: {
+      const int body = model.frames.at(std::size_t(name.frame)).body;
+      const double depth = body >= 0 ? t.depth[static_cast<std::size_t>(body)] : 0.0;
+      const double per = name.kind == K::pose ? 30 : name.kind == K::jacobian ? 45 : 70;
+      f = 20 + per * depth, inputs = depth;
+      ratio = name.kind == K::pose ? 0.55 : name.kind == K::jacobian ? 1.0 : 1.3;
+      break;
+    }
+  }
+  return name.derivative != DerivativeForm::none ? f + ratio * f * inputs : f;
+}
+
+std::string limit_message(const std::string& amount, long long limit) {
+  return "the functions asked for would be " + amount + " instructions (limit " +
+         std::to_string(limit) +
+         "): the C code would take too long to compile; lift the limit with --max-instructions N "
+         "(0: no limit), or ask for fewer functions/derivatives";
+}
+
+std::string about(double instructions) {
+  char g[32], n[64];
+  std::snprintf(g, sizeof g, "%.3g", instructions);
+  std::snprintf(n, sizeof n, "about %.0f", std::stod(g));
+  return n;
+}
+
+}  // namespace codegen
+
+double estimate_instructions(const Model& model, const FunctionName& f) {
+  return codegen::estimate(model, codegen::TreeSize(model), f);
+}
+
+}  // namespace casadyn

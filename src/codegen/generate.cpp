@@ -1,0 +1,351 @@
+// casadyn::generate, step by step: the functions asked for, the resource limit, the cache,
+// building and compiling each function, <robot>.c/.h, the library and its check, the files
+// and the manifest.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <sstream>
+
+#include "cache.hpp"
+#include "casadyn/codegen/codegen.hpp"
+#include "casadyn/codegen/manifest.hpp"
+#include "casadyn/symbolic/dynamics.hpp"
+#include "casadyn/symbolic/version.hpp"
+#include "estimate.hpp"
+#include "process.hpp"
+
+namespace casadyn {
+
+namespace {
+
+using codegen::fs::path;
+using codegen::shell_quote;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+bool is_matrix_derivative(const FunctionName& f) {
+  return f.derivative != DerivativeForm::none &&
+         (f.kind == FunctionKind::mass_matrix || f.kind == FunctionKind::coriolis_matrix);
+}
+
+// Compiled against symbolic, at one random point.
+void check(const casadi::Function& compiled, const casadi::Function& symbolic, std::mt19937& rng,
+           double tolerance) {
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  std::vector<casadi::DM> args;
+  for (casadi_int i = 0; i < symbolic.n_in(); ++i) {
+    casadi::DM x = casadi::DM::zeros(symbolic.sparsity_in(i));
+    for (casadi_int k = 0; k < x.nnz(); ++k) x->at(std::size_t(k)) = uniform(rng);
+    args.push_back(x);
+  }
+  const std::vector<casadi::DM> want = symbolic(args), got = compiled(args);
+  for (std::size_t o = 0; o < want.size(); ++o) {
+    const std::vector<double> w = casadi::DM::densify(want[o]).nonzeros();
+    const std::vector<double> g = casadi::DM::densify(got[o]).nonzeros();
+    double scale = 0, error = 0;
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      scale = std::max(scale, std::abs(w[k]));
+      error = std::isnan(g[k]) != std::isnan(w[k]) ? INFINITY
+                                                    : std::max(error, std::abs(g[k] - w[k]));
+    }
+    if (!(error <= tolerance * (1 + scale)))
+      throw CodegenError("the compiled " + symbolic.name() + " differs from the symbolic one in " +
+                         symbolic.name_out(casadi_int(o)) + " by " + std::to_string(error));
+  }
+}
+
+struct Built {
+  std::string name;      // the catalogue's plain name
+  std::string spelling;  // KIND:FRAME[:derivatives], the name that reads one way only
+  casadi::Function f;
+  std::string cflags;
+  double estimate = 0;  // estimate_instructions
+};
+
+// One run of generate() over a scratch directory.
+class Generator {
+ public:
+  Generator(const Model& model, const GenerateOptions& options, const GenerateProgress& progress)
+      : model_(model), options_(options), progress_(progress), names_(model),
+        robot_(robot_identifier(model.name)), library_("lib" + robot_ + ".so") {}
+
+  GenerateResult run() {
+    if (options_.out_dir.empty()) throw std::invalid_argument("no output directory");
+    functions_ = generate_functions(model_, options_);
+    check_estimate();
+    const path dir = options_.out_dir;
+    codegen::fs::create_directories(dir);
+    // The file the model was read from (options.urdf_path is only what the manifest says).
+    const std::string urdf_file = !model_.urdf_file.empty() ? model_.urdf_file : options_.urdf_path;
+    urdf_sha256_ = sha256_hex(urdf_file.empty() ? std::string() : codegen::read_file(urdf_file));
+    compiler_ = options_.compile ? codegen::compiler_version(options_.compiler, scratch_.path) : "";
+    std::vector<std::string> plain_names;
+    for (const FunctionName& f : functions_) plain_names.push_back(names_.plain(f));
+    const std::string key = codegen::cache_key(model_, options_, plain_names, urdf_sha256_, compiler_);
+    if (std::optional<GenerateResult> cached = codegen::cached(dir, key)) return *cached;
+
+    const Clock::time_point t_all = Clock::now();
+    build_all();
+    report("building " + std::to_string(built_.size()) + " functions", seconds_since(t_all));
+    if (built_.empty()) throw std::invalid_argument("no function to generate");
+    write_sources();
+    if (options_.compile) {
+      link_library();
+      check_library();
+    }
+    save_files(dir);
+    write_manifest(dir);
+    codegen::save_cache(dir, key, result_.files);
+    return std::move(result_);
+  }
+
+ private:
+  void report(const std::string& step, double seconds) const {
+    if (progress_) progress_(step, seconds);
+  }
+
+  // The resource limit, before anything is built: an estimate from the model's size alone (a
+  // huge model's Data<SX> and nv x nv matrices alone could exhaust memory).
+  void check_estimate() {
+    const codegen::TreeSize tree(model_);
+    double total = 0;
+    for (const FunctionName& f : functions_) {
+      estimates_.push_back(codegen::estimate(model_, tree, f));
+      // Left out of the default set anyway where this big (decided on the real count below).
+      if (options_.functions.empty() && is_matrix_derivative(f) &&
+          estimates_.back() > double(options_.default_matrix_derivative_limit))
+        continue;
+      total += estimates_.back();
+    }
+    if (options_.max_instructions > 0 && total > double(options_.max_instructions))
+      throw InstructionLimitError(
+          codegen::limit_message(codegen::about(total), options_.max_instructions));
+  }
+
+  // Every function, each compiled in its own translation unit (in parallel, with its own
+  // flags) while the next is built.
+  void build_all() {
+    SymbolicOptions symbolic;
+    symbolic.cse = options_.cse;
+    const SymbolicDynamics dynamics(model_, symbolic);
+    long long total_instructions = 0;  // of the functions kept so far
+    for (std::size_t i = 0; i < functions_.size(); ++i) {
+      const FunctionName& name = functions_[i];
+      const std::string plain = names_.plain(name);
+      const Clock::time_point t = Clock::now();
+      casadi::Function f;
+      try {
+        f = dynamics.function_as(name, unique_symbol(options_.prefix + plain));
+      } catch (const ModelError& e) {
+        if (!options_.functions.empty()) throw;
+        result_.left_out.push_back(plain + ": " + e.what());
+        continue;
+      }
+      report("building " + plain, seconds_since(t));
+      if (options_.functions.empty() && is_matrix_derivative(name) &&
+          f.n_instructions() > options_.default_matrix_derivative_limit) {
+        result_.left_out.push_back(plain + " (" + std::to_string(f.n_instructions()) +
+                                   " instructions, " + std::to_string(f.n_nodes()) +
+                                   " nodes) is over the default limit of " +
+                                   std::to_string(options_.default_matrix_derivative_limit) +
+                                   " instructions; name it in --functions to generate it");
+        continue;
+      }
+      total_instructions += f.n_instructions();
+      if (options_.max_instructions > 0 && total_instructions > options_.max_instructions)
+        throw InstructionLimitError(
+            codegen::limit_message("at least " + std::to_string(total_instructions),
+                                   options_.max_instructions) +
+            " (counted after building " + plain + ")");
+      const std::string cflags = function_cflags(f, options_.policy);
+      if (options_.compile) compile_unit(plain, f, cflags);
+      built_.push_back({plain, names_.spelled(name), f, cflags, estimates_[i]});
+    }
+  }
+
+  // The symbol, with the smallest free _k (k >= 2) where two functions' plain names are the
+  // same (jacobian_local:foo and jacobian:local_foo are both jacobian_local_foo).
+  std::string unique_symbol(const std::string& symbol) {
+    std::string s = symbol;
+    for (int k = 2; std::find(symbols_.begin(), symbols_.end(), s) != symbols_.end(); ++k)
+      s = symbol + "_" + std::to_string(k);
+    symbols_.push_back(s);
+    return s;
+  }
+
+  void compile_unit(const std::string& name, const casadi::Function& f, const std::string& cflags) {
+    const Clock::time_point t = Clock::now();
+    casadi::CodeGenerator part(f.name(), casadi::Dict{{"with_header", false}});
+    part.add(f);
+    part.generate((scratch_.path / "").string());
+    report("generating C for " + name, seconds_since(t));
+    if (built_.empty()) t_compile_ = Clock::now();
+    compile(name, f.name(), cflags);
+  }
+
+  // scratch/<unit>.c into scratch/<unit>.o, in the pool.
+  void compile(const std::string& what, const std::string& unit, const std::string& cflags) {
+    const std::string base = scratch_.path.string() + "/" + unit;
+    pool_.add(what,
+              options_.compiler + " -c -fPIC " + cflags + " -o " + shell_quote(base + ".o") + " " +
+                  shell_quote(base + ".c"),
+              base + ".log");
+  }
+
+  // <robot>.c and <robot>.h: every function in one file.
+  void write_sources() {
+    const Clock::time_point t = Clock::now();
+    casadi::CodeGenerator all(options_.prefix + robot_, casadi::Dict{{"with_header", true}});
+    for (const Built& b : built_) all.add(b.f);
+    const path sources = scratch_.path / "sources";
+    codegen::fs::create_directories(sources);
+    all.generate((sources / "").string());
+    report("generating " + robot_ + ".c", seconds_since(t));
+  }
+
+  // The three configuration functions <robot>.h declares (the per-function units export their
+  // own, named after each function), then every object into lib<robot>.so.
+  void link_library() {
+    int major = 0, minor = 0, patch = 0;
+    std::sscanf(casadi_version().c_str(), "%d.%d.%d", &major, &minor, &patch);
+    const std::string g = options_.prefix + robot_;
+    std::ostringstream c;
+    c << "#define casadi_int long long int\n"
+      << "void " << g << "_casadi_version(int* major, int* minor, int* patch) { *major = " << major
+      << "; *minor = " << minor << "; *patch = " << patch << "; }\n"
+      << "int " << g << "_casadi_int_size(void) { return (int) sizeof(casadi_int); }\n"
+      << "int " << g << "_casadi_real_size(void) { return (int) sizeof(double); }\n";
+    codegen::write_atomically(scratch_.path, "casadyn_robot_info.c", c.str());
+    compile("configuration functions", "casadyn_robot_info", options_.policy.cflags);
+    const std::vector<std::string> failures = pool_.finish();
+    if (!failures.empty()) throw CodegenError("compiling failed: " + failures.front());
+    std::string objects = " " + shell_quote((scratch_.path / "casadyn_robot_info.o").string());
+    for (const Built& b : built_)
+      objects += " " + shell_quote((scratch_.path / (b.f.name() + ".o")).string());
+    std::string output;
+    const std::string link = options_.compiler + " -shared -fPIC " + options_.policy.cflags +
+                             " -o " + shell_quote((scratch_.path / library_).string()) + objects +
+                             " -lm";
+    if (codegen::run_command(link, scratch_.path / "link.log", &output) != 0)
+      throw CodegenError("linking failed: " + link + "\n" + output);
+    report("compiling " + library_, seconds_since(t_compile_));
+  }
+
+  void check_library() const {
+    const Clock::time_point t = Clock::now();
+    std::mt19937 rng(options_.seed);
+    for (const Built& b : built_)
+      check(casadi::external(b.f.name(), (scratch_.path / library_).string()), b.f, rng,
+            options_.check_tolerance);
+    report("checking " + std::to_string(built_.size()) + " compiled functions", seconds_since(t));
+  }
+
+  // Into DIR, each file atomically.
+  void save_files(const path& dir) {
+    const Clock::time_point t = Clock::now();
+    for (const Built& b : built_) {
+      const std::string file = b.f.name() + ".casadi";
+      const path tmp = codegen::temporary_beside(dir, file);
+      b.f.save(tmp.string());
+      codegen::fs::rename(tmp, dir / file);
+      result_.files.push_back(file);
+    }
+    report("saving " + std::to_string(built_.size()) + " .casadi files", seconds_since(t));
+    const path sources = scratch_.path / "sources";
+    codegen::copy_atomically(sources / (options_.prefix + robot_ + ".c"), dir, robot_ + ".c");
+    codegen::copy_atomically(sources / (options_.prefix + robot_ + ".h"), dir, robot_ + ".h");
+    result_.files.push_back(robot_ + ".c");
+    result_.files.push_back(robot_ + ".h");
+    if (options_.compile) {
+      codegen::copy_atomically(scratch_.path / library_, dir, library_);
+      result_.files.push_back(library_);
+    }
+  }
+
+  void write_manifest(const path& dir) {
+    const Json fields = model_manifest(model_);
+    Json manifest;
+    manifest["casadyn_version"] = version;
+    manifest["robot"] = fields.at("robot");
+    manifest["urdf"] = options_.urdf_path;
+    manifest["urdf_sha256"] = urdf_sha256_;
+    for (const auto& [k, value] : fields.items())
+      if (!manifest.contains(k)) manifest[k] = value;
+    Json functions = Json::array();
+    for (const Built& b : built_) {
+      Json f = function_manifest(b.name, b.f);
+      f["spelling"] = b.spelling;
+      f["n_instructions_estimate"] = static_cast<long long>(b.estimate);
+      if (options_.compile) f["cflags"] = b.cflags;
+      f["file"] = b.f.name() + ".casadi";
+      functions.push_back(std::move(f));
+      result_.functions.push_back({b.name, b.f.name(), options_.compile ? b.cflags : "",
+                                   b.f.n_nodes(), b.f.n_instructions()});
+    }
+    manifest["functions"] = std::move(functions);
+    manifest["source"] = robot_ + ".c";
+    manifest["header"] = robot_ + ".h";
+    manifest["library"] = options_.compile ? Json(library_) : Json(nullptr);
+    manifest["cflags"] = options_.policy.cflags;
+    manifest["cse"] = options_.cse;
+    manifest["prefix"] = options_.prefix;
+    manifest["casadi_version"] = casadi_version();
+    manifest["compiler"] = compiler_;
+    manifest["left_out"] = result_.left_out;
+    codegen::write_atomically(dir, "manifest.json", manifest.dump(2) + "\n");
+    result_.files.push_back("manifest.json");
+  }
+
+  const Model& model_;
+  const GenerateOptions& options_;
+  const GenerateProgress& progress_;
+  const FunctionNames names_;
+  const std::string robot_, library_;
+  codegen::ScratchDir scratch_;
+  codegen::CompilePool pool_{options_.compile ? (options_.jobs > 0 ? options_.jobs
+                                                                    : int(std::max(1u, std::thread::hardware_concurrency())))
+                                              : 0};
+  std::vector<FunctionName> functions_;
+  std::vector<double> estimates_;
+  std::string urdf_sha256_, compiler_;
+  std::vector<Built> built_;
+  std::vector<std::string> symbols_;
+  Clock::time_point t_compile_;
+  GenerateResult result_;
+};
+
+}  // namespace
+
+std::vector<FunctionName> generate_functions(const Model& model, const GenerateOptions& options) {
+  const FunctionNames names(model);
+  std::vector<FunctionName> base;
+  for (const std::string& text : options.functions) base.push_back(names.parse(text));
+  if (options.functions.empty())
+    for (const FunctionSpec& s : catalogue())
+      if (!s.per_frame && s.in_default_set) base.push_back({s.kind, -1, DerivativeForm::none});
+  std::vector<std::string> frames = options.frames;
+  if (frames.empty() && options.functions.empty()) frames = model.leaf_links();
+  for (const FunctionName& f : names.frame_functions(frames)) base.push_back(f);
+  std::vector<FunctionName> functions;
+  auto add = [&](const FunctionName& f) {
+    if (std::find(functions.begin(), functions.end(), f) == functions.end()) functions.push_back(f);
+  };
+  for (const FunctionName& f : base) {
+    add(f);
+    if (options.derivatives && f.derivative == DerivativeForm::none)
+      add({f.kind, f.frame, DerivativeForm::tangent});
+  }
+  return functions;
+}
+
+GenerateResult generate(const Model& model, const GenerateOptions& options,
+                        const GenerateProgress& progress) {
+  return Generator(model, options, progress).run();
+}
+
+}  // namespace casadyn
