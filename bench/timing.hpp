@@ -106,7 +106,15 @@ struct WorkerArgs {
   }
 };
 
-inline bool parse_worker_args(int argc, char** argv, WorkerArgs& args) {
+// False (after printing the usage of `program` on stderr) where the arguments are bad.
+inline bool parse_worker_args(int argc, char** argv, WorkerArgs& args, const char* program) {
+  auto usage = [program] {
+    std::fprintf(stderr,
+                 "usage: %s URDF [--floating] [--samples N] [--repeats R] [--seed S] "
+                 "[--max-seconds T] [--functions LIST]\n",
+                 program);
+    return false;
+  };
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
@@ -126,9 +134,9 @@ inline bool parse_worker_args(int argc, char** argv, WorkerArgs& args) {
         }
       }
     } else if (!a.empty() && a[0] != '-' && args.urdf.empty()) args.urdf = a;
-    else return false;
+    else return usage();
   }
-  return !args.urdf.empty();
+  return !args.urdf.empty() || usage();
 }
 
 }  // namespace casadyn::bench

@@ -38,11 +38,7 @@ int moving_joints_above(KDL::SegmentMap::const_iterator e, const KDL::Tree& tree
 
 int main(int argc, char** argv) {
   cb::WorkerArgs args;
-  if (!cb::parse_worker_args(argc, argv, args)) {
-    std::fprintf(stderr, "usage: casadyn-bench-kdl URDF [--floating] [--samples N] [--repeats R] "
-                         "[--seed S] [--max-seconds T] [--functions LIST]\n");
-    return 2;
-  }
+  if (!cb::parse_worker_args(argc, argv, args, "casadyn-bench-kdl")) return 2;
   const std::string version = KDL_VERSION_STRING;
   if (args.floating) {
     cb::print_worker_json("kdl", version, {}, "no floating base in KDL");

@@ -70,11 +70,7 @@ Eigen::VectorXd draw_vector(int n, std::mt19937_64& rng) {
 
 int main(int argc, char** argv) {
   cb::WorkerArgs args;
-  if (!cb::parse_worker_args(argc, argv, args)) {
-    std::fprintf(stderr, "usage: casadyn-bench-pinocchio URDF [--floating] [--samples N] "
-                         "[--repeats R] [--seed S] [--max-seconds T] [--functions LIST]\n");
-    return 2;
-  }
+  if (!cb::parse_worker_args(argc, argv, args, "casadyn-bench-pinocchio")) return 2;
   try {
     pinocchio::Model model;
     if (args.floating) pinocchio::urdf::buildModel(args.urdf, pinocchio::JointModelFreeFlyer(), model);

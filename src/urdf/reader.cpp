@@ -50,6 +50,14 @@ class Reader {
   Mimic read_mimic(const XMLElement* e) const;
 
   const std::string& file_;
+  // Starts reading a <link> or <joint>: its name, which then names it in messages.
+  std::string enter(const XMLElement* e, const char* kind) {
+    owner_element_ = e;
+    owner_.clear();
+    std::string name = required_name(e);
+    owner_ = std::string(kind) + " " + quote(name);
+    return name;
+  }
   const XMLElement* owner_element_ = nullptr;
   std::string owner_;
   std::vector<Diagnostic> warnings_;
@@ -134,12 +142,9 @@ Origin Reader::origin(const XMLElement* parent) const {
 }
 
 Link Reader::read_link(const XMLElement* e) {
-  owner_element_ = e;
-  owner_.clear();
   Link link;
   link.line = e->GetLineNum();
-  link.name = required_name(e);
-  owner_ = "link " + quote(link.name);
+  link.name = enter(e, "link");
   if (const XMLElement* inertial = single_child(e, "inertial")) {
     link.inertial = read_inertial(inertial);
   }
@@ -232,12 +237,9 @@ Mimic Reader::read_mimic(const XMLElement* e) const {
 }
 
 Joint Reader::read_joint(const XMLElement* e) {
-  owner_element_ = e;
-  owner_.clear();
   Joint joint;
   joint.line = e->GetLineNum();
-  joint.name = required_name(e);
-  owner_ = "joint " + quote(joint.name);
+  joint.name = enter(e, "joint");
   joint.type = read_type(e);
   joint.origin = origin(e);
   joint.parent = read_link_reference(e, "parent");
@@ -269,25 +271,19 @@ Robot Reader::read(const tinyxml2::XMLDocument& document) {
     warn_at(root, "missing attribute 'name'; the robot is called 'robot'");
   }
   std::unordered_map<std::string, int> link_lines, joint_lines;
+  // Appends a link or joint, refusing a name already used by one of its kind.
+  auto add = [this](const XMLElement* e, auto item, auto& list, auto& lines, const char* kind) {
+    const auto [it, added] = lines.emplace(item.name, item.line);
+    if (!added) {
+      fail_at(e, std::string("duplicate ") + kind + " name (first defined on line " +
+                     std::to_string(it->second) + ")");
+    }
+    list.push_back(std::move(item));
+  };
   for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
-    if (tag == "link") {
-      Link link = read_link(e);
-      const auto [it, added] = link_lines.emplace(link.name, link.line);
-      if (!added) {
-        fail_at(e,
-                "duplicate link name (first defined on line " + std::to_string(it->second) + ")");
-      }
-      robot.links.push_back(std::move(link));
-    } else if (tag == "joint") {
-      Joint joint = read_joint(e);
-      const auto [it, added] = joint_lines.emplace(joint.name, joint.line);
-      if (!added) {
-        fail_at(e,
-                "duplicate joint name (first defined on line " + std::to_string(it->second) + ")");
-      }
-      robot.joints.push_back(std::move(joint));
-    }
+    if (tag == "link") add(e, read_link(e), robot.links, link_lines, "link");
+    else if (tag == "joint") add(e, read_joint(e), robot.joints, joint_lines, "joint");
     // Everything else (material, gazebo, transmission, ...) does not matter for dynamics.
   }
   owner_element_ = nullptr;

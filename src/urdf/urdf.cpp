@@ -13,21 +13,11 @@
 namespace casadyn::urdf {
 
 const char* to_string(JointType type) {
-  switch (type) {
-    case JointType::revolute:
-      return "revolute";
-    case JointType::continuous:
-      return "continuous";
-    case JointType::prismatic:
-      return "prismatic";
-    case JointType::fixed:
-      return "fixed";
-    case JointType::floating:
-      return "floating";
-    case JointType::planar:
-      return "planar";
-  }
-  return "unknown";
+  // in the order of the enum
+  static const char* const names[] = {"revolute", "continuous", "prismatic",
+                                      "fixed",    "floating",   "planar"};
+  const auto index = static_cast<std::size_t>(type);
+  return index < sizeof names / sizeof names[0] ? names[index] : "unknown";
 }
 
 std::string Diagnostic::format(const char* severity) const {

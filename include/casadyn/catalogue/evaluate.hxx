@@ -32,19 +32,16 @@ void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
   out.resize(s.outputs.size());
   Vector<Scalar>& y = out[0];
   auto scalar = [&y](const Scalar& x) { y.assign(1, x); };
+  const Vector<Scalar>* f_ext = in.size() > 3 ? &in[3] : nullptr;  // the _fext variants
   using K = FunctionKind;
   switch (f.kind) {
     case K::inverse_dynamics:
-      y = rnea(model, data, in[0], in[1], in[2]);
-      break;
     case K::inverse_dynamics_fext:
-      y = rnea(model, data, in[0], in[1], in[2], &in[3]);
+      y = rnea(model, data, in[0], in[1], in[2], f_ext);
       break;
     case K::forward_dynamics:
-      y = aba(model, data, in[0], in[1], in[2]);
-      break;
     case K::forward_dynamics_fext:
-      y = aba(model, data, in[0], in[1], in[2], &in[3]);
+      y = aba(model, data, in[0], in[1], in[2], f_ext);
       break;
     case K::forward_dynamics_crba:
       y = forward_dynamics_crba(model, data, in[0], in[1], in[2]);
