@@ -131,8 +131,10 @@ SymbolicDynamics::Expressions SymbolicDynamics::forward_dynamics_derivatives_by_
 void SymbolicDynamics::to_tangent(Expressions& d) const {
   const Model& m = model_;
   bool additive = true;
-  for (const Body& body : m.bodies) additive = additive && body.joint.nq == body.joint.nv;
-  if (additive) return;  // q's columns are already the tangent ones (rotations are angles)
+  for (const Body& body : m.bodies)
+    additive = additive && (body.joint.kind == JointKind::revolute ||
+                            body.joint.kind == JointKind::prismatic);
+  if (additive) return;  // q's columns are already the tangent ones
   // Q = d integrate(q, dv) / d dv at 0 (nq x nv, block diagonal); d/d dv = d/dq Q
   const std::vector<SX> qe = elements(d.in[0]);
   SX Q = SX(m.nq, m.nv);
