@@ -10,7 +10,7 @@ constexpr Dim k1{Dim::constant, 1}, k3{Dim::constant, 3}, k4{Dim::constant, 4},
     k6{Dim::constant, 6}, kNq{Dim::nq, 0}, kNv{Dim::nv, 0}, kNb{Dim::nb, 0};
 
 // The arguments that several functions share (a and tau are inputs of some, outputs of others).
-const ArgumentSpec q{"q", kNq, k1}, v{"v", kNv, k1}, a{"a", kNv, k1}, tau{"tau", kNv, k1},
+const ArgumentSpec q{"q", kNq, k1, true}, v{"v", kNv, k1}, a{"a", kNv, k1}, tau{"tau", kNv, k1},
     f_ext{"f_ext", k6, kNb};
 
 }  // namespace
@@ -47,6 +47,10 @@ const std::vector<FunctionSpec>& catalogue() {
       {K::kinetic_energy, "kinetic_energy", false, {q, v}, {{"T", k1, k1}}, false, true},
       {K::potential_energy, "potential_energy", false, {q}, {{"U", k1, k1}}, false, true},
       {K::center_of_mass, "center_of_mass", false, {q}, {{"com", k3, k1}}, false, true},
+      {K::integrate, "integrate", false, {q, {"dv", kNv, k1}}, {{"q_next", kNq, k1, true}}, false,
+       true},
+      {K::difference, "difference", false, {{"q0", kNq, k1, true}, {"q1", kNq, k1, true}},
+       {{"dv", kNv, k1}}, false, true},
       {K::pose, "pose", true, {q}, {{"T", k4, k4}}, false, true},
       {K::jacobian, "jacobian", true, {q}, {{"J", k6, kNv}}, false, true},
       {K::jacobian_local, "jacobian_local", true, {q}, {{"J", k6, kNv}}, false, true},
@@ -67,7 +71,7 @@ Argument resolve(const Model& model, const ArgumentSpec& s) {
   const Argument::Shape shape = !one(s.cols) ? Argument::matrix
                                 : one(s.rows) ? Argument::scalar
                                               : Argument::vector;
-  return {s.name, s.rows.resolve(model), s.cols.resolve(model), shape};
+  return {s.name, s.rows.resolve(model), s.cols.resolve(model), shape, s.configuration};
 }
 
 }  // namespace
@@ -83,12 +87,12 @@ std::vector<Argument> outputs(const Model& model, const FunctionName& f) {
   for (const ArgumentSpec& s : f.spec().outputs) outs.push_back(resolve(model, s));
   if (f.derivative == DerivativeForm::none) return outs;
   std::vector<Argument> derivatives;
+  const bool tangent = f.derivative == DerivativeForm::tangent;
   for (const Argument& out : outs)
-    for (const Argument& in : inputs(model, f)) {
-      const bool tangent = f.derivative == DerivativeForm::tangent && in.name == "q";
-      derivatives.push_back({"d" + out.name + "_d" + in.name, out.numel(),
-                             tangent ? model.nv : in.numel(), Argument::matrix});
-    }
+    for (const Argument& in : inputs(model, f))
+      derivatives.push_back({"d" + out.name + "_d" + in.name,
+                             tangent && out.configuration ? model.nv : out.numel(),
+                             tangent && in.configuration ? model.nv : in.numel(), Argument::matrix});
   return derivatives;
 }
 

@@ -21,6 +21,12 @@ TreeSize::TreeSize(const Model& model) {
   }
 }
 
+int floating_joints(const Model& model) {
+  int n = 0;
+  for (const Body& body : model.bodies) n += body.joint.kind == JointKind::floating;
+  return n;
+}
+
 // Coefficients fitted on UR5, Panda, a 60-DOF chain and Talos (docs/generate.md).
 double estimate(const Model& model, const TreeSize& t, const FunctionName& name) {
   // Instructions of the function itself, and the input entries its derivative effectively
@@ -67,6 +73,10 @@ double estimate(const Model& model, const TreeSize& t, const FunctionName& name)
       break;
     case K::center_of_mass:
       f = 40 * t.nv, inputs = 1, ratio = 0.8;
+      break;
+    case K::integrate:
+    case K::difference:  // per floating joint about 150 instructions, per other joint 1 to 20
+      f = 2 * t.nq + 150 * floating_joints(model), inputs = 1, ratio = 1;
       break;
     case K::pose:
     case K::jacobian:

@@ -26,6 +26,7 @@ SX matrix(const std::vector<SX>& column_major, casadi_int rows, casadi_int cols)
 struct SymbolicDynamics::Expressions {
   std::vector<std::string> in_names, out_names;
   std::vector<SX> in, out;
+  std::vector<SX> base_out;  // of a derivative: the function's own outputs
 };
 
 SymbolicDynamics::SymbolicDynamics(Model model, SymbolicOptions options)
@@ -69,7 +70,7 @@ SymbolicDynamics::Expressions SymbolicDynamics::build(const FunctionName& f,
 SymbolicDynamics::Expressions SymbolicDynamics::derivatives(const FunctionName& f) const {
   const Expressions base = build(f, true);
   Expressions d;
-  d.in_names = base.in_names, d.in = base.in;
+  d.in_names = base.in_names, d.in = base.in, d.base_out = base.out;
   const SX out = SX::vec(base.out.at(0));
   const bool inverse_dynamics =
       f.kind == FunctionKind::inverse_dynamics || f.kind == FunctionKind::inverse_dynamics_fext;
@@ -128,25 +129,38 @@ SymbolicDynamics::Expressions SymbolicDynamics::forward_dynamics_derivatives_by_
   return d;
 }
 
-void SymbolicDynamics::to_tangent(Expressions& d) const {
+// A configuration input's columns times Q = d (q (+) dv) / d dv at 0 (nq x nv), a configuration
+// output's rows by P, the tangent variation of a raw one at the output (nv x nq); both block
+// diagonal by joint (model/jcalc.hxx).
+void SymbolicDynamics::to_tangent(const FunctionName& f, Expressions& d) const {
   const Model& m = model_;
   bool additive = true;
   for (const Body& body : m.bodies)
     additive = additive && (body.joint.kind == JointKind::revolute ||
                             body.joint.kind == JointKind::prismatic);
-  if (additive) return;  // q's columns are already the tangent ones
-  // Q = d integrate(q, dv) / d dv at 0 (nq x nv, block diagonal); d/d dv = d/dq Q
-  const std::vector<SX> qe = elements(d.in[0]);
-  SX Q = SX(m.nq, m.nv);
-  for (const Body& body : m.bodies) {
-    const JointModel& joint = body.joint;
-    std::vector<SX> block(std::size_t(joint.nq * joint.nv));
-    tangent_map(joint, qe, block.data());
-    Q(casadi::Slice(joint.idx_q, joint.idx_q + joint.nq),
-      casadi::Slice(joint.idx_v, joint.idx_v + joint.nv)) = matrix(block, joint.nq, joint.nv);
+  if (additive) return;  // the raw entries are the tangent ones
+  auto blocks = [&](const SX& q, bool inverse) {
+    const std::vector<SX> qe = elements(q);
+    SX B = inverse ? SX(m.nv, m.nq) : SX(m.nq, m.nv);
+    for (const Body& body : m.bodies) {
+      const JointModel& joint = body.joint;
+      std::vector<SX> block(std::size_t(joint.nq * joint.nv));
+      if (inverse) tangent_map_inverse(joint, qe, block.data());
+      else tangent_map(joint, qe, block.data());
+      const casadi::Slice rows(joint.idx_q, joint.idx_q + joint.nq);
+      const casadi::Slice cols(joint.idx_v, joint.idx_v + joint.nv);
+      if (inverse) B(cols, rows) = matrix(block, joint.nv, joint.nq);
+      else B(rows, cols) = matrix(block, joint.nq, joint.nv);
+    }
+    return B;
+  };
+  const std::vector<Argument> ins = inputs(m, f.base()), outs = outputs(m, f.base());
+  for (std::size_t k = 0; k < d.out.size(); ++k) {  // outputs outer, inputs inner
+    const std::size_t o = k / ins.size(), i = k % ins.size();
+    if (ins[i].configuration) d.out[k] = SX::mtimes(d.out[k], blocks(d.in[i], false));
+    if (outs[o].configuration) d.out[k] = SX::mtimes(blocks(d.base_out.at(o), true), d.out[k]);
+    d.out[k] = SX::densify(d.out[k]);
   }
-  for (std::size_t k = 0; k < d.out.size(); ++k)  // outputs outer, inputs inner
-    if (d.in_names[k % d.in.size()] == "q") d.out[k] = SX::densify(SX::mtimes(d.out[k], Q));
 }
 
 casadi::Function SymbolicDynamics::function(const std::string& name,
@@ -162,7 +176,7 @@ casadi::Function SymbolicDynamics::function(const FunctionName& f,
 casadi::Function SymbolicDynamics::function_as(const FunctionName& f,
                                                const std::string& name) const {
   auto make = [&](Expressions e) {
-    if (f.derivative == DerivativeForm::tangent) to_tangent(e);
+    if (f.derivative == DerivativeForm::tangent) to_tangent(f, e);
     const std::vector<SX> out = options_.cse ? SX::cse(e.out) : e.out;
     return casadi::Function(name, e.in, out, e.in_names, e.out_names);
   };

@@ -80,6 +80,17 @@ Vec3<Scalar> center_of_mass(const Model& model, Data<Scalar>& data, const Vector
 template <class Scalar>
 Transform<Scalar> frame_pose(const Model& model, const Data<Scalar>& data, int frame);
 
+// q (+) dv (nq): per joint additive, SE(3) exponential for floating joints (dv in the child
+// frame), SE(2) for planar ones; Pinocchio's integrate. data.q_next.
+template <class Scalar>
+const Vector<Scalar>& integrate(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
+                                const Vector<Scalar>& dv);
+
+// q1 (-) q0 (nv), with q0 (+) (q1 (-) q0) = q1; Pinocchio's difference. data.dv.
+template <class Scalar>
+const Vector<Scalar>& difference(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q0,
+                                 const Vector<Scalar>& q1);
+
 enum class JacobianFrame { world, local };
 
 // The 6 x nv frame Jacobian, rows [linear; angular], at the frame origin, in world axes or in

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "casadyn/algorithms/aba.hxx"
+#include "casadyn/algorithms/configuration.hxx"
 #include "casadyn/algorithms/coriolis_matrix.hxx"
 #include "casadyn/algorithms/crba.hxx"
 #include "casadyn/algorithms/data.hxx"

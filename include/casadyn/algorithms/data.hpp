@@ -50,6 +50,8 @@ struct Data {
   std::vector<Scalar> ltdl;  // ltdl_factor: M = L^T D L (RBDA table 6.3), read by ltdl_solve
   std::vector<Scalar> C;     // coriolis_matrix
   std::vector<Scalar> J;     // frame_jacobian: 6 x nv
+  std::vector<Scalar> q_next;  // integrate: nq
+  std::vector<Scalar> dv;      // difference: nv
 };
 
 }  // namespace casadyn

@@ -37,6 +37,7 @@ Data<Scalar>::Data(const Model& model) {
   // M and C (nv x nv) are sized by their first use (crba, coriolis_matrix): a 20 000-dof
   // chain's 3 GB each must not come with every Data, e.g. for inverse dynamics alone.
   J.assign(std::size_t(6) * nv, Scalar(0.0));
+  q_next.assign(std::size_t(model.nq), Scalar(0.0)), dv.assign(std::size_t(nv), Scalar(0.0));
 }
 
 }  // namespace casadyn

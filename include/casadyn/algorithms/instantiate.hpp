@@ -28,6 +28,10 @@
   EXTERN template Scalar potential_energy(const Model&, Data<Scalar>&, const Vector<Scalar>&); \
   EXTERN template Vec3<Scalar> center_of_mass(const Model&, Data<Scalar>&,                     \
                                               const Vector<Scalar>&);                          \
+  EXTERN template const Vector<Scalar>& integrate(const Model&, Data<Scalar>&,                 \
+                                                  const Vector<Scalar>&, const Vector<Scalar>&); \
+  EXTERN template const Vector<Scalar>& difference(const Model&, Data<Scalar>&,                \
+                                                   const Vector<Scalar>&, const Vector<Scalar>&); \
   EXTERN template Transform<Scalar> frame_pose(const Model&, const Data<Scalar>&, int);        \
   EXTERN template const Vector<Scalar>& frame_jacobian(const Model&, Data<Scalar>&,            \
                                                        const Vector<Scalar>&, int, JacobianFrame);

@@ -32,6 +32,8 @@ enum class FunctionKind {
   kinetic_energy,
   potential_energy,
   center_of_mass,
+  integrate,
+  difference,
   pose,
   jacobian,
   jacobian_local,
@@ -48,6 +50,7 @@ struct Dim {
 struct ArgumentSpec {
   const char* name;
   Dim rows, cols;
+  bool configuration = false;  // a point of the configuration space (q, q0, q1, q_next)
 };
 
 // An input or output for a given model: name, rows, cols (column-major storage), and what it
@@ -57,6 +60,7 @@ struct Argument {
   std::string name;
   int rows = 1, cols = 1;
   Shape shape = matrix;
+  bool configuration = false;
   int numel() const { return rows * cols; }
 };
 
@@ -92,7 +96,8 @@ struct FunctionName {
 
 // The function's inputs and outputs for a model. A derivative has the base's inputs and one
 // output per (output, input) pair, outputs outer, named d<out>_d<in>, rows = the output's
-// entries, columns = the input's entries (nv for q in the tangent form).
+// entries, columns = the input's entries; in the tangent form nv for a configuration (columns
+// for q, q0, q1, rows for q_next).
 std::vector<Argument> inputs(const Model& model, const FunctionName& f);
 std::vector<Argument> outputs(const Model& model, const FunctionName& f);
 

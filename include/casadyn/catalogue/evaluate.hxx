@@ -69,6 +69,12 @@ void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
       y.assign({com[0], com[1], com[2]});
       break;
     }
+    case K::integrate:
+      y = integrate(model, data, in[0], in[1]);
+      break;
+    case K::difference:
+      y = difference(model, data, in[0], in[1]);
+      break;
     case K::pose:
       forward_kinematics(model, data, in[0]);
       detail::assign_pose(frame_pose(model, data, f.frame), y);

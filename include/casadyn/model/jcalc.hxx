@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "casadyn/model/joint.hpp"
+#include "casadyn/spatial/lie.hpp"
 #include "casadyn/spatial/scalar.hpp"
 #include "casadyn/spatial/spatial.hpp"
 
@@ -113,6 +114,122 @@ void tangent_map(const JointModel& joint, const std::vector<Scalar>& q, Scalar* 
     case JointKind::planar: {
       const Scalar c = ScalarTraits<Scalar>::cos(qj[2]), s = ScalarTraits<Scalar>::sin(qj[2]);
       at(0, 0) = c, at(0, 1) = Scalar(-1.0) * s, at(1, 0) = s, at(1, 1) = c, at(2, 2) = Scalar(1.0);
+      break;
+    }
+  }
+}
+
+// q_out = q (+) dv for one joint (its slices of q, dv and q_out): additive for revolute and
+// prismatic joints, M exp6(dv) for a floating joint (dv = [v; omega] in the child frame, the
+// quaternion product q exp3(omega) used as given), exp of se(2) for a planar one.
+template <class Scalar>
+void joint_integrate(const JointModel& joint, const std::vector<Scalar>& q,
+                     const std::vector<Scalar>& dv, std::vector<Scalar>& q_out) {
+  const Scalar* qj = q.data() + joint.idx_q;
+  const Scalar* d = dv.data() + joint.idx_v;
+  Scalar* out = q_out.data() + joint.idx_q;
+  switch (joint.kind) {
+    case JointKind::revolute:
+    case JointKind::prismatic:
+      out[0] = qj[0] + d[0];
+      break;
+    case JointKind::floating: {
+      const Quaternion<Scalar> quat{{qj[3], qj[4], qj[5]}, qj[6]};
+      const Vec3<Scalar> omega{d[3], d[4], d[5]};
+      const Mat3<Scalar> R = detail::rotation_of_quaternion(qj[3], qj[4], qj[5], qj[6]);
+      const Vec3<Scalar> p = Vec3<Scalar>{qj[0], qj[1], qj[2]} +
+                             R * lie::exp_translation(omega, Vec3<Scalar>{d[0], d[1], d[2]});
+      const Quaternion<Scalar> next = quat * lie::exp3(omega);
+      for (int k = 0; k < 3; ++k) out[k] = p[k], out[3 + k] = next.xyz[k];
+      out[6] = next.w;
+      break;
+    }
+    case JointKind::planar: {
+      Scalar a, b;
+      lie::se2_coefficients(d[2], a, b);
+      const Scalar tx = a * d[0] - b * d[1], ty = b * d[0] + a * d[1];  // in the child frame
+      const Scalar c = ScalarTraits<Scalar>::cos(qj[2]), s = ScalarTraits<Scalar>::sin(qj[2]);
+      out[0] = qj[0] + c * tx - s * ty;
+      out[1] = qj[1] + s * tx + c * ty;
+      out[2] = qj[2] + d[2];
+      break;
+    }
+  }
+}
+
+// dv = q1 (-) q0 for one joint, the inverse of joint_integrate: log6(M0^-1 M1) for a floating
+// joint (rotation of the shorter way, |omega| <= pi), the angle difference unwrapped for
+// revolute and planar joints (so that q0 (+) (q1 (-) q0) = q1 exactly).
+template <class Scalar>
+void joint_difference(const JointModel& joint, const std::vector<Scalar>& q0,
+                      const std::vector<Scalar>& q1, std::vector<Scalar>& dv) {
+  const Scalar* a = q0.data() + joint.idx_q;
+  const Scalar* b = q1.data() + joint.idx_q;
+  Scalar* out = dv.data() + joint.idx_v;
+  switch (joint.kind) {
+    case JointKind::revolute:
+    case JointKind::prismatic:
+      out[0] = b[0] - a[0];
+      break;
+    case JointKind::floating: {
+      const Quaternion<Scalar> quat0{{a[3], a[4], a[5]}, a[6]}, quat1{{b[3], b[4], b[5]}, b[6]};
+      const Vec3<Scalar> omega = lie::log3(quat0.conjugate() * quat1);
+      const Mat3<Scalar> R0 = detail::rotation_of_quaternion(a[3], a[4], a[5], a[6]);
+      const Vec3<Scalar> p = R0.transpose_times(Vec3<Scalar>{b[0] - a[0], b[1] - a[1], b[2] - a[2]});
+      const Vec3<Scalar> u = lie::log_translation(omega, p);
+      for (int k = 0; k < 3; ++k) out[k] = u[k], out[3 + k] = omega[k];
+      break;
+    }
+    case JointKind::planar: {
+      const Scalar omega = b[2] - a[2];
+      const Scalar c = ScalarTraits<Scalar>::cos(a[2]), s = ScalarTraits<Scalar>::sin(a[2]);
+      const Scalar px = c * (b[0] - a[0]) + s * (b[1] - a[1]);  // in the frame at q0
+      const Scalar py = c * (b[1] - a[1]) - s * (b[0] - a[0]);
+      Scalar ca, cb;
+      lie::se2_coefficients(omega, ca, cb);
+      const Scalar det = ca * ca + cb * cb;  // [a -b; b a]^-1 = [a b; -b a] / (a^2 + b^2)
+      out[0] = (ca * px + cb * py) / det;
+      out[1] = (ca * py - cb * px) / det;
+      out[2] = omega;
+      break;
+    }
+  }
+}
+
+// The tangent variation of a raw variation dq of q along the manifold, for one joint: the
+// nv x nq block P with dv = P dq (column-major into `block`), the left inverse of
+// tangent_map: R^T for a floating joint's position, 2 vec(conj(quat) dquat) for its unit
+// quaternion, R2(theta)^T for a planar joint's [x, y].
+template <class Scalar>
+void tangent_map_inverse(const JointModel& joint, const std::vector<Scalar>& q, Scalar* block) {
+  const int nv = joint.nv;
+  for (int k = 0; k < joint.nq * joint.nv; ++k) block[k] = Scalar(0.0);
+  auto at = [&](int r, int c) -> Scalar& { return block[c * nv + r]; };
+  const Scalar* qj = q.data() + joint.idx_q;
+  switch (joint.kind) {
+    case JointKind::revolute:
+    case JointKind::prismatic:
+      at(0, 0) = Scalar(1.0);
+      break;
+    case JointKind::floating: {
+      const Mat3<Scalar> R = detail::rotation_of_quaternion(qj[3], qj[4], qj[5], qj[6]);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) at(r, c) = R(c, r);
+      // omega = 2 (w dxyz - dw xyz - xyz x dxyz)
+      const Scalar two(2.0), x = qj[3], y = qj[4], z = qj[5], w = qj[6];
+      const Scalar xyz[3] = {x, y, z};
+      for (int r = 0; r < 3; ++r) {
+        at(3 + r, 3 + r) = two * w;
+        at(3 + r, 6) = Scalar(-1.0) * two * xyz[r];
+      }
+      at(3, 4) = two * z, at(3, 5) = Scalar(-1.0) * two * y;  // -xyz x dxyz
+      at(4, 3) = Scalar(-1.0) * two * z, at(4, 5) = two * x;
+      at(5, 3) = two * y, at(5, 4) = Scalar(-1.0) * two * x;
+      break;
+    }
+    case JointKind::planar: {
+      const Scalar c = ScalarTraits<Scalar>::cos(qj[2]), s = ScalarTraits<Scalar>::sin(qj[2]);
+      at(0, 0) = c, at(0, 1) = s, at(1, 0) = Scalar(-1.0) * s, at(1, 1) = c, at(2, 2) = Scalar(1.0);
       break;
     }
   }

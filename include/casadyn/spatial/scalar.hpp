@@ -27,6 +27,25 @@ struct ScalarTraits {
     using std::cos;
     return cos(x);
   }
+  static Scalar sqrt(const Scalar& x) {
+    using std::sqrt;
+    return sqrt(x);
+  }
+  static Scalar atan2(const Scalar& y, const Scalar& x) {
+    using std::atan2;
+    return atan2(y, x);
+  }
+  // x < y ? then : otherwise, for a condition on values (casadi::if_else on symbols, found by
+  // argument-dependent lookup). On symbols both branches are built and only the taken one is
+  // evaluated, so a NaN in the other (a Taylor series' exact twin at 0) never shows.
+  static Scalar if_less(const Scalar& x, const Scalar& y, const Scalar& then,
+                        const Scalar& otherwise) {
+    if constexpr (is_numeric) {
+      return x < y ? then : otherwise;
+    } else {
+      return if_else(x < y, then, otherwise);
+    }
+  }
   // A pivot of a factorisation must be positive; on numbers, say where it is not.
   // `describe` builds the message only on failure (the numeric path allocates nothing).
   template <class Describe>

@@ -44,8 +44,8 @@ class SymbolicDynamics {
   Expressions build(const FunctionName& f, bool for_derivatives = false) const;
   Expressions derivatives(const FunctionName& f) const;
   Expressions forward_dynamics_derivatives_by_id(const FunctionName& f) const;
-  // The raw q columns of a derivative mapped into the tangent space (docs/design.md).
-  void to_tangent(Expressions& d) const;
+  // The raw configuration columns and rows of a derivative mapped into the tangent space.
+  void to_tangent(const FunctionName& f, Expressions& d) const;
 
   Model model_;
   FunctionNames names_;
