@@ -153,9 +153,18 @@ int run_eval(const EvalOptions& options) {
   } catch (const FunctionNameError& e) {
     throw UsageError(e.what());
   }
-  if (function.derivative != DerivativeForm::none)
+  // Derivatives on the numeric path: the analytical ones, in the tangent space (also the raw
+  // ones where every joint is additive, so that the two are the same).
+  bool additive = true;
+  for (const Body& body : model.bodies)
+    additive = additive && (body.joint.kind == JointKind::revolute ||
+                            body.joint.kind == JointKind::prismatic);
+  const bool derivative = function.derivative != DerivativeForm::none;
+  if (derivative && (!has_analytical_derivatives(function.kind) ||
+                     (function.derivative == DerivativeForm::raw && !additive)))
     throw UsageError("'" + options.function +
-                     "': derivatives are not on the numeric path yet; generate them "
+                     "': the numeric path has the analytical derivatives of inverse and forward "
+                     "dynamics, coriolis and gravity (tangent space) only; generate this one "
                      "(casadyn generate --functions " + names.spelled(function) + ")");
   if (function.spec().needs_forward_dynamics) {
     try {
@@ -173,7 +182,10 @@ int run_eval(const EvalOptions& options) {
   for (int line_number = 1; std::getline(std::cin, line); ++line_number) {
     if (blank(line)) continue;
     try {
-      evaluate(model, data, function, parse_sample(line, inputs), values);
+      if (derivative)
+        evaluate_derivatives(model, data, function, parse_sample(line, inputs), values);
+      else
+        evaluate(model, data, function, parse_sample(line, inputs), values);
       json answer = json::object();
       for (std::size_t k = 0; k < outputs.size(); ++k)
         answer[outputs[k].name] = output_json(outputs[k], values[k]);

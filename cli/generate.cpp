@@ -22,6 +22,7 @@ struct GenerateCliOptions {
   std::string urdf, out, functions, frames, prefix;
   std::string cflags;
   long long max_instructions = GenerateOptions().max_instructions;
+  std::string derivatives_method = "analytical";
   bool floating = false, derivatives = false, no_compile = false, no_cse = false;
 };
 
@@ -67,6 +68,8 @@ int run_generate(const GenerateCliOptions& o) {
   options.derivatives = o.derivatives;
   options.compile = !o.no_compile;
   options.cse = !o.no_cse;
+  options.derivatives_method =
+      o.derivatives_method == "ad" ? DerivativesMethod::ad : DerivativesMethod::analytical;
   if (!o.cflags.empty()) options.policy = CompilePolicy::exactly(o.cflags);
   options.prefix = o.prefix;
   options.max_instructions = o.max_instructions;
@@ -108,6 +111,10 @@ Command add_generate(CLI::App& app) {
   cmd->add_option("--frames", o->frames,
                   "Comma-separated link names for pose_/jacobian_ functions (default: leaf links)");
   cmd->add_flag("--derivatives", o->derivatives, "Also <name>_derivatives for every function");
+  cmd->add_option("--derivatives-method", o->derivatives_method,
+                  "analytical (where a function has them, else AD) or ad (CasADi's AD everywhere)")
+      ->check(CLI::IsMember({"analytical", "ad"}))
+      ->capture_default_str();
   cmd->add_flag("--no-compile", o->no_compile, "Write the C code, do not compile it");
   cmd->add_flag("--no-cse", o->no_cse,
                 "Skip common subexpression elimination (for comparing expression sizes)");

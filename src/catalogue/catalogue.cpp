@@ -76,6 +76,20 @@ Argument resolve(const Model& model, const ArgumentSpec& s) {
 
 }  // namespace
 
+bool has_analytical_derivatives(FunctionKind kind) {
+switch (kind) {
+    case FunctionKind::inverse_dynamics:
+    case FunctionKind::inverse_dynamics_fext:
+    case FunctionKind::forward_dynamics:
+    case FunctionKind::forward_dynamics_fext:
+    case FunctionKind::coriolis:
+    case FunctionKind::gravity:
+      return true;
+    default:
+      return false;
+  }
+}
+
 std::vector<Argument> inputs(const Model& model, const FunctionName& f) {
   std::vector<Argument> args;
   for (const ArgumentSpec& s : f.spec().inputs) args.push_back(resolve(model, s));

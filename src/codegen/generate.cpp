@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 #include "cache.hpp"
 #include "casadyn/codegen/codegen.hpp"
@@ -62,6 +63,7 @@ void check(const casadi::Function& compiled, const casadi::Function& symbolic, s
 struct Built {
   std::string name;      // the catalogue's plain name
   std::string spelling;  // KIND:FRAME[:derivatives], the name that reads one way only
+  std::string method;    // of a derivative: "analytical" or "ad"
   casadi::Function f;
   std::string cflags;
   double estimate = 0;  // estimate_instructions
@@ -132,6 +134,7 @@ class Generator {
   void build_all() {
     SymbolicOptions symbolic;
     symbolic.cse = options_.cse;
+    symbolic.derivatives = options_.derivatives_method;
     const SymbolicDynamics dynamics(model_, symbolic);
     long long total_instructions = 0;  // of the functions kept so far
     for (std::size_t i = 0; i < functions_.size(); ++i) {
@@ -139,8 +142,14 @@ class Generator {
       const std::string plain = names_.plain(name);
       const Clock::time_point t = Clock::now();
       casadi::Function f;
+      std::string method;
       try {
-        f = dynamics.function_as(name, unique_symbol(options_.prefix + plain));
+        const std::string symbol = unique_symbol(options_.prefix + plain);
+        if (name.derivative == DerivativeForm::none) {
+          f = dynamics.function_as(name, symbol);
+        } else {
+          std::tie(f, method) = dynamics.derivative_function(name, symbol);
+        }
       } catch (const ModelError& e) {
         if (!options_.functions.empty()) throw;
         result_.left_out.push_back(plain + ": " + e.what());
@@ -164,7 +173,7 @@ class Generator {
             " (counted after building " + plain + ")");
       const std::string cflags = function_cflags(f, options_.policy);
       if (options_.compile) compile_unit(plain, f, cflags);
-      built_.push_back({plain, names_.spelled(name), f, cflags, estimates_[i]});
+      built_.push_back({plain, names_.spelled(name), method, f, cflags, estimates_[i]});
     }
   }
 
@@ -280,6 +289,7 @@ class Generator {
     for (const Built& b : built_) {
       Json f = function_manifest(b.name, b.f);
       f["spelling"] = b.spelling;
+      if (!b.method.empty()) f["method"] = b.method;
       f["n_instructions_estimate"] = static_cast<long long>(b.estimate);
       if (options_.compile) f["cflags"] = b.cflags;
       f["file"] = b.f.name() + ".casadi";

@@ -132,6 +132,64 @@ SymbolicDynamics::Expressions SymbolicDynamics::forward_dynamics_derivatives_by_
 // A configuration input's columns times Q = d (q (+) dv) / d dv at 0 (nq x nv), a configuration
 // output's rows by P, the tangent variation of a raw one at the output (nv x nq); both block
 // diagonal by joint (model/jcalc.hxx).
+SymbolicDynamics::Expressions SymbolicDynamics::analytical_derivatives(const FunctionName& f) const {
+  const Model& m = model_;
+  Expressions d;
+  std::vector<std::vector<SX>> in;
+  for (const Argument& arg : inputs(m, f)) {
+    d.in_names.push_back(arg.name);
+    d.in.push_back(SX::sym(arg.name, arg.rows, arg.cols));
+    in.push_back(elements(d.in.back()));
+  }
+  Data<SX> data(m);
+  std::vector<std::vector<SX>> out;
+  evaluate_derivatives(m, data, f, in, out);
+  const std::vector<Argument> outs = outputs(m, f);
+  for (std::size_t k = 0; k < outs.size(); ++k) {
+    d.out_names.push_back(outs[k].name);
+    d.out.push_back(matrix(out[k], outs[k].rows, outs[k].cols));
+  }
+  return d;
+}
+
+// The smallest of the ways to build the derivative f, and its method.
+std::pair<casadi::Function, std::string> SymbolicDynamics::derivative_function(
+    const FunctionName& f, const std::string& name) const {
+  auto make = [&](Expressions e, bool tangent) {
+    if (tangent) to_tangent(f, e);
+    const std::vector<SX> out = options_.cse ? SX::cse(e.out) : e.out;
+    return casadi::Function(name, e.in, out, e.in_names, e.out_names);
+  };
+  const bool tangent = f.derivative == DerivativeForm::tangent;
+  casadi::Function best = make(derivatives(f), tangent);
+  if (f.kind == FunctionKind::forward_dynamics || f.kind == FunctionKind::forward_dynamics_fext) {
+    // differentiating through ABA, or the inverse-dynamics relation
+    casadi::Function by_id = make(forward_dynamics_derivatives_by_id(f), tangent);
+    if (by_id.n_nodes() < best.n_nodes()) best = by_id;
+  }
+  std::string method = "ad";
+  if (analytical(f)) {  // tangent already (or raw = tangent: additive joints)
+    casadi::Function a = make(analytical_derivatives(f), false);
+    if (a.n_nodes() <= best.n_nodes()) best = a, method = "analytical";
+  }
+  return {best, method};
+}
+
+std::string SymbolicDynamics::method(const FunctionName& f) const {
+  if (f.derivative == DerivativeForm::none) return "";
+  return derivative_function(f, "f").second;
+}
+
+bool SymbolicDynamics::analytical(const FunctionName& f) const {
+  bool additive = true;
+  for (const Body& body : model_.bodies)
+    additive = additive && (body.joint.kind == JointKind::revolute ||
+                            body.joint.kind == JointKind::prismatic);
+  return options_.derivatives == DerivativesMethod::analytical &&
+         has_analytical_derivatives(f.kind) &&
+         (f.derivative == DerivativeForm::tangent || additive);
+}
+
 void SymbolicDynamics::to_tangent(const FunctionName& f, Expressions& d) const {
   const Model& m = model_;
   bool additive = true;
@@ -175,19 +233,12 @@ casadi::Function SymbolicDynamics::function(const FunctionName& f,
 
 casadi::Function SymbolicDynamics::function_as(const FunctionName& f,
                                                const std::string& name) const {
-  auto make = [&](Expressions e) {
-    if (f.derivative == DerivativeForm::tangent) to_tangent(f, e);
+  if (f.derivative == DerivativeForm::none) {
+    const Expressions e = build(f);
     const std::vector<SX> out = options_.cse ? SX::cse(e.out) : e.out;
     return casadi::Function(name, e.in, out, e.in_names, e.out_names);
-  };
-  if (f.derivative == DerivativeForm::none) return make(build(f));
-  casadi::Function by_ad = make(derivatives(f));
-  if (f.kind == FunctionKind::forward_dynamics || f.kind == FunctionKind::forward_dynamics_fext) {
-    // keep the smaller of differentiating through ABA and the inverse-dynamics relation
-    casadi::Function by_id = make(forward_dynamics_derivatives_by_id(f));
-    if (by_id.n_nodes() < by_ad.n_nodes()) return by_id;
   }
-  return by_ad;
+  return derivative_function(f, name).first;
 }
 
 }  // namespace casadyn

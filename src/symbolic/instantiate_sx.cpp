@@ -1,5 +1,6 @@
 // The algorithms and the catalogue's evaluation on casadi::SX, compiled once.
 #include "casadyn/algorithms/algorithms_impl.hpp"
+#include "casadyn/catalogue/derivatives.hxx"
 #include "casadyn/catalogue/evaluate.hxx"
 #include "casadyn/symbolic/casadi_scalar.hpp"
 
@@ -7,4 +8,7 @@ namespace casadyn {
 CASADYN_ALGORITHMS(, casadi::SX)
 template void evaluate(const Model&, Data<casadi::SX>&, const FunctionName&,
                        const std::vector<Vector<casadi::SX>>&, std::vector<Vector<casadi::SX>>&);
+template void evaluate_derivatives(const Model&, Data<casadi::SX>&, const FunctionName&,
+                                   const std::vector<Vector<casadi::SX>>&,
+                                   std::vector<Vector<casadi::SX>>&);
 }  // namespace casadyn

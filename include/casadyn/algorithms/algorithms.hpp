@@ -80,6 +80,13 @@ Vec3<Scalar> center_of_mass(const Model& model, Data<Scalar>& data, const Vector
 template <class Scalar>
 Transform<Scalar> frame_pose(const Model& model, const Data<Scalar>& data, int frame);
 
+// The derivatives of inverse dynamics in the tangent space (Carpentier & Mansard 2018):
+// data.dtau_dq and data.dtau_dv (nv x nv, column-major), and data.tau; dtau/da is M (crba).
+template <class Scalar>
+void rnea_derivatives(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
+                      const Vector<Scalar>& v, const Vector<Scalar>& a,
+                      const Vector<Scalar>* f_ext = nullptr);
+
 // q (+) dv (nq): per joint additive, SE(3) exponential for floating joints (dv in the child
 // frame), SE(2) for planar ones; Pinocchio's integrate. data.q_next.
 template <class Scalar>

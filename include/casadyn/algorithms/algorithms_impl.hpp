@@ -10,3 +10,4 @@
 #include "casadyn/algorithms/energy.hxx"
 #include "casadyn/algorithms/kinematics.hxx"
 #include "casadyn/algorithms/rnea.hxx"
+#include "casadyn/algorithms/rnea_derivatives.hxx"

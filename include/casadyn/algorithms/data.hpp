@@ -42,6 +42,16 @@ struct Data {
   std::vector<std::array<Scalar, 36>> Bc;   // coriolis_matrix: world-frame 6x6 per body
   std::vector<Motion<Scalar>> Jw, dJw;      // coriolis_matrix: world joint axes and their rates
 
+  // RNEA derivatives (Carpentier & Mansard 2018), world frame: per body the velocity ov,
+  // acceleration oa (gravity included), subtree force oF, composite inertia oYcrb and its
+  // variation doYcrb (six force columns); per dof the world axis oJ and the effects of a
+  // change of that dof on its subtree's motion: dVdq, dAdq, dAdv
+  std::vector<Motion<Scalar>> ov, oa;
+  std::vector<Force<Scalar>> oF;
+  std::vector<Inertia<Scalar>> oYcrb;
+  std::vector<std::array<Force<Scalar>, 6>> doYcrb;
+  std::vector<Motion<Scalar>> oJ, dVdq, dAdq, dAdv;
+
   // Outputs, one meaning each: vectors of size nv, matrices nv x nv column-major.
   std::vector<Scalar> tau;   // rnea, coriolis, gravity
   std::vector<Scalar> ddq;   // aba, forward_dynamics_crba
@@ -52,6 +62,7 @@ struct Data {
   std::vector<Scalar> J;     // frame_jacobian: 6 x nv
   std::vector<Scalar> q_next;  // integrate: nq
   std::vector<Scalar> dv;      // difference: nv
+  std::vector<Scalar> dtau_dq, dtau_dv;  // rnea_derivatives: nv x nv (tangent space)
 };
 
 }  // namespace casadyn

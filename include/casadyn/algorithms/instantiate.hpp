@@ -28,6 +28,9 @@
   EXTERN template Scalar potential_energy(const Model&, Data<Scalar>&, const Vector<Scalar>&); \
   EXTERN template Vec3<Scalar> center_of_mass(const Model&, Data<Scalar>&,                     \
                                               const Vector<Scalar>&);                          \
+  EXTERN template void rnea_derivatives(const Model&, Data<Scalar>&, const Vector<Scalar>&,    \
+                                        const Vector<Scalar>&, const Vector<Scalar>&,           \
+                                        const Vector<Scalar>*);                                 \
   EXTERN template const Vector<Scalar>& integrate(const Model&, Data<Scalar>&,                 \
                                                   const Vector<Scalar>&, const Vector<Scalar>&); \
   EXTERN template const Vector<Scalar>& difference(const Model&, Data<Scalar>&,                \

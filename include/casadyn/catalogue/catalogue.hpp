@@ -113,4 +113,19 @@ void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
 extern template void evaluate(const Model&, Data<double>&, const FunctionName&,
                               const std::vector<Vector<double>>&, std::vector<Vector<double>>&);
 
+// Whether a kind has analytical derivatives (catalogue/derivatives.hxx): inverse and forward
+// dynamics (and _fext), coriolis, gravity. Others are differentiated by CasADi's AD.
+bool has_analytical_derivatives(FunctionKind kind);
+
+// The tangent-space derivatives of f by the analytical algorithms, as outputs(model, f) with
+// f.derivative = tangent; `in` as evaluate's. Throws std::invalid_argument for a kind
+// without analytical derivatives.
+template <class Scalar>
+void evaluate_derivatives(const Model& model, Data<Scalar>& data, const FunctionName& f,
+                          const std::vector<Vector<Scalar>>& in, std::vector<Vector<Scalar>>& out);
+
+extern template void evaluate_derivatives(const Model&, Data<double>&, const FunctionName&,
+                                          const std::vector<Vector<double>>&,
+                                          std::vector<Vector<double>>&);
+
 }  // namespace casadyn

@@ -20,6 +20,7 @@
 #include "casadyn/catalogue/names.hpp"
 #include "casadyn/codegen/compile_policy.hpp"
 #include "casadyn/model/model.hpp"
+#include "casadyn/symbolic/dynamics.hpp"
 
 namespace casadyn {
 
@@ -34,6 +35,8 @@ struct GenerateOptions {
   bool derivatives = false;  // also <name>_derivatives for every function
   bool compile = true;       // lib<robot>.so, loaded back and checked
   bool cse = true;           // CasADi's common subexpression elimination on every function
+  // analytical derivatives where a function has them (manifest functions[].method)
+  DerivativesMethod derivatives_method = DerivativesMethod::analytical;
   CompilePolicy policy;      // the flags of each function (codegen/compile_policy.hpp)
   // In the default set (`functions` empty), derivatives of matrix outputs (mass_matrix,
   // coriolis_matrix) bigger than this many instructions are left out, with a message.

@@ -14,4 +14,7 @@ CASADYN_ALGORITHMS(extern, casadi::SX)
 extern template void evaluate(const Model&, Data<casadi::SX>&, const FunctionName&,
                               const std::vector<Vector<casadi::SX>>&,
                               std::vector<Vector<casadi::SX>>&);
+extern template void evaluate_derivatives(const Model&, Data<casadi::SX>&, const FunctionName&,
+                                          const std::vector<Vector<casadi::SX>>&,
+                                          std::vector<Vector<casadi::SX>>&);
 }  // namespace casadyn

@@ -9,6 +9,7 @@
 #include <casadi/casadi.hpp>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "casadyn/catalogue/names.hpp"
@@ -16,8 +17,14 @@
 
 namespace casadyn {
 
+// How derivatives are built: analytical, the smaller of the analytical algorithms
+// (catalogue/derivatives.hxx, where a function has them) and CasADi's AD through the function;
+// or AD only.
+enum class DerivativesMethod { analytical, ad };
+
 struct SymbolicOptions {
   bool cse = true;  // CasADi's common subexpression elimination on every function
+  DerivativesMethod derivatives = DerivativesMethod::analytical;
 };
 
 class SymbolicDynamics {
@@ -35,6 +42,14 @@ class SymbolicDynamics {
   // The same function under another casadi::Function name (generate: a symbol made unique).
   casadi::Function function_as(const FunctionName& f, const std::string& function_name) const;
 
+  // The method the derivative f is built with ("analytical" or "ad"; "" for no derivative).
+  std::string method(const FunctionName& f) const;
+  // The derivative f under that name, and its method: the smallest (n_nodes) of CasADi's AD
+  // through the function (for forward dynamics also through -M^-1 dID) and, where the function
+  // has them and the method is analytical, the analytical derivatives.
+  std::pair<casadi::Function, std::string> derivative_function(const FunctionName& f,
+                                                               const std::string& name) const;
+
   const Model& model() const { return model_; }
   const FunctionNames& names() const { return names_; }
 
@@ -44,6 +59,8 @@ class SymbolicDynamics {
   Expressions build(const FunctionName& f, bool for_derivatives = false) const;
   Expressions derivatives(const FunctionName& f) const;
   Expressions forward_dynamics_derivatives_by_id(const FunctionName& f) const;
+  Expressions analytical_derivatives(const FunctionName& f) const;
+  bool analytical(const FunctionName& f) const;  // f has analytical derivatives to build
   // The raw configuration columns and rows of a derivative mapped into the tangent space.
   void to_tangent(const FunctionName& f, Expressions& d) const;
 
