@@ -82,6 +82,7 @@ switch (kind) {
     case FunctionKind::inverse_dynamics_fext:
     case FunctionKind::forward_dynamics:
     case FunctionKind::forward_dynamics_fext:
+    case FunctionKind::forward_dynamics_crba:
     case FunctionKind::coriolis:
     case FunctionKind::gravity:
       return true;

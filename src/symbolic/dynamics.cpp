@@ -153,6 +153,10 @@ SymbolicDynamics::Expressions SymbolicDynamics::analytical_derivatives(const Fun
 }
 
 // The smallest of the ways to build the derivative f, and its method.
+namespace {
+constexpr casadi_int kTryAdBelow = 20000;  // nodes of the analytical derivative
+}  // namespace
+
 std::pair<casadi::Function, std::string> SymbolicDynamics::derivative_function(
     const FunctionName& f, const std::string& name) const {
   auto make = [&](Expressions e, bool tangent) {
@@ -161,16 +165,21 @@ std::pair<casadi::Function, std::string> SymbolicDynamics::derivative_function(
     return casadi::Function(name, e.in, out, e.in_names, e.out_names);
   };
   const bool tangent = f.derivative == DerivativeForm::tangent;
-  casadi::Function best = make(derivatives(f), tangent);
+  casadi::Function best;
+  std::string method;
+  if (analytical(f)) {  // tangent already (or raw = tangent: additive joints)
+    best = make(analytical_derivatives(f), false), method = "analytical";
+    // AD is tried too where that is cheap: on small functions it is sometimes smaller (UR5's
+    // gravity: 170 nodes against 409), on large ones never in the robots measured
+    if (best.n_nodes() > kTryAdBelow) return {best, method};
+  }
+  auto keep = [&](const casadi::Function& g, const char* how) {
+    if (best.is_null() || g.n_nodes() < best.n_nodes()) best = g, method = how;
+  };
+  keep(make(derivatives(f), tangent), "ad");
   if (f.kind == FunctionKind::forward_dynamics || f.kind == FunctionKind::forward_dynamics_fext) {
     // differentiating through ABA, or the inverse-dynamics relation
-    casadi::Function by_id = make(forward_dynamics_derivatives_by_id(f), tangent);
-    if (by_id.n_nodes() < best.n_nodes()) best = by_id;
-  }
-  std::string method = "ad";
-  if (analytical(f)) {  // tangent already (or raw = tangent: additive joints)
-    casadi::Function a = make(analytical_derivatives(f), false);
-    if (a.n_nodes() <= best.n_nodes()) best = a, method = "analytical";
+    keep(make(forward_dynamics_derivatives_by_id(f), tangent), "ad");
   }
   return {best, method};
 }

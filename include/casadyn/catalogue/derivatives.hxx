@@ -61,8 +61,11 @@ void evaluate_derivatives(const Model& model, Data<Scalar>& data, const Function
       out = {data.dtau_dq};
       return;
     case K::forward_dynamics:
-    case K::forward_dynamics_fext: {
-      const Vector<Scalar> acc = aba(model, data, in[0], in[1], in[2], f_ext);
+    case K::forward_dynamics_fext:
+    case K::forward_dynamics_crba: {  // the same function as forward_dynamics
+      const Vector<Scalar> acc = f.kind == K::forward_dynamics_crba
+                                     ? forward_dynamics_crba(model, data, in[0], in[1], in[2])
+                                     : aba(model, data, in[0], in[1], in[2], f_ext);
       detail::rnea_derivatives(model, data, in[0], in[1], acc, f_ext, data.a_gravity);
       crba(model, data, in[0]);
       ltdl_factor(model, data);
