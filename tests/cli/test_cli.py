@@ -15,7 +15,7 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BIN = os.environ.get("CASADYN_BIN", str(ROOT / "build" / "casadyn"))
 UR5 = str(ROOT / "models" / "paper" / "ur5_mod.urdf")
-CORPUS = ROOT / "tests" / "urdf_corpus"
+CORPUS = ROOT / "tests" / "urdf" / "corpus"
 WARN = str(CORPUS / "warn" / "lower_above_upper.urdf")  # two warnings, singular forward dynamics
 UR5_JOINTS = ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
               "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]

@@ -13,3 +13,8 @@ target_link_libraries(consumer_core PRIVATE casadyn::core)
 # The whole library, with CasADi.
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE casadyn::casadyn)
+
+# Warnings are errors in the consumer's sources; the installed headers come through imported
+# targets (-isystem), as a user's build sees them.
+target_compile_options(consumer_core PRIVATE -Wall -Wextra -Werror)
+target_compile_options(consumer PRIVATE -Wall -Wextra -Werror)

@@ -146,8 +146,8 @@ const Generated& mixed() {
     o.functions = SymbolicDynamics::dynamics_names();
     const std::vector<std::string> frames = SymbolicDynamics(m).frame_function_names(m.leaf_links());
     o.functions.insert(o.functions.end(), frames.begin(), frames.end());
-    for (const std::string& f : {"inverse_dynamics_fext", "forward_dynamics", "mass_matrix", "kinetic_energy"})
-      o.functions.push_back(f + "_derivatives");
+    for (const char* f : {"inverse_dynamics_fext", "forward_dynamics", "mass_matrix", "kinetic_energy"})
+      o.functions.push_back(std::string(f) + "_derivatives");
     o.functions.push_back(frames.at(1) + "_derivatives");  // jacobian_<first leaf>
     o.cflags = "-O1";
     return generate_into("tests/models/mixed_joints.urdf", true, fresh_dir("mixed"), o);

@@ -19,7 +19,7 @@ using namespace casadyn::urdf;
 namespace {
 
 const fs::path kSource = CASADYN_SOURCE_DIR;
-const fs::path kCorpus = kSource / "tests" / "urdf_corpus";
+const fs::path kCorpus = kSource / "tests" / "urdf" / "corpus";
 
 const char* kTwoLinks = R"(<robot name="r">
   <link name="a"/>

@@ -41,12 +41,6 @@ std::vector<double> cholesky_solve(std::vector<double> M, int n, std::vector<dou
   return b;
 }
 
-double norm(const std::vector<double>& x) {
-  double s = 0;
-  for (double e : x) s += e * e;
-  return std::sqrt(s);
-}
-
 double relative_diff(const std::vector<double>& x, const std::vector<double>& y) {
   return test::max_diff(x, y) / std::max(test::max_abs(x), test::max_abs(y));
 }
