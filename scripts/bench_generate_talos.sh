@@ -6,7 +6,7 @@
 # Usage: scripts/bench_generate_talos.sh [OUT_DIR]   (the results go in docs/generate.md)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-urdf="${TALOS_URDF:-$(ls "$root"/.venv/lib/python3.*/site-packages/cmeel.prefix/share/example-robot-data/robots/talos_data/robots/talos_reduced.urdf | head -1)}"
+urdf="${TALOS_URDF:-$("$root/.venv/bin/python" "$root/scripts/robot_data.py" talos_data/robots/talos_reduced.urdf)}"
 out="${1:-$(mktemp -d /tmp/casadyn-talos-XXXXXX)}"
 rm -rf "$out"
 log="$(mktemp)"

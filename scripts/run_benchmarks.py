@@ -20,8 +20,10 @@ import time
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SITE = glob.glob(os.path.join(ROOT, ".venv/lib/python3.*/site-packages"))
-ROBOT_DATA = os.path.join(SITE[0] if SITE else "", "cmeel.prefix/share/example-robot-data/robots")
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from robot_data import robot_data_dir  # noqa: E402  (example-robot-data of this Python)
+
+ROBOT_DATA = str(robot_data_dir())
 BENCH = os.path.join(ROOT, "build", "casadyn-bench")
 CHAINS = os.path.join(ROOT, "build", "models", "chains")
 

@@ -13,10 +13,11 @@ namespace casadyn::test {
 
 inline std::string source_path(const std::string& rel) { return std::string(CASADYN_SOURCE_DIR) + "/" + rel; }
 
-// example-robot-data, installed into the project's .venv by setup.sh
-inline std::string robot_data(const std::string& rel) {
-  return source_path(".venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/" + rel);
-}
+inline std::string binary_path(const std::string& rel) { return std::string(CASADYN_BINARY_DIR) + "/" + rel; }
+
+// example-robot-data's robots/ folder (installed by setup.sh in the project's Python
+// environment): CMake's CASADYN_ROBOT_DATA, cmake/CasadynPeers.cmake.
+inline std::string robot_data(const std::string& rel) { return std::string(CASADYN_ROBOT_DATA) + "/" + rel; }
 
 struct RobotCase {
   std::string label, path;
@@ -38,8 +39,8 @@ inline std::vector<RobotCase> robot_cases() {
       {"anymal", robot_data("anymal_b_simple_description/robots/anymal.urdf"), true},
       {"mixed_joints", source_path("tests/models/mixed_joints.urdf")},
       {"mixed_joints_floating", source_path("tests/models/mixed_joints.urdf"), true},
-      {"chain7", std::string(CASADYN_BINARY_DIR) + "/models/chains/chain_7dof.urdf"},
-      {"chain30", std::string(CASADYN_BINARY_DIR) + "/models/chains/chain_30dof.urdf"},
+      {"chain7", binary_path("models/chains/chain_7dof.urdf")},
+      {"chain30", binary_path("models/chains/chain_30dof.urdf")},
   };
 }
 

@@ -526,9 +526,7 @@ TEST(UrdfRobots, PaperRobots) {
 }
 
 TEST(UrdfRobots, ExampleRobotData) {
-  const fs::path dir = kSource /
-                       ".venv/lib/python3.11/site-packages/cmeel.prefix/share/"
-                       "example-robot-data/robots";
+  const fs::path dir = CASADYN_ROBOT_DATA;  // CMake's, cmake/CasadynPeers.cmake
   struct Case {
     const char* path;
     std::size_t links, joints, warnings;
