@@ -78,7 +78,7 @@ TEST(Edges, ConfigurationsAtJointLimits) {
         test::source_path("tests/models/mixed_joints.urdf")}) {
     const Model model = Model::from_file(path);
     test::Sampler s(model, 3);
-    const std::vector<double> v = s.v(), tau = s.v();
+    const std::vector<double> v = s.v(), tau = s.tau();
     for (int pattern = 0; pattern < 3; ++pattern) {
       std::vector<double> q = s.q();
       int limited = 0;
@@ -134,8 +134,9 @@ TEST(Edges, StretchedUr5IsKinematicallySingularButDynamicsAreRegular) {
   const double det_generic = determinant6(frame_jacobian(model, data, q_generic, tool, JacobianFrame::world));
   EXPECT_LT(std::abs(det_singular), 1e-12 * std::abs(det_generic));
   test::Sampler s(model, 5);
-  expect_identities(model, q, s.v(), s.v(), 1e-10, 1e-13);
-  expect_identities(model, q, std::vector<double>(6, 0.0), s.v(), 1e-10, 1e-13);
+  const std::vector<double> v = s.v(), tau = s.tau(), tau_at_rest = s.tau();
+  expect_identities(model, q, v, tau, 1e-10, 1e-13);
+  expect_identities(model, q, std::vector<double>(6, 0.0), tau_at_rest, 1e-10, 1e-13);
 }
 
 // --- masses from 1e-6 to 1e4 kg --------------------------------------------------------------
@@ -176,7 +177,7 @@ TEST(Edges, MassesFromMicrogramsToTonnesInOneChain) {
     EXPECT_NEAR(model.bodies.front().mass, heavy_first ? 1e4 : 1e-6, 1e-18);
     test::Sampler s(model, 11);
     for (int trial = 0; trial < 5; ++trial) {
-      const std::vector<double> q = s.q(), v = s.v(), tau = s.v();
+      const std::vector<double> q = s.q(), v = s.v(), tau = s.tau();
       Data<double> data(model);
       std::vector<double> M = crba(model, data, q);
       ltdl_factor(model, data);
@@ -231,7 +232,7 @@ TEST(Edges, FloatingBaseQuaternionIsUsedAsGiven) {
   const Model model = Model::from_file(test::source_path("tests/models/mixed_joints.urdf"), options);
   ASSERT_EQ(model.bodies[0].joint.kind, JointKind::floating);
   test::Sampler s(model, 17);
-  const std::vector<double> q_unit = s.q(), v = s.v(), a = s.v();
+  const std::vector<double> q_unit = s.q(), v = s.v(), a = s.a();
   const double* u = q_unit.data() + 3;
   ASSERT_NEAR(u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + u[3] * u[3], 1.0, 1e-15);
   const Mat3<double> R_unit = detail::rotation_of_quaternion(u[0], u[1], u[2], u[3]);
@@ -289,7 +290,7 @@ TEST(Edges, NanInputsToTheNumericPath) {
   const Model model = Model::from_file(ur5_path());
   Data<double> data(model);
   test::Sampler s(model, 19);
-  const std::vector<double> q = s.q(), v = s.v(), a = s.v();
+  const std::vector<double> q = s.q(), v = s.v(), a = s.a();
   std::vector<double> q_nan = q, v_nan = v, a_nan = a;
   q_nan[2] = kNaN, v_nan[0] = kNaN, a_nan[5] = kNaN;
 

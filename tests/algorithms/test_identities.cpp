@@ -31,7 +31,7 @@ class Identities : public ::testing::TestWithParam<test::RobotCase> {
 TEST_P(Identities, MassMatrixIsSymmetricPositiveDefiniteAndEqualsRneaColumns) {
   const Model& model = *model_;
   Data<double> data(model);
-  test::Sampler s(model);
+  test::Sampler s(model, 42);
   const std::vector<double> zero(model.nv, 0.0);
   for (int n = 0; n < kSamples; ++n) {
     const std::vector<double> q = s.q();
@@ -54,9 +54,9 @@ TEST_P(Identities, MassMatrixIsSymmetricPositiveDefiniteAndEqualsRneaColumns) {
 TEST_P(Identities, ForwardAndInverseDynamicsInvertEachOther) {
   const Model& model = *model_;
   Data<double> data(model);
-  test::Sampler s(model);
+  test::Sampler s(model, 42);
   for (int n = 0; n < kSamples; ++n) {
-    const std::vector<double> q = s.q(), v = s.v(), a = s.v(), fext = s.vector(6 * model.nb());
+    const std::vector<double> q = s.q(), v = s.v(), a = s.a(), fext = s.vector(6 * model.nb());
     const std::vector<double> tau = rnea(model, data, q, v, a);
     expect_close(aba(model, data, q, v, tau), a, 1e-8, "ABA(RNEA(a))");
     expect_close(forward_dynamics_crba(model, data, q, v, tau), a, 1e-8, "FD_CRBA(RNEA(a))");
@@ -71,7 +71,7 @@ TEST_P(Identities, ForwardAndInverseDynamicsInvertEachOther) {
 TEST_P(Identities, CoriolisMatrixFactorsTheCoriolisVectorAndMdot) {
   const Model& model = *model_;
   Data<double> data(model);
-  test::Sampler s(model);
+  test::Sampler s(model, 42);
   const double h = 1e-6;
   for (int n = 0; n < kSamples; ++n) {
     const std::vector<double> q = s.q(), v = s.v();
@@ -99,10 +99,10 @@ TEST_P(Identities, CoriolisMatrixFactorsTheCoriolisVectorAndMdot) {
 TEST_P(Identities, EnergiesMatchTheMassMatrixAndPowerBalance) {
   const Model& model = *model_;
   Data<double> data(model);
-  test::Sampler s(model);
+  test::Sampler s(model, 42);
   const double h = 1e-6;
   for (int n = 0; n < kSamples; ++n) {
-    const std::vector<double> q = s.q(), v = s.v(), tau = s.v();
+    const std::vector<double> q = s.q(), v = s.v(), tau = s.tau();
     const std::vector<double> M = crba(model, data, q);
     double vMv = 0;
     for (int r = 0; r < model.nv; ++r)
@@ -131,7 +131,7 @@ TEST_P(Identities, EnergiesMatchTheMassMatrixAndPowerBalance) {
 TEST_P(Identities, GravityIsTheGradientOfPotentialEnergy) {
   const Model& model = *model_;
   Data<double> data(model);
-  test::Sampler s(model);
+  test::Sampler s(model, 42);
   const double h = 1e-6;
   const std::vector<double> zero(model.nv, 0.0);
   for (int n = 0; n < kSamples; ++n) {
@@ -151,7 +151,7 @@ TEST_P(Identities, GravityIsTheGradientOfPotentialEnergy) {
 TEST_P(Identities, JacobiansGiveFrameVelocities) {
   const Model& model = *model_;
   Data<double> data(model);
-  test::Sampler s(model);
+  test::Sampler s(model, 42);
   const double h = 1e-6;
   for (int n = 0; n < 10; ++n) {
     const std::vector<double> q = s.q(), v = s.v();
@@ -194,7 +194,7 @@ TEST(FloatingBase, MassMatrixIndependentOfBasePosition) {
     options.floating_base = true;
     const Model model = Model::from_file(c.path, options);
     Data<double> data(model);
-    test::Sampler s(model);
+    test::Sampler s(model, 42);
     for (int n = 0; n < 10; ++n) {
       std::vector<double> q = s.q();
       const std::vector<double> M = crba(model, data, q);
@@ -223,7 +223,7 @@ TEST(FixedJoint, EqualsRevoluteHeldAtZero) {
     return y;
   };
   for (int n = 0; n < 20; ++n) {
-    const std::vector<double> q = s.q(), v = s.v(), a = s.v();
+    const std::vector<double> q = s.q(), v = s.v(), a = s.a();
     const std::vector<double> tau_r = rnea(mr, dr, q, v, a);
     std::vector<double> tau_f = rnea(mf, df, expand(q), expand(v), expand(a));
     tau_f.erase(tau_f.begin() + held);

@@ -234,7 +234,7 @@ TEST(Codegen, PlainCProgramCallsTheGeneratedApi) {
   const std::string build_out = run(build, &status);
   ASSERT_EQ(status, 0) << build << "\n" << build_out;
   test::Sampler s(g.model, 9);
-  const std::vector<double> q = s.q(), v = s.v(), a = s.v();
+  const std::vector<double> q = s.q(), v = s.v(), a = s.a();
   std::ostringstream command;
   command.precision(17);
   command << exe.string();

@@ -124,8 +124,8 @@ TEST(Model, NumericPathAllocatesNothingPerCall) {
   options.floating_base = true;
   const Model model = Model::from_file(test::source_path("tests/models/mixed_joints.urdf"), options);
   Data<double> data(model);
-  test::Sampler s(model);
-  const std::vector<double> q = s.q(), v = s.v(), a = s.v(), f = s.vector(6 * model.nb());
+  test::Sampler s(model, 42);
+  const std::vector<double> q = s.q(), v = s.v(), a = s.a(), f = s.vector(6 * model.nb());
   // warm up: the first crba and coriolis_matrix size the dense M and C
   rnea(model, data, q, v, a, &f);
   crba(model, data, q);

@@ -6,6 +6,8 @@
 // casadyn's `jacobian_<tip>`). Trees go through TreeIdSolver_RNE (tau with f_ext; M column by
 // column as ID(q, 0, e_i) without gravity; C v; g) and TreeFkSolverPos_recursive (every link).
 // Joints are mapped by name. Pass: |casadyn - KDL| <= 1e-9 (1 + max |KDL|) on every sample.
+// Samples: the shared sampler (tests/support/sampler.hpp, seed 7), v in [-2, 2], a in [-3, 3],
+// f_ext in [-5, 5], as the Python cross-checks.
 //
 // What KDL cannot represent, and what is compared instead:
 // - floating base (KDL has none): talos, solo12 and anymal are compared with a fixed base;
@@ -37,19 +39,18 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "casadyn/algorithms/algorithms.hpp"
 #include "casadyn/model/model.hpp"
+#include "sampler.hpp"
 
 namespace {
 
 using Vec = std::vector<double>;
 constexpr double kTol = 1e-9;
-constexpr double kPi = 3.14159265358979323846;
 
 struct Case {
   std::string name, path;
@@ -151,32 +152,27 @@ struct Mapping {
   std::vector<int> held;      // casadyn bodies whose joints KDL made fixed (held at 0)
 };
 
-// A random configuration in casadyn's layout, KDL-held joints at their neutral value.
-Vec random_q(const casadyn::Model& model, const Mapping& map, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(0, 1);
-  Vec q(model.nq, 0.0);
-  for (int b = 0; b < model.nb(); ++b) {
+// A configuration from the shared sampler, the joints KDL holds at their neutral value (0,
+// the identity quaternion).
+Vec random_q(const casadyn::Model& model, const Mapping& map, casadyn::test::Sampler& sampler) {
+  Vec q = sampler.q();
+  for (int b : map.held) {
     const casadyn::JointModel& j = model.bodies[b].joint;
-    if (std::find(map.held.begin(), map.held.end(), b) != map.held.end()) {
-      if (j.kind == casadyn::JointKind::floating) q[j.idx_q + 6] = 1.0;
-      continue;
-    }
-    double lo = j.kind == casadyn::JointKind::prismatic ? -0.5 : -kPi;
-    double hi = -lo;
-    if (j.limit.lower && j.limit.upper && *j.limit.upper > *j.limit.lower &&
-        *j.limit.upper - *j.limit.lower <= 2 * kPi) {
-      lo = *j.limit.lower;
-      hi = *j.limit.upper;
-    }
-    q[j.idx_q] = lo + (hi - lo) * u(rng);
+    std::fill(q.begin() + j.idx_q, q.begin() + j.idx_q + j.nq, 0.0);
+    if (j.kind == casadyn::JointKind::floating) q[j.idx_q + 6] = 1.0;
   }
   return q;
 }
 
-Vec random_v(const Mapping& map, int nv, double scale, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(-scale, scale);
-  Vec v(nv, 0.0);
-  for (int k : map.kdl_to_v) v[k] = u(rng);
+// A velocity or acceleration in [-scale, scale] from the shared sampler, 0 at the joints
+// KDL holds.
+Vec random_v(const casadyn::Model& model, const Mapping& map, double scale,
+             casadyn::test::Sampler& sampler) {
+  Vec v = sampler.v(scale);
+  for (int b : map.held) {
+    const casadyn::JointModel& j = model.bodies[b].joint;
+    std::fill(v.begin() + j.idx_v, v.begin() + j.idx_v + j.nv, 0.0);
+  }
   return v;
 }
 
@@ -251,17 +247,21 @@ Mapping map_joints(const casadyn::Model& model, const std::map<std::string, int>
   return map;
 }
 
+// Wrenches in [-5, 5] from the shared sampler on every body but those of the joints KDL
+// holds, as casadyn's f_ext (6 x nb) and KDL's map by segment.
 std::map<std::string, KDL::Wrench> random_wrenches(const casadyn::Model& model,
                                                    const Mapping& map, Vec& f_ext,
-                                                   std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(-5, 5);
+                                                   casadyn::test::Sampler& sampler) {
+  f_ext = sampler.vector(6 * model.nb(), 5);
   std::map<std::string, KDL::Wrench> out;
-  f_ext.assign(6 * model.nb(), 0.0);
   for (int b = 0; b < model.nb(); ++b) {
-    if (std::find(map.held.begin(), map.held.end(), b) != map.held.end()) continue;
+    if (std::find(map.held.begin(), map.held.end(), b) != map.held.end()) {
+      std::fill(f_ext.begin() + 6 * b, f_ext.begin() + 6 * b + 6, 0.0);
+      continue;
+    }
     KDL::Wrench w;
-    for (int k = 0; k < 3; ++k) w.force(k) = f_ext[6 * b + k] = u(rng);
-    for (int k = 0; k < 3; ++k) w.torque(k) = f_ext[6 * b + 3 + k] = u(rng);
+    for (int k = 0; k < 3; ++k) w.force(k) = f_ext[6 * b + k];
+    for (int k = 0; k < 3; ++k) w.torque(k) = f_ext[6 * b + 3 + k];
     out[model.bodies[b].name] = w;  // KDL: on segment <child link>, in its frame, about its origin
   }
   return out;
@@ -277,7 +277,7 @@ TEST_P(KdlCrossCheck, MatchesCasadyn) {
   ASSERT_TRUE(kdl_parser::treeFromFile(c.path, tree)) << c.path;
   const KDL::Vector g(model.gravity[0], model.gravity[1], model.gravity[2]);
   const int nv = model.nv, n_samples = env_int("CASADYN_KDL_SAMPLES", 20);
-  std::mt19937_64 rng(7);
+  casadyn::test::Sampler sampler(model, 7);
   Report report(c.name);
 
   if (!c.tip.empty()) {  // ---- a chain: it must hold every moving joint
@@ -300,10 +300,10 @@ TEST_P(KdlCrossCheck, MatchesCasadyn) {
     KDL::ChainJntToJacSolver jac(chain);
     const unsigned n = chain.getNrOfJoints();
     for (int s = 0; s < n_samples; ++s) {
-      const Vec q = random_q(model, map, rng), v = random_v(map, nv, 2, rng),
-                a = random_v(map, nv, 3, rng);
+      const Vec q = random_q(model, map, sampler), v = random_v(model, map, 2, sampler),
+                a = random_v(model, map, 3, sampler);
       Vec f_ext;
-      auto wrenches = random_wrenches(model, map, f_ext, rng);
+      auto wrenches = random_wrenches(model, map, f_ext, sampler);
       KDL::Wrenches kf(chain.getNrOfSegments(), KDL::Wrench::Zero()),
           kzero(chain.getNrOfSegments(), KDL::Wrench::Zero());
       for (unsigned i = 0; i < chain.getNrOfSegments(); ++i) {
@@ -372,10 +372,10 @@ TEST_P(KdlCrossCheck, MatchesCasadyn) {
   KDL::TreeFkSolverPos_recursive fk(tree);
   const KDL::WrenchMap none;
   for (int s = 0; s < n_samples; ++s) {
-    const Vec q = random_q(model, map, rng), v = random_v(map, nv, 2, rng),
-              a = random_v(map, nv, 3, rng);
+    const Vec q = random_q(model, map, sampler), v = random_v(model, map, 2, sampler),
+              a = random_v(model, map, 3, sampler);
     Vec f_ext;
-    const KDL::WrenchMap wrenches = random_wrenches(model, map, f_ext, rng);
+    const KDL::WrenchMap wrenches = random_wrenches(model, map, f_ext, sampler);
     const KDL::JntArray kq = q_to_kdl(map, q), kv = to_kdl(map, v), ka = to_kdl(map, a),
                         zero(n);
     KDL::JntArray tau(n), tau_f(n), cv(n), gq(n);

@@ -1,13 +1,15 @@
-// Shared helpers of the C++ tests: model paths, seeded random states, q-velocity maps.
+// Shared helpers of the C++ tests: model paths, the test robots, the seeded sampler
+// (sampler.hpp), q-velocity maps, vector norms.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "casadyn/algorithms/algorithms.hpp"
 #include "casadyn/algorithms/jcalc.hxx"
+#include "sampler.hpp"
 
 namespace casadyn::test {
 
@@ -43,44 +45,6 @@ inline std::vector<RobotCase> robot_cases() {
       {"chain30", binary_path("models/chains/chain_30dof.urdf")},
   };
 }
-
-class Sampler {
- public:
-  explicit Sampler(const Model& model, unsigned seed = 42) : model_(model), rng_(seed) {}
-
-  // q within the joint limits (or [-pi, pi]); a random unit quaternion for floating joints.
-  std::vector<double> q() {
-    std::vector<double> q(model_.nq);
-    for (const Body& b : model_.bodies) {
-      const JointModel& j = b.joint;
-      double* x = q.data() + j.idx_q;
-      if (j.kind == JointKind::floating) {
-        for (int k = 0; k < 3; ++k) x[k] = uniform(-1, 1);
-        double n = 0;
-        for (int k = 3; k < 7; ++k) x[k] = normal(), n += x[k] * x[k];
-        for (int k = 3; k < 7; ++k) x[k] /= std::sqrt(n);
-      } else {
-        for (int k = 0; k < j.nq; ++k) {
-          const bool limited = j.nq == 1 && j.limit.lower && j.limit.upper && *j.limit.lower < *j.limit.upper;
-          x[k] = limited ? uniform(*j.limit.lower, *j.limit.upper) : uniform(-M_PI, M_PI);
-        }
-      }
-    }
-    return q;
-  }
-  std::vector<double> v() { return vector(model_.nv); }
-  std::vector<double> vector(int n) {
-    std::vector<double> x(n);
-    for (double& e : x) e = normal();
-    return x;
-  }
-
- private:
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
-  double normal() { return std::normal_distribution<double>(0, 1)(rng_); }
-  const Model& model_;
-  std::mt19937 rng_;
-};
 
 // dq/dt for velocity v (v is not qdot for floating and planar joints).
 inline std::vector<double> q_rate(const Model& model, const std::vector<double>& q, const std::vector<double>& v) {

@@ -53,7 +53,7 @@ class Symbolic : public ::testing::TestWithParam<Case> {
     dynamics_ = std::make_unique<SymbolicDynamics>(*model_);
   }
   std::map<std::string, std::vector<double>> sample(test::Sampler& s) const {
-    return {{"q", s.q()}, {"v", s.v()}, {"a", s.v()}, {"tau", s.v()}, {"f_ext", s.vector(6 * model_->nb())}};
+    return {{"q", s.q()}, {"v", s.v()}, {"a", s.a()}, {"tau", s.tau()}, {"f_ext", s.vector(6 * model_->nb())}};
   }
   std::unique_ptr<Model> model_;
   std::unique_ptr<SymbolicDynamics> dynamics_;

@@ -26,7 +26,7 @@ TEST(SymbolicRnea, EqualsTheDoublePathOnFloatingMixedJoints) {
 
   Data<double> data(model);
   test::Sampler s(model, 11);
-  const std::vector<double> qn = s.q(), vn = s.v(), an = s.v(), fn = s.vector(6 * model.nb());
+  const std::vector<double> qn = s.q(), vn = s.v(), an = s.a(), fn = s.vector(6 * model.nb());
   const std::vector<double> expected = rnea(model, data, qn, vn, an, &fn);
   const std::vector<casadi::DM> out = id(std::vector<casadi::DM>{qn, vn, an, fn});
   const std::vector<double> got = out.at(0).nonzeros();
