@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The long validation (outside CI): casadyn against Pinocchio, PyBullet and KDL.
 
-Every robot of tests/peers/conftest.py and all 60 generated chains, every catalogue function
+Every robot of scripts/crosscheck.py and all 60 generated chains, every catalogue function
 each peer has, every link's frame functions, 1000 samples (fixed seeds). Writes
 docs/accuracy.md. The CI versions of the same checks are tests/peers/ (20 samples).
 
@@ -25,9 +25,10 @@ import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests" / "peers"))
-import conftest as peers  # noqa: E402  (shared helpers; imports no pytest)
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import crosscheck as peers  # noqa: E402  (shared with the tests' conftest; imports no pytest)
+
+ROOT = peers.ROOT
 
 
 def kdl_results(samples: int, exe: Path) -> list[peers.Result]:
@@ -159,7 +160,7 @@ def write_markdown(results: list[peers.Result], out: Path, samples: int, elapsed
     if principal:
         L.append("## PyBullet on the chains rewritten in principal axes (diagnosis)\n")
         L.append("The same chains with each inertia tensor written in its principal axes "
-                 "(`conftest.principal_axes_urdf`); casadyn's numbers are identical on both "
+                 "(`crosscheck.principal_axes_urdf`); casadyn's numbers are identical on both "
                  "files, PyBullet's change (see the notes).\n")
         L.append("| function | peer | max abs | rel | worst N |")
         L.append("|---|---|---|---|---|")
@@ -233,8 +234,8 @@ everything but forward dynamics, where M⁻¹ amplifies it: **Baxter's `forward_
 criterion) on 1000 samples**, while the residual ID(FD(τ)) − τ stays at 2.7e-11. The snap is
 the whole cause: applying the same snap to the Pinocchio model's joint and frame placements
 brings the difference to 1.5e-13 (4.2e-14 relative) on the same 1000 samples. Minimal
-reproduction: `.venv/bin/python` with `tests/peers` on the path,
-`conftest.pinocchio_results(conftest.robot_by_name("baxter"), 1000,
+reproduction: `.venv/bin/python` with `scripts` on the path,
+`crosscheck.pinocchio_results(crosscheck.robot_by_name("baxter"), 1000,
 functions=["forward_dynamics"])`. Whether to keep the snap (it helps the symbolic
 expressions) or to snap only in the symbolic path is casadyn's call; this table reports it as
 a failure rather than loosening the criterion.

@@ -8,8 +8,8 @@
 #   hostile/     the command line on hostile input (pytest)
 #   peers/       cross-checks against Pinocchio, KDL and PyBullet
 #   install/     the installed package, used by a separate project
-# Shared: support/ (the C++ helpers and the seeded sampler), pytest.ini (pytest's rootdir for
-# every folder), models/ (small URDFs with closed forms).
+# Shared: support/ (C++ helpers, the sampler), conftest.py and pytest.ini (the Python tests'
+# fixtures), models/ (small URDFs with closed forms).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 include(${PROJECT_SOURCE_DIR}/cmake/CasadynPeers.cmake)  # CASADYN_ROBOT_DATA

@@ -1,58 +1,73 @@
 """The `casadyn` command line: `info` and `eval` (DESIGN.md "Command line").
 
 Run with the project's Python: .venv/bin/python -m pytest tests/cli
-The binary is $CASADYN_BIN (default build/casadyn of this checkout).
+The binary is $CASADYN_BIN (tests/conftest.py's `casadyn` fixture; default build/casadyn).
 """
 import json
 import math
-import os
-import pathlib
-import subprocess
 
 import numpy as np
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-BIN = os.environ.get("CASADYN_BIN", str(ROOT / "build" / "casadyn"))
-UR5 = str(ROOT / "models" / "paper" / "ur5_mod.urdf")
-CORPUS = ROOT / "tests" / "urdf" / "corpus"
-WARN = str(CORPUS / "warn" / "lower_above_upper.urdf")  # two warnings, singular forward dynamics
 UR5_JOINTS = ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
               "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]
 
 
-def casadyn(*args, stdin=""):
-    return subprocess.run([BIN, *map(str, args)], input=stdin, capture_output=True, text=True,
-                          timeout=60)
+@pytest.fixture(scope="module")
+def warn(models):
+    """Two warnings, singular forward dynamics."""
+    return str(models.corpus / "warn" / "lower_above_upper.urdf")
 
 
 def lines(*samples):
     return "".join((s if isinstance(s, str) else json.dumps(s)) + "\n" for s in samples)
 
 
-def evaluate(function, *samples, urdf=UR5, options=()):
-    """The outputs of `function` for each sample (which must all be good)."""
-    r = casadyn("eval", urdf, "--function", function, *options, stdin=lines(*samples))
-    assert r.returncode == 0, r.stderr
-    return [json.loads(line) for line in r.stdout.splitlines()]
+@pytest.fixture
+def evaluate(casadyn, ur5):
+    def run(function, *samples, urdf=ur5, options=()):
+        """The outputs of `function` for each sample (which must all be good)."""
+        r = casadyn("eval", urdf, "--function", function, *options, stdin=lines(*samples))
+        assert r.returncode == 0, r.stderr
+        return [json.loads(line) for line in r.stdout.splitlines()]
+    return run
 
 
-def ur5_info(*options):
-    r = casadyn("info", UR5, "--json", *options)
-    assert r.returncode == 0, r.stderr
-    return json.loads(r.stdout)  # stdout is exactly one JSON object
+@pytest.fixture
+def ur5_info(casadyn, ur5):
+    def info(*options):
+        r = casadyn("info", ur5, "--json", *options)
+        assert r.returncode == 0, r.stderr
+        return json.loads(r.stdout)  # stdout is exactly one JSON object
+    return info
 
 
-rng = np.random.default_rng(7)
+@pytest.fixture
+def ur5_sampler(sampler, ur5_info):
+    """The shared sampler on the UR5, seeded afresh for each test."""
+    return sampler(ur5_info())
 
 
-def random_state(n=6):
-    return {k: rng.uniform(-1, 1, n).tolist() for k in ("q", "v", "a")}
+@pytest.fixture
+def random_state(ur5_sampler):
+    """A UR5 state {q, v, a} (JSON-ready lists): q within the limits, v and a in [-1, 1]."""
+    return ur5_sampler.state
+
+
+@pytest.fixture
+def bad_sample(casadyn, ur5):
+    def run(function, line, urdf=ur5):
+        r = casadyn("eval", urdf, "--function", function, stdin=line + "\n")
+        assert r.returncode == 1
+        assert r.stdout == ""
+        assert r.stderr.startswith("stdin:1: error: "), r.stderr
+        return r.stderr
+    return run
 
 
 # --- info --------------------------------------------------------------------------------
 
-def test_info_json_ur5():
+def test_info_json_ur5(ur5_info):
     info = ur5_info()
     assert info["robot"] == "ur5"
     assert info["floating_base"] is False
@@ -79,7 +94,7 @@ def test_info_json_ur5():
     assert info["warnings"] == []
 
 
-def test_info_floating():
+def test_info_floating(ur5_info):
     info = ur5_info("--floating")
     assert info["floating_base"] is True
     assert (info["nq"], info["nv"]) == (7 + 6, 6 + 6)
@@ -95,41 +110,41 @@ def frames_body(info, name):
     return next(f["body"] for f in info["frames"] if f["name"] == name)
 
 
-def test_info_text():
-    r = casadyn("info", UR5)
+def test_info_text(casadyn, ur5):
+    r = casadyn("info", ur5)
     assert r.returncode == 0, r.stderr
     for word in ["ur5", "nq = 6, nv = 6", "tool0", "total", *UR5_JOINTS]:
         assert word in r.stdout
     assert r.stderr == ""
 
 
-def test_info_warnings_on_stderr_and_in_json():
-    r = casadyn("info", WARN, "--json")
+def test_info_warnings_on_stderr_and_in_json(casadyn, warn):
+    r = casadyn("info", warn, "--json")
     assert r.returncode == 0, r.stderr
     info = json.loads(r.stdout)
     assert len(info["warnings"]) == 2
     assert r.stderr.splitlines() == info["warnings"]
     for w in info["warnings"]:
-        assert w.startswith(WARN + ":") and ": warning: " in w
-    text = casadyn("info", WARN)
+        assert w.startswith(warn + ":") and ": warning: " in w
+    text = casadyn("info", warn)
     assert "singular" in text.stdout and text.stderr == r.stderr
 
 
-def test_info_strict_makes_warnings_errors():
-    r = casadyn("info", WARN, "--strict")
+def test_info_strict_makes_warnings_errors(casadyn, warn):
+    r = casadyn("info", warn, "--strict")
     assert r.returncode == 1
-    assert r.stderr.splitlines()[-1].startswith(WARN + ":8: error: ")
+    assert r.stderr.splitlines()[-1].startswith(warn + ":8: error: ")
 
 
-def test_info_bad_urdf_names_file_and_line():
-    bad = str(CORPUS / "bad" / "xml_unclosed.urdf")
+def test_info_bad_urdf_names_file_and_line(casadyn, models):
+    bad = str(models.corpus / "bad" / "xml_unclosed.urdf")
     r = casadyn("info", bad)
     assert r.returncode == 1
     assert r.stderr.startswith(bad + ":2: error: ")
     assert r.stdout == ""
 
 
-def test_missing_file():
+def test_missing_file(casadyn):
     for command in (["info", "/no/such.urdf"], ["eval", "/no/such.urdf", "--function", "gravity"]):
         r = casadyn(*command)
         assert r.returncode == 1
@@ -138,7 +153,7 @@ def test_missing_file():
 
 # --- eval --------------------------------------------------------------------------------
 
-def test_eval_inverse_dynamics_identities():
+def test_eval_inverse_dynamics_identities(evaluate, random_state):
     samples = [random_state() for _ in range(3)]
     taus = evaluate("inverse_dynamics", *samples)
     assert len(taus) == 3
@@ -160,7 +175,7 @@ def test_eval_inverse_dynamics_identities():
         assert isinstance(T["T"], float) and T["T"] == pytest.approx(0.5 * np.dot(v, M @ v))
 
 
-def test_eval_full_precision():
+def test_eval_full_precision(evaluate, random_state):
     # Outputs round-trip: the same sample twice gives bit-identical numbers, printed in full.
     s = random_state()
     a, b = evaluate("inverse_dynamics", s, s)
@@ -168,20 +183,20 @@ def test_eval_full_precision():
     assert any(len(repr(x)) > 12 for x in a["tau"])
 
 
-def test_eval_fext():
+def test_eval_fext(evaluate, random_state, ur5_sampler):
     s = random_state()
     zero = [[0.0] * 6] * 6
     [plain] = evaluate("inverse_dynamics", s)
     [with_zero] = evaluate("inverse_dynamics_fext", {**s, "f_ext": zero})
     assert np.allclose(plain["tau"], with_zero["tau"])
-    f_ext = rng.uniform(-1, 1, (6, 6)).tolist()
+    f_ext = ur5_sampler.f_ext().tolist()
     [tau] = evaluate("inverse_dynamics_fext", {**s, "f_ext": f_ext})
     [a] = evaluate("forward_dynamics_fext",
                    {"q": s["q"], "v": s["v"], "tau": tau["tau"], "f_ext": f_ext})
     assert np.allclose(a["a"], s["a"], atol=1e-8)
 
 
-def test_eval_kinematics_shapes():
+def test_eval_kinematics_shapes(evaluate, random_state):
     q = {"q": random_state()["q"]}
     [pose] = evaluate("pose_tool0", q)
     T = np.array(pose["T"])
@@ -196,7 +211,7 @@ def test_eval_kinematics_shapes():
     assert isinstance(U["U"], float)
 
 
-def test_eval_gravity_option():
+def test_eval_gravity_option(evaluate, random_state):
     q = {"q": random_state()["q"]}
     [g] = evaluate("gravity", q, options=["--gravity", 0, 0, 0])
     assert g["g"] == [0] * 6
@@ -207,33 +222,26 @@ def test_eval_gravity_option():
     assert np.allclose(np.array(g1["g"]) * 9.81, g2["g"])
 
 
-def test_eval_floating():
+def test_eval_floating(evaluate):
     q = [0.1, 0.2, 0.3, 0, 0, 0, 1] + [0.0] * 6
     [g] = evaluate("gravity", {"q": q}, options=["--floating"])
     assert len(g["g"]) == 12
 
 
-def test_eval_empty_lines_skipped_but_counted():
+def test_eval_empty_lines_skipped_but_counted(casadyn, random_state, ur5):
     good = json.dumps(random_state())
-    r = casadyn("eval", UR5, "--function", "inverse_dynamics", stdin=f"\n{good}\n   \n{good}\n")
+    r = casadyn("eval", ur5, "--function", "inverse_dynamics", stdin=f"\n{good}\n   \n{good}\n")
     assert r.returncode == 0, r.stderr
     assert len(r.stdout.splitlines()) == 2
-    r = casadyn("eval", UR5, "--function", "inverse_dynamics", stdin=f"{good}\n\n{{\n")
+    r = casadyn("eval", ur5, "--function", "inverse_dynamics", stdin=f"{good}\n\n{{\n")
     assert r.returncode == 1 and r.stderr.startswith("stdin:3: error: ")
 
 
-def bad_sample(function, line, urdf=UR5):
-    r = casadyn("eval", urdf, "--function", function, stdin=line + "\n")
-    assert r.returncode == 1
-    assert r.stdout == ""
-    assert r.stderr.startswith("stdin:1: error: "), r.stderr
-    return r.stderr
 
-
-def test_bad_sample_after_good_ones():
+def test_bad_sample_after_good_ones(casadyn, random_state, ur5):
     good = random_state()
     bad = {**good, "q": good["q"][:5]}
-    r = casadyn("eval", UR5, "--function", "inverse_dynamics",
+    r = casadyn("eval", ur5, "--function", "inverse_dynamics",
                 stdin=lines(good, good, bad, good))
     assert r.returncode == 1
     out = r.stdout.splitlines()
@@ -241,7 +249,7 @@ def test_bad_sample_after_good_ones():
     assert r.stderr.startswith("stdin:3: error: ")
 
 
-def test_non_finite():
+def test_non_finite(random_state, bad_sample):
     s = random_state()
     text = json.dumps(s).replace(str(s["q"][0]), "1e999", 1)
     assert "1e999" in text
@@ -249,7 +257,7 @@ def test_non_finite():
     assert "finite" in bad_sample("gravity", '{"q": [0, 0, 0, 0, 0, -1e400]}')
 
 
-def test_wrong_length_and_type():
+def test_wrong_length_and_type(random_state, bad_sample):
     s = random_state()
     assert "'v'" in bad_sample("inverse_dynamics", json.dumps({**s, "v": s["v"] + [0]}))
     assert "'a'" in bad_sample("inverse_dynamics", json.dumps({**s, "a": 1.0}))
@@ -261,34 +269,34 @@ def test_wrong_length_and_type():
     bad_sample("inverse_dynamics", "[1, 2, 3]")
 
 
-def test_missing_and_unknown_input():
+def test_missing_and_unknown_input(random_state, bad_sample):
     s = random_state()
     only_qv = json.dumps({"q": s["q"], "v": s["v"]})
     assert "missing input 'a'" in bad_sample("inverse_dynamics", only_qv)
     assert "unknown input 'tau'" in bad_sample("inverse_dynamics", json.dumps({**s, "tau": s["a"]}))
 
 
-def test_broken_json():
+def test_broken_json(bad_sample):
     assert "JSON" in bad_sample("inverse_dynamics", '{"q": [0, 0, 0, 0, 0, 0], "v": [')
     bad_sample("gravity", "not json")
 
 
-def test_unknown_function():
-    r = casadyn("eval", UR5, "--function", "no_such_function")
+def test_unknown_function(casadyn, ur5):
+    r = casadyn("eval", ur5, "--function", "no_such_function")
     assert r.returncode == 2
     assert "no_such_function" in r.stderr
     for name in ("inverse_dynamics", "mass_matrix", "pose_tool0", "jacobian_local_tool0"):
         assert name in r.stderr.split()
-    assert casadyn("eval", UR5, "--function", "pose_no_such_frame").returncode == 2
+    assert casadyn("eval", ur5, "--function", "pose_no_such_frame").returncode == 2
 
 
-def test_forward_dynamics_on_singular_model():
+def test_forward_dynamics_on_singular_model(casadyn, evaluate, warn):
     for function in ("forward_dynamics", "forward_dynamics_crba", "forward_dynamics_fext"):
-        r = casadyn("eval", WARN, "--function", function, stdin='{"q":[0],"v":[0],"tau":[0]}\n')
+        r = casadyn("eval", warn, "--function", function, stdin='{"q":[0],"v":[0],"tau":[0]}\n')
         assert r.returncode == 1
         assert r.stdout == ""
         assert "singular" in r.stderr.splitlines()[-1] and "'j'" in r.stderr
-    [M] = evaluate("mass_matrix", {"q": [0]}, urdf=WARN)  # other functions still work
+    [M] = evaluate("mass_matrix", {"q": [0]}, urdf=warn)  # other functions still work
     assert M == {"M": [[0]]}
 
 
@@ -296,17 +304,17 @@ def test_forward_dynamics_on_singular_model():
     [],
     ["frobnicate"],
     ["info"],
-    ["info", UR5, "--no-such-option"],
-    ["eval", UR5],
-    ["eval", UR5, "--function"],
-    ["eval", UR5, "--function", "gravity", "--gravity", "0", "0"],
-    ["eval", UR5, "--function", "gravity", "--gravity", "0", "0", "x"],
+    ["info", "UR5", "--no-such-option"],
+    ["eval", "UR5"],
+    ["eval", "UR5", "--function"],
+    ["eval", "UR5", "--function", "gravity", "--gravity", "0", "0"],
+    ["eval", "UR5", "--function", "gravity", "--gravity", "0", "0", "x"],
 ])
-def test_bad_usage(args):
-    assert casadyn(*args).returncode == 2
+def test_bad_usage(args, casadyn, ur5):
+    assert casadyn(*(ur5 if a == "UR5" else a for a in args)).returncode == 2
 
 
-def test_help_and_version():
+def test_help_and_version(casadyn):
     assert casadyn("--help").returncode == 0
     assert casadyn("eval", "--help").returncode == 0
     r = casadyn("--version")

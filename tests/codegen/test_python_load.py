@@ -2,41 +2,37 @@
 file through casadi.Function.load, against `casadyn eval`; the cache, the exit statuses.
 
 Run with the project's Python: .venv/bin/python -m pytest tests/codegen
-The binary is $CASADYN_BIN (default build/casadyn of this checkout).
+The binary is $CASADYN_BIN (tests/conftest.py's `casadyn` fixture; default build/casadyn).
 """
 import json
-import os
-import pathlib
-import subprocess
 
 import casadi
 import numpy as np
+import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-BIN = os.environ.get("CASADYN_BIN", str(ROOT / "build" / "casadyn"))
-UR5 = str(ROOT / "models" / "paper" / "ur5_mod.urdf")
 FUNCTIONS = "inverse_dynamics,forward_dynamics,mass_matrix"
 
 
-def casadyn(*args, stdin=""):
-    return subprocess.run([BIN, *map(str, args)], input=stdin, capture_output=True, text=True,
-                          timeout=300)
+@pytest.fixture(scope="module")
+def casadyn(casadyn):
+    """The conftest's casadyn, with room for a generate (300 s)."""
+    return lambda *args, stdin="": casadyn(*args, stdin=stdin, timeout=300)
 
 
-def test_library_and_casadi_files_agree_with_eval(tmp_path):
+def test_library_and_casadi_files_agree_with_eval(tmp_path, casadyn, ur5, sampler):
     out = tmp_path / "ur5"
-    r = casadyn("generate", UR5, "--out", out, "--functions", FUNCTIONS, "--frames", "tool0")
+    r = casadyn("generate", ur5, "--out", out, "--functions", FUNCTIONS, "--frames", "tool0")
     assert r.returncode == 0, r.stderr
     assert "inverse_dynamics" in r.stdout and "n_nodes" in r.stdout
     manifest = json.loads((out / "manifest.json").read_text())
     assert [f["name"] for f in manifest["functions"]] == [
         "inverse_dynamics", "forward_dynamics", "mass_matrix",
         "pose_tool0", "jacobian_tool0", "jacobian_local_tool0"]
-    assert manifest["urdf"] == UR5 and manifest["library"] == "libur5.so"
+    assert manifest["urdf"] == ur5 and manifest["library"] == "libur5.so"
 
-    rng = np.random.default_rng(7)
-    q, v, a = (rng.uniform(-1, 1, 6) for _ in range(3))
-    r = casadyn("eval", UR5, "--function", "inverse_dynamics",
+    state = sampler(json.loads(casadyn("info", ur5, "--json").stdout)).state()
+    q, v, a = (np.array(state[k]) for k in ("q", "v", "a"))
+    r = casadyn("eval", ur5, "--function", "inverse_dynamics",
                 stdin=json.dumps({"q": q.tolist(), "v": v.tolist(), "a": a.tolist()}) + "\n")
     assert r.returncode == 0, r.stderr
     tau = np.array(json.loads(r.stdout)["tau"], dtype=float).ravel()
@@ -49,19 +45,19 @@ def test_library_and_casadi_files_agree_with_eval(tmp_path):
         assert np.max(np.abs(got - tau)) <= 1e-10 * (1 + np.max(np.abs(tau)))
 
     M = np.array(casadi.external("mass_matrix", str(out / "libur5.so"))(q))
-    r = casadyn("eval", UR5, "--function", "mass_matrix", stdin=json.dumps({"q": q.tolist()}) + "\n")
+    r = casadyn("eval", ur5, "--function", "mass_matrix", stdin=json.dumps({"q": q.tolist()}) + "\n")
     assert np.max(np.abs(M - np.array(json.loads(r.stdout)["M"]))) <= 1e-10 * (1 + np.max(np.abs(M)))
 
     # the same command again: the cache, nothing rewritten
     before = {p.name: p.stat().st_mtime_ns for p in out.iterdir()}
-    r = casadyn("generate", UR5, "--out", out, "--functions", FUNCTIONS, "--frames", "tool0")
+    r = casadyn("generate", ur5, "--out", out, "--functions", FUNCTIONS, "--frames", "tool0")
     assert r.returncode == 0, r.stderr
     assert "up to date" in r.stderr
     assert {p.name: p.stat().st_mtime_ns for p in out.iterdir()} == before
 
 
-def test_cflags_and_prefix(tmp_path):
-    r = casadyn("generate", UR5, "--out", tmp_path, "--functions", "gravity", "--cflags", "-O1",
+def test_cflags_and_prefix(tmp_path, casadyn, ur5):
+    r = casadyn("generate", ur5, "--out", tmp_path, "--functions", "gravity", "--cflags", "-O1",
                 "--prefix", "ur5_")
     assert r.returncode == 0, r.stderr
     manifest = json.loads((tmp_path / "manifest.json").read_text())
@@ -71,21 +67,21 @@ def test_cflags_and_prefix(tmp_path):
     assert g.size1_out(0) == 6
 
 
-def test_no_compile(tmp_path):
-    r = casadyn("generate", UR5, "--out", tmp_path, "--functions", "gravity", "--no-compile")
+def test_no_compile(tmp_path, casadyn, ur5):
+    r = casadyn("generate", ur5, "--out", tmp_path, "--functions", "gravity", "--no-compile")
     assert r.returncode == 0, r.stderr
     assert not (tmp_path / "libur5.so").exists()
     assert (tmp_path / "ur5.c").exists() and (tmp_path / "ur5.h").exists()
     assert json.loads((tmp_path / "manifest.json").read_text())["library"] is None
 
 
-def test_exit_statuses(tmp_path):
-    assert casadyn("generate", UR5).returncode == 2  # no --out
-    r = casadyn("generate", UR5, "--out", tmp_path, "--functions", "no_such_function")
+def test_exit_statuses(tmp_path, casadyn, ur5):
+    assert casadyn("generate", ur5).returncode == 2  # no --out
+    r = casadyn("generate", ur5, "--out", tmp_path, "--functions", "no_such_function")
     assert r.returncode == 2 and "no_such_function" in r.stderr
-    r = casadyn("generate", UR5, "--out", tmp_path, "--frames", "no_such_link")
+    r = casadyn("generate", ur5, "--out", tmp_path, "--frames", "no_such_link")
     assert r.returncode == 2 and "no_such_link" in r.stderr
-    r = casadyn("generate", UR5, "--out", tmp_path, "--prefix", "1bad")
+    r = casadyn("generate", ur5, "--out", tmp_path, "--prefix", "1bad")
     assert r.returncode == 2
     bad = tmp_path / "bad.urdf"
     bad.write_text("<robot name='x'>\n<link name='a'/>\n<joint name='j' type='revolute'>\n</robot>\n")

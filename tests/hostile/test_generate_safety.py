@@ -2,10 +2,8 @@
 leaves a library that the cache later trusts, and the generated functions are re-entrant.
 
 Run with the project's Python: .venv/bin/python -m pytest tests/hostile
-The binary is $CASADYN_BIN (default build/casadyn of this checkout).
+The binary is $CASADYN_BIN (tests/conftest.py's `casadyn` fixture; default build/casadyn).
 """
-import json
-import os
 import pathlib
 import shutil
 import signal
@@ -16,20 +14,28 @@ import casadi
 import numpy as np
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-BIN = os.environ.get("CASADYN_BIN", str(ROOT / "build" / "casadyn"))
-UR5 = str(ROOT / "models" / "paper" / "ur5_mod.urdf")
 ARGS = ["--functions", "inverse_dynamics,mass_matrix"]
 TEXT_FILES = ["manifest.json", "ur5.c", "ur5.h", "inverse_dynamics.casadi", "mass_matrix.casadi"]
 
 
-def generate(out, *extra, timeout=300):
-    return subprocess.run([BIN, "generate", UR5, "--out", str(out), *ARGS, *extra],
-                          capture_output=True, text=True, timeout=timeout)
+@pytest.fixture(scope="module")
+def generate_command(casadyn_bin, ur5):
+    """generate_command(out, *extra): the command line of a generate of the UR5 (ARGS)."""
+    def command(out, *extra):
+        return [str(casadyn_bin), "generate", ur5, "--out", str(out), *ARGS, *extra]
+    return command
 
 
 @pytest.fixture(scope="module")
-def reference(tmp_path_factory):
+def generate(generate_command):
+    def run(out, *extra, timeout=300):
+        return subprocess.run(generate_command(out, *extra), capture_output=True, text=True,
+                              timeout=timeout)
+    return run
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory, generate):
     """A generate run to completion, and how long it took."""
     out = tmp_path_factory.mktemp("reference") / "ur5"
     start = time.monotonic()
@@ -47,13 +53,14 @@ def library_result(out):
 
 
 @pytest.mark.parametrize("fraction", [0.05, 0.2, 0.4, 0.6, 0.8, 0.95])
-def test_killed_generate_is_never_trusted(reference, tmp_path, fraction):
+def test_killed_generate_is_never_trusted(reference, tmp_path, fraction, generate,
+                                          generate_command):
     ref_out, duration = reference
     out = tmp_path / "ur5"
     # The folder holds a complete output of other options first, and a file of the user's.
     assert generate(out, "--prefix", "old_").returncode == 0
     (out / "notes.txt").write_text("mine")
-    p = subprocess.Popen([BIN, "generate", UR5, "--out", str(out), *ARGS],
+    p = subprocess.Popen(generate_command(out),
                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     time.sleep(fraction * duration)
     p.send_signal(signal.SIGKILL)
@@ -71,11 +78,12 @@ def test_killed_generate_is_never_trusted(reference, tmp_path, fraction):
     assert r.returncode == 0 and "up to date" in r.stderr, r.stderr
 
 
-def test_killed_generate_into_fresh_folder_leaves_nothing_trusted(reference, tmp_path):
+def test_killed_generate_into_fresh_folder_leaves_nothing_trusted(reference, tmp_path, generate,
+                                                                 generate_command):
     ref_out, duration = reference
     for i, fraction in enumerate([0.3, 0.7]):
         out = tmp_path / f"ur5_{i}"
-        p = subprocess.Popen([BIN, "generate", UR5, "--out", str(out), *ARGS],
+        p = subprocess.Popen(generate_command(out),
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         time.sleep(fraction * duration)
         p.send_signal(signal.SIGKILL)

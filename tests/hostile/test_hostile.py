@@ -2,11 +2,10 @@
 message on stderr and exit status 1 (bad input) or 2 (bad usage), never a signal or a hang.
 
 Run with the project's Python: .venv/bin/python -m pytest tests/hostile
-The binary is $CASADYN_BIN (default build/casadyn of this checkout).
+The binary is $CASADYN_BIN (tests/conftest.py's `casadyn` fixture; default build/casadyn).
 """
 import json
 import os
-import pathlib
 import random
 import subprocess
 
@@ -14,17 +13,22 @@ import pytest
 
 from urdf_chains import write_chain
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-BIN = os.environ.get("CASADYN_BIN", str(ROOT / "build" / "casadyn"))
-UR5 = str(ROOT / "models" / "paper" / "ur5_mod.urdf")
-SINGLE = str(ROOT / "tests" / "models" / "single_link.urdf")  # one revolute joint: nq = nv = 1
 TIMEOUT = 20  # seconds; a hang fails the test (subprocess.TimeoutExpired)
 CHAIN_LINKS = 20000
 
 
-def run(*args, stdin=b"", timeout=TIMEOUT):
-    return subprocess.run([BIN, *map(str, args)], input=stdin, capture_output=True,
-                          timeout=timeout)
+@pytest.fixture(scope="module")
+def run(casadyn):
+    """casadyn on bytes, within TIMEOUT."""
+    def run(*args, stdin=b"", timeout=TIMEOUT):
+        return casadyn(*args, stdin=stdin, timeout=timeout, text=False)
+    return run
+
+
+@pytest.fixture(scope="module")
+def single(models):
+    """One revolute joint: nq = nv = 1."""
+    return str(models.single_link)
 
 
 def assert_fails(r, status=1, message=None):
@@ -53,7 +57,7 @@ def long_chain(tmp_path_factory):
     return write_chain(tmp_path_factory.mktemp("chain") / "chain.urdf", CHAIN_LINKS, "long_chain")
 
 
-def test_long_chain_info(long_chain):
+def test_long_chain_info(long_chain, run):
     r = run("info", long_chain)
     assert r.returncode == 0, r.stderr.decode()[-2000:]
     assert f"nq = {CHAIN_LINKS - 1}".encode() in r.stdout
@@ -68,7 +72,7 @@ def test_long_chain_info(long_chain):
     ("gravity", ("q",)),
     ("pose_l19999", ("q",)),
 ])
-def test_long_chain_eval(long_chain, function, inputs):
+def test_long_chain_eval(long_chain, function, inputs, run):
     n = CHAIN_LINKS - 1
     sample = json.dumps({name: [0.001] * n for name in inputs})
     r = run("eval", long_chain, "--function", function, stdin=samples(sample, sample))
@@ -77,12 +81,12 @@ def test_long_chain_eval(long_chain, function, inputs):
     assert len(outputs) == 2 and outputs[0] == outputs[1]
 
 
-def test_long_chain_eval_bad_length(long_chain):
+def test_long_chain_eval_bad_length(long_chain, run):
     r = run("eval", long_chain, "--function", "gravity", stdin=samples('{"q": [0]}'))
     assert_fails(r, 1, f"stdin:1: error: input 'q' has 1 entries, expected {CHAIN_LINKS - 1}")
 
 
-def test_entity_expansion(tmp_path):
+def test_entity_expansion(tmp_path, run):
     # "Billion laughs": tinyxml2 does not expand DTD entities; the file must not blow up.
     lol = ['<?xml version="1.0"?>', '<!DOCTYPE lolz [', '<!ENTITY lol "lol">']
     for i in range(1, 10):
@@ -99,7 +103,7 @@ def test_entity_expansion(tmp_path):
         assert_fails(r, 1, str(path))
 
 
-def test_external_entity_is_not_read(tmp_path):
+def test_external_entity_is_not_read(tmp_path, run):
     secret = tmp_path / "secret.txt"
     secret.write_text("SECRET-CONTENT")
     path = tmp_path / "xxe.urdf"
@@ -110,7 +114,7 @@ def test_external_entity_is_not_read(tmp_path):
     assert r.returncode in (0, 1)
 
 
-def test_random_bytes_64mb(tmp_path):
+def test_random_bytes_64mb(tmp_path, run):
     path = tmp_path / "random.urdf"
     path.write_bytes(random.Random(5).randbytes(64 << 20))
     assert_fails(run("info", path), 1, f"{path}:")
@@ -126,7 +130,7 @@ def test_random_bytes_64mb(tmp_path):
     b"<a>" * 100000,  # nesting beyond tinyxml2's depth limit
     b"",
 ])
-def test_binary_junk(tmp_path, content):
+def test_binary_junk(tmp_path, content, run):
     path = tmp_path / "junk.urdf"
     path.write_bytes(content)
     r = run("info", path)
@@ -136,42 +140,42 @@ def test_binary_junk(tmp_path, content):
         assert_fails(r, 1, f"{path}")
 
 
-def test_directory(tmp_path):
+def test_directory(tmp_path, run):
     assert_fails(run("info", tmp_path), 1, f"{tmp_path}: error: is a directory")
     assert_fails(run("eval", tmp_path, "--function", "gravity"), 1, "is a directory")
 
 
-def test_missing_file(tmp_path):
+def test_missing_file(tmp_path, run):
     missing = tmp_path / "missing.urdf"
     assert_fails(run("info", missing), 1, f"{missing}: error: file not found")
     assert_fails(run("eval", missing, "--function", "gravity"), 1, "file not found")
 
 
 @pytest.mark.skipif(os.geteuid() == 0, reason="root reads any file")
-def test_unreadable_file(tmp_path):
+def test_unreadable_file(tmp_path, run):
     path = tmp_path / "locked.urdf"
     path.write_text("<robot/>")
     path.chmod(0)
     assert_fails(run("info", path), 1, f"{path}: error: cannot open")
 
 
-def test_dev_null_and_fifo_are_no_urdf(tmp_path):
+def test_dev_null_and_fifo_are_no_urdf(tmp_path, run):
     assert_fails(run("info", "/dev/null"), 1, "/dev/null")
 
 
 @pytest.mark.parametrize("args", [
     (),
     ("info",),
-    ("eval", UR5),
-    ("eval", UR5, "--function"),
-    ("frobnicate", UR5),
-    ("info", UR5, "--no-such-option"),
-    ("eval", UR5, "--function", "inverse_dynamics", "--gravity", "0", "0"),
-    ("eval", UR5, "--function", "inverse_dynamics", "--gravity", "x", "y", "z"),
-    ("eval", UR5, "--function", "no_such_function"),
+    ("eval", "UR5"),
+    ("eval", "UR5", "--function"),
+    ("frobnicate", "UR5"),
+    ("info", "UR5", "--no-such-option"),
+    ("eval", "UR5", "--function", "inverse_dynamics", "--gravity", "0", "0"),
+    ("eval", "UR5", "--function", "inverse_dynamics", "--gravity", "x", "y", "z"),
+    ("eval", "UR5", "--function", "no_such_function"),
 ])
-def test_bad_usage(args):
-    assert_fails(run(*args), 2)
+def test_bad_usage(args, run, ur5):
+    assert_fails(run(*(ur5 if a == "UR5" else a for a in args)), 2)
 
 
 # --- eval streams --------------------------------------------------------------------------
@@ -210,68 +214,68 @@ BAD_SAMPLES = [
 
 
 @pytest.mark.parametrize("bad,message", BAD_SAMPLES)
-def test_bad_sample_after_good_ones(bad, message):
+def test_bad_sample_after_good_ones(bad, message, run, ur5):
     # DESIGN.md: the bad sample's line number; the samples before it are answered.
     stdin = samples(good_sample(), "", good_sample(), bad, good_sample()) \
         if "\x00" not in bad else samples(good_sample(), "", good_sample()) + bad.encode("latin-1") + b"\n"
-    r = run("eval", UR5, "--function", "inverse_dynamics", stdin=stdin)
+    r = run("eval", ur5, "--function", "inverse_dynamics", stdin=stdin)
     assert_fails(r, 1, f"stdin:4: error: {message}")
     assert len(r.stdout.splitlines()) == 2
 
 
 @pytest.mark.parametrize("depth", [1000, 100000, 3000000])
-def test_deeply_nested_json(depth):
+def test_deeply_nested_json(depth, run, single):
     # nlohmann's parser is iterative; the message must not serialise the nesting back.
     nested = "[" * depth + "]" * depth
-    r = run("eval", SINGLE, "--function", "gravity", stdin=samples(f'{{"q": [{nested}]}}'))
+    r = run("eval", single, "--function", "gravity", stdin=samples(f'{{"q": [{nested}]}}'))
     stderr = assert_fails(r, 1, "stdin:1: error: entry 0 of 'q' is not a number")
     assert len(stderr) < 1000
-    r = run("eval", SINGLE, "--function", "gravity", stdin=samples(nested))
+    r = run("eval", single, "--function", "gravity", stdin=samples(nested))
     assert_fails(r, 1, "stdin:1: error: a sample must be a JSON object")
-    r = run("eval", SINGLE, "--function", "gravity", stdin=samples("[" * depth))
+    r = run("eval", single, "--function", "gravity", stdin=samples("[" * depth))
     assert_fails(r, 1, "stdin:1: error: broken JSON")
 
 
-def test_very_long_lines():
+def test_very_long_lines(run, single):
     # 50 MB of digits in one number, and a sample padded to 50 MB with spaces
-    r = run("eval", SINGLE, "--function", "gravity",
+    r = run("eval", single, "--function", "gravity",
             stdin=samples('{"q": [' + "1" * (50 << 20) + "]}"))
     assert_fails(r, 1, "stdin:1: error: non-finite number")
-    r = run("eval", SINGLE, "--function", "gravity",
+    r = run("eval", single, "--function", "gravity",
             stdin=samples('{"q": [0.5]' + " " * (50 << 20) + "}", '{"q": "x"}'))
     assert_fails(r, 1, "stdin:2: error: input 'q' is not a list")
     assert len(r.stdout.splitlines()) == 1
-    r = run("eval", SINGLE, "--function", "gravity",
+    r = run("eval", single, "--function", "gravity",
             stdin=samples('{"' + "k" * (1 << 20) + '": [0.5]}'))
     stderr = assert_fails(r, 1, "stdin:1: error: unknown input")
     assert len(stderr) < 10000
 
 
-def test_many_samples_stream():
+def test_many_samples_stream(run, ur5):
     stdin = samples(*[good_sample()] * 20000)
-    r = run("eval", UR5, "--function", "inverse_dynamics", stdin=stdin)
+    r = run("eval", ur5, "--function", "inverse_dynamics", stdin=stdin)
     assert r.returncode == 0, r.stderr.decode()[-2000:]
     assert len(r.stdout.splitlines()) == 20000
 
 
-def test_binary_stdin():
+def test_binary_stdin(run, ur5):
     stdin = random.Random(3).randbytes(1 << 20)
-    r = run("eval", UR5, "--function", "inverse_dynamics", stdin=stdin)
+    r = run("eval", ur5, "--function", "inverse_dynamics", stdin=stdin)
     assert_fails(r, 1, "error: ")
 
 
-def test_numeric_error_is_a_bad_sample(tmp_path):
+def test_numeric_error_is_a_bad_sample(tmp_path, run, ur5):
     # A sample at which forward dynamics is singular: the joint is named, exit 1.
-    r = run("eval", UR5, "--function", "forward_dynamics_fext",
+    r = run("eval", ur5, "--function", "forward_dynamics_fext",
             stdin=samples(json.dumps({"q": [0] * 6, "v": [0] * 6, "tau": [0] * 6,
                                       "f_ext": [[0] * 6] * 7})))
     assert_fails(r, 1, "stdin:1: error: input 'f_ext' has 7 wrenches")
 
 
-def test_stdout_closed_early():
+def test_stdout_closed_early(ur5, casadyn_bin):
     # A consumer that stops reading (head -1): no crash on SIGPIPE-less EPIPE, no hang.
-    p = subprocess.Popen([BIN, "eval", UR5, "--function", "mass_matrix"], stdin=subprocess.PIPE,
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    p = subprocess.Popen([str(casadyn_bin), "eval", ur5, "--function", "mass_matrix"],
+                         stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     p.stdout.close()
     try:
         p.communicate(samples(*[json.dumps({"q": [0.1] * 6})] * 100000), timeout=TIMEOUT)

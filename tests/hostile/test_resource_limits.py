@@ -3,26 +3,20 @@ a request whose C code would be too big to compile is refused with exit 1 and a 
 --max-instructions, before anything is built where the model's size alone says so.
 
 Run with the project's Python: .venv/bin/python -m pytest tests/hostile
+The binary is $CASADYN_BIN (tests/conftest.py's `casadyn` fixture; default build/casadyn).
 """
-import os
-import pathlib
-import subprocess
-import sysconfig
 import time
 
 import pytest
 
 from urdf_chains import write_chain
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-BIN = os.environ.get("CASADYN_BIN", str(ROOT / "build" / "casadyn"))
-UR5 = str(ROOT / "models" / "paper" / "ur5_mod.urdf")
-PANDA = (pathlib.Path(sysconfig.get_paths()["purelib"]) / "cmeel.prefix/share/example-robot-data"
-         / "robots/panda_description/urdf/panda.urdf")
 
-
-def run(*args, timeout=60):
-    return subprocess.run([BIN, *map(str, args)], capture_output=True, timeout=timeout)
+@pytest.fixture(scope="module")
+def run(casadyn):
+    def run(*args, timeout=60):
+        return casadyn(*args, stdin=None, timeout=timeout, text=False)
+    return run
 
 
 
@@ -35,7 +29,7 @@ def assert_refused(r, out):
     return stderr
 
 
-def test_long_chain_with_derivatives_is_refused_fast(tmp_path):
+def test_long_chain_with_derivatives_is_refused_fast(tmp_path, run):
     urdf = write_chain(tmp_path / "chain.urdf", 2000)
     out = tmp_path / "out"
     t = time.monotonic()
@@ -45,26 +39,28 @@ def test_long_chain_with_derivatives_is_refused_fast(tmp_path):
     assert "limit 5000000" in stderr  # the documented default
 
 
-def test_ur5_over_an_explicit_limit(tmp_path):
+def test_ur5_over_an_explicit_limit(tmp_path, run, ur5):
     out = tmp_path / "out"
-    stderr = assert_refused(run("generate", UR5, "--out", out, "--no-compile",
+    stderr = assert_refused(run("generate", ur5, "--out", out, "--no-compile",
                                 "--max-instructions", "1000"), out)
     assert "about " in stderr  # refused by the estimate, before building
 
 
-@pytest.mark.skipif(not PANDA.exists(), reason="example-robot-data not installed")
-def test_real_count_over_the_limit(tmp_path):
+def test_real_count_over_the_limit(tmp_path, run, models):
+    panda = models.robot_data / "panda_description/urdf/panda.urdf"
+    if not panda.exists():
+        pytest.skip(f"{panda}: example-robot-data not installed")
     # Panda's inverse_dynamics: estimated 1260, really 1318 instructions: the estimate lets it
     # through, the count after building refuses it.
     out = tmp_path / "out"
-    stderr = assert_refused(run("generate", PANDA, "--functions", "inverse_dynamics", "--out", out,
+    stderr = assert_refused(run("generate", panda, "--functions", "inverse_dynamics", "--out", out,
                                 "--no-compile", "--max-instructions", "1300"), out)
     assert "at least" in stderr and "after building inverse_dynamics" in stderr
 
 
-def test_no_limit_and_limit_in_cache_key(tmp_path):
+def test_no_limit_and_limit_in_cache_key(tmp_path, run, ur5):
     out = tmp_path / "out"
-    args = ["generate", UR5, "--functions", "gravity", "--out", out, "--no-compile"]
+    args = ["generate", ur5, "--functions", "gravity", "--out", out, "--no-compile"]
     r = run(*args, "--max-instructions", "0")
     assert r.returncode == 0, r.stderr.decode()[-2000:]
     r = run(*args, "--max-instructions", "0")
@@ -73,6 +69,6 @@ def test_no_limit_and_limit_in_cache_key(tmp_path):
     assert r.returncode == 0 and b"up to date" not in r.stderr, r.stderr.decode()[-2000:]
 
 
-def test_negative_limit_is_bad_usage(tmp_path):
-    r = run("generate", UR5, "--out", tmp_path / "out", "--max-instructions", "-1")
+def test_negative_limit_is_bad_usage(tmp_path, run, ur5):
+    r = run("generate", ur5, "--out", tmp_path / "out", "--max-instructions", "-1")
     assert r.returncode == 2 and b"--max-instructions" in r.stderr

@@ -1,6 +1,6 @@
 """casadyn (its command line, the numeric path) against Pinocchio 4.1 (Python bindings).
 
-Every robot of conftest.ROBOTS and the generated chains N in {1, 7, 30, 60}: every catalogue
+Every robot of crosscheck.ROBOTS and the generated chains N in {1, 7, 30, 60}: every catalogue
 function on 20 samples (fixed seed), the frame functions on the leaf links (every link for
 models of up to 10 bodies), and forward dynamics also through its residual ID(FD(tau)) - tau.
 Pass: |ours - Pinocchio| <= 1e-9 (1 + max |Pinocchio|) on every sample.
@@ -9,13 +9,13 @@ What Pinocchio cannot represent as written, and what is done instead (no robot i
 - continuous joints are (cos, sin) in Pinocchio: q is converted, v is the same;
 - planar joints: Pinocchio's URDF reader ignores the axis (the plane is always the joint
   frame's x-y plane); the Pinocchio model is re-expressed in DESIGN.md's plane basis
-  (conftest.PinocchioRobot._align_planar_joints) and then compared like any other model;
+  (crosscheck.PinocchioRobot._align_planar_joints) and then compared like any other model;
 - mimic joints stay independent in both (buildModelFromUrdf(..., mimic=False)).
 """
 import numpy as np
 import pytest
 
-import conftest as peers
+import crosscheck as peers  # scripts/crosscheck.py, on sys.path by tests/conftest.py
 
 N_SAMPLES = 20
 CASES = peers.ROBOTS + [peers.chain(n) for n in peers.CI_CHAINS]

@@ -7,25 +7,23 @@ columns: every joint has q = angle or displacement). casadyn's functions come fr
 `casadyn generate --no-compile` as .casadi files, evaluated by CasADi's virtual machine.
 Tolerance 1e-8 (1 + max |Pinocchio|), 10 samples each, fixed seed.
 """
-import subprocess
-
 import casadi as ca
 import numpy as np
 import pytest
 
-import conftest as c
+import crosscheck as c  # scripts/crosscheck.py, on sys.path by tests/conftest.py
 
 ROBOTS = ["ur5_mod", "snake_robot", "ur5", "panda", "double_pendulum", "chain_7dof"]
 TOL = 1e-8
 
 
 @pytest.fixture(scope="module", params=ROBOTS)
-def setup(request, tmp_path_factory):
+def setup(request, tmp_path_factory, casadyn):
     robot = c.robot_by_name(request.param)
     out = tmp_path_factory.mktemp(robot.name)
-    subprocess.run([str(c.CLI), "generate", str(robot.path), "--out", str(out), "--no-compile",
-                    "--functions", "inverse_dynamics_derivatives,forward_dynamics_derivatives"],
-                   check=True, capture_output=True, text=True)
+    casadyn.ok("generate", robot.path, "--out", out, "--no-compile",
+               "--functions", "inverse_dynamics_derivatives,forward_dynamics_derivatives",
+               timeout=600)
     functions = {name: ca.Function.load(str(out / f"{name}.casadi"))
                  for name in ("inverse_dynamics_derivatives", "forward_dynamics_derivatives")}
     return robot, c.PinocchioRobot(robot), functions
@@ -50,9 +48,8 @@ def test_inverse_dynamics_derivatives_equal_compute_rnea_derivatives(setup):
 def test_forward_dynamics_derivatives_equal_compute_aba_derivatives(setup):
     robot, p, functions = setup
     f = functions["forward_dynamics_derivatives"]
-    rng = np.random.default_rng(22)
-    for s in c.make_samples(p.info, 10, seed=23):
-        tau = rng.uniform(-5, 5, p.info["nv"])
+    for s in c.make_samples(p.info, 10, seed=23, tau=True):
+        tau = s["tau"]
         ours = [np.array(x) for x in f(s["q"], s["v"], tau)]
         p.pin.computeABADerivatives(p.model, p.data, p.q(s["q"]), p.v(s["v"]), p.v(tau))
         Minv = np.triu(p.data.Minv) + np.triu(p.data.Minv, 1).T

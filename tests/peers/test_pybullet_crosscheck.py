@@ -12,8 +12,8 @@ chains), that costs PyBullet up to ~1e-8 relative in M and tau (1000 samples: se
 docs/accuracy.md; gravity, which needs only masses and centres of mass, stays at ~1e-14), and
 Pinocchio shows the same difference to PyBullet as casadyn. The proof that the difference is
 PyBullet's: on the same chains rewritten with every tensor in its principal axes
-(conftest.principal_axes_urdf, the same mechanics; casadyn gives identical numbers on both
-files), PyBullet agrees to ~1e-14. conftest.PYBULLET_INERTIA_LIMITED lists the robots that miss 1e-9 on
+(crosscheck.principal_axes_urdf, the same mechanics; casadyn gives identical numbers on both
+files), PyBullet agrees to ~1e-14. crosscheck.PYBULLET_INERTIA_LIMITED lists the robots that miss 1e-9 on
 the file as written (chains 9 and 35, outside CI's 1, 7, 30, 60); for them M and tau are
 asserted at 1e-7 and their principal-axes file at 1e-12 (chain_9dof below).
 
@@ -25,7 +25,7 @@ Not compared, with the reason (PyBullet cannot represent them as casadyn does):
 """
 import pytest
 
-import conftest as peers
+import crosscheck as peers  # scripts/crosscheck.py, on sys.path by tests/conftest.py
 
 CASES = peers.ROBOTS + [peers.chain(n) for n in peers.CI_CHAINS + [9]]
 EXCLUDED = {"talos_floating", "solo12_floating", "anymal_floating", "mixed_joints"}

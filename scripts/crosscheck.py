@@ -1,4 +1,7 @@
-"""Shared helpers of the peer cross-checks (Pinocchio, PyBullet) and of scripts/validate.py.
+"""The cross-check code shared by scripts/validate.py (the long validation) and the tests
+(tests/conftest.py puts scripts/ on sys.path; tests/peers/ are the CI versions of the checks):
+where the robots and the built casadyn are, the shared random sampler, casadyn's command line
+from Python, the comparison, and the Pinocchio and PyBullet models of a robot.
 
 casadyn is called through its command line (`casadyn info --json`, `casadyn eval`), one
 subprocess per (robot, function) with every sample on stdin. The peers are called in-process.
@@ -8,7 +11,9 @@ Pinocchio stores a continuous joint as (cos, sin) and a planar joint as (x, y, c
 The comparison measure, per sample: err = max |ours - theirs|, rel = err / (1 + max |theirs|);
 a check reports the worst sample of each.
 
-This file imports no pytest at module level: validate.py imports it as a plain module.
+Environment: CASADYN_BIN (the casadyn binary; default build/casadyn), CASADYN_BUILD_DIR (the
+build folder, for the generated chains; default build/), CASADYN_ROBOT_DATA (robot_data.py).
+This module imports no pytest: validate.py imports it as a plain module.
 """
 from __future__ import annotations
 
@@ -18,16 +23,16 @@ import json
 import math
 import os
 import subprocess
-import sysconfig
 from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[2]
+from robot_data import robot_data_dir
+
+ROOT = Path(__file__).resolve().parents[1]
 BUILD = Path(os.environ.get("CASADYN_BUILD_DIR", ROOT / "build"))
-CLI = Path(os.environ.get("CASADYN_CLI", BUILD / "casadyn"))
-ROBOT_DATA = (Path(sysconfig.get_paths()["purelib"]) / "cmeel.prefix" / "share" /
-              "example-robot-data" / "robots")
+CLI = Path(os.environ.get("CASADYN_BIN", BUILD / "casadyn"))
+ROBOT_DATA = robot_data_dir()
 CHAINS = BUILD / "models" / "chains"
 
 # Agreement required of a peer, relative: |ours - theirs| <= TOL * (1 + max |theirs|).
@@ -131,17 +136,25 @@ def evaluate(path: Path, function: str, samples: list[dict], floating: bool = Fa
 
 
 # ----------------------------------------------------------------------------- samples
+# The shared sampler of the Python tests and validate.py: seeded explicitly, numpy's
+# Generator (PCG64), so the same seed gives the same samples everywhere.
 
 def random_q(model_info: dict, rng: np.random.Generator) -> np.ndarray:
-    """A configuration in casadyn's layout: within the limits, unit quaternions."""
+    """A configuration in casadyn's layout: 1-DOF joints within their limits (an angle in
+    [-pi, pi] or a displacement in [-0.5, 0.5] where there are none, or where the limits are
+    more than 2 pi apart: that window, within the limits), planar joints (x, y) in [-1, 1] and
+    theta in [-pi, pi], floating joints a position in [-1, 1]^3 and a unit quaternion."""
     q = np.zeros(model_info["nq"])
     for j in model_info["joints"]:
         i, t = j["idx_q"], j["type"]
         if t in ("revolute", "prismatic", "continuous"):
             lo, hi = j.get("lower"), j.get("upper")
             default = (-math.pi, math.pi) if t != "prismatic" else (-0.5, 0.5)
-            if lo is None or hi is None or not (hi > lo) or hi - lo > 2 * math.pi:
+            if lo is None or hi is None or not (hi > lo):
                 lo, hi = default
+            elif hi - lo > 2 * math.pi:
+                w_lo, w_hi = max(lo, default[0]), min(hi, default[1])
+                lo, hi = (w_lo, w_hi) if w_hi > w_lo else (lo, lo + 2 * math.pi)
             q[i] = rng.uniform(lo, hi)
         elif t == "floating":
             quat = rng.normal(size=4)
@@ -153,13 +166,46 @@ def random_q(model_info: dict, rng: np.random.Generator) -> np.ndarray:
     return q
 
 
-def make_samples(model_info: dict, n: int, seed: int) -> list[dict]:
-    """n samples of every input a catalogue function takes (tau is set by the caller)."""
-    rng = np.random.default_rng(seed)
-    nv, nb = model_info["nv"], len(model_info["bodies"])
-    return [{"q": random_q(model_info, rng), "v": rng.uniform(-2, 2, nv),
-             "a": rng.uniform(-3, 3, nv), "f_ext": rng.uniform(-5, 5, (nb, 6))}
-            for _ in range(n)]
+class Sampler:
+    """Seeded random inputs for one model (`casadyn info --json` of it): q by random_q, the
+    other inputs uniform in [-scale, scale]. sample() draws q, v, a, f_ext (and tau if asked),
+    in that order, as numpy arrays; state() the same as JSON-ready lists, of the keys asked."""
+
+    def __init__(self, model_info: dict, seed: int):
+        self.info = model_info
+        self.rng = np.random.default_rng(seed)
+
+    def q(self) -> np.ndarray:
+        return random_q(self.info, self.rng)
+
+    def uniform(self, scale: float, shape) -> np.ndarray:
+        return self.rng.uniform(-scale, scale, shape)
+
+    def v(self, scale: float = 1.0) -> np.ndarray:
+        return self.uniform(scale, self.info["nv"])
+
+    def f_ext(self, scale: float = 1.0) -> np.ndarray:
+        return self.uniform(scale, (len(self.info["bodies"]), 6))
+
+    def sample(self, v: float = 2.0, a: float = 3.0, f_ext: float = 5.0,
+               tau: float | None = None) -> dict:
+        s = {"q": self.q(), "v": self.v(v), "a": self.v(a), "f_ext": self.f_ext(f_ext)}
+        if tau is not None:
+            s["tau"] = self.v(tau)
+        return s
+
+    def state(self, keys=("q", "v", "a"), scale: float = 1.0) -> dict:
+        """q and the other keys asked (v, a, tau: nv entries; f_ext: nb x 6) in [-scale, scale]."""
+        draw = {"q": self.q, "v": lambda: self.v(scale), "a": lambda: self.v(scale),
+                "tau": lambda: self.v(scale), "f_ext": lambda: self.f_ext(scale)}
+        return {k: draw[k]().tolist() for k in keys}
+
+
+def make_samples(model_info: dict, n: int, seed: int, tau: bool = False) -> list[dict]:
+    """n samples of every input a catalogue function takes: v in [-2, 2], a in [-3, 3], f_ext
+    in [-5, 5] (and tau in [-5, 5] if asked; else the caller sets it)."""
+    sampler = Sampler(model_info, seed)
+    return [sampler.sample(tau=5.0 if tau else None) for _ in range(n)]
 
 
 def inputs_of(function: str, sample: dict) -> dict:
