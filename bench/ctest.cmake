@@ -1,9 +1,21 @@
 # Included by bench/CMakeLists.txt. A smoke run, not a benchmark: casadyn-bench on the
-# pan-tilt with a few samples and every library, asserting that it runs and writes its JSON
-# (no timing is checked).
+# pan-tilt with a few samples and every library built here, through scripts/bench_smoke.py,
+# which checks its exit status and the JSON it writes (--json): a result for each function
+# asked (the casadyn libraries: all of them; every peer: those all peers offer), finite
+# positive times, nothing skipped. No timing is compared.
+set(_smoke_libraries casadyn-compiled casadyn-numeric casadyn-casadi-vm pybullet
+  casadyn-compiled-python urdf2casadi-compiled)
+if(TARGET casadyn_bench_pinocchio)
+  list(APPEND _smoke_libraries pinocchio)
+endif()
+if(TARGET casadyn_bench_kdl)
+  list(APPEND _smoke_libraries kdl)
+endif()
+string(REPLACE ";" "," _smoke_libraries "${_smoke_libraries}")
 add_test(NAME bench_smoke
-  COMMAND $<TARGET_FILE:casadyn_bench> ${PROJECT_SOURCE_DIR}/models/paper/pantilt.urdf
-    --samples 5 --repeats 2 --max-seconds 0.5 --no-derivatives
-    --cache ${CMAKE_CURRENT_BINARY_DIR}/smoke-cache --json ${CMAKE_CURRENT_BINARY_DIR}/smoke.json)
-set_tests_properties(bench_smoke PROPERTIES TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "casadyn-compiled")
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench_smoke.py
+    --bench $<TARGET_FILE:casadyn_bench> --urdf ${PROJECT_SOURCE_DIR}/models/paper/pantilt.urdf
+    --robot pan_tilt --out ${CMAKE_CURRENT_BINARY_DIR}/smoke --samples 5 --repeats 2
+    --functions inverse_dynamics,forward_dynamics,forward_dynamics_crba,mass_matrix,gravity,coriolis,coriolis_matrix,kinetic_energy,potential_energy,center_of_mass
+    --libraries ${_smoke_libraries})
+set_tests_properties(bench_smoke PROPERTIES TIMEOUT 300)
