@@ -159,8 +159,17 @@ def test_unreadable_file(tmp_path, run):
     assert_fails(run("info", path), 1, f"{path}: error: cannot open")
 
 
-def test_dev_null_and_fifo_are_no_urdf(tmp_path, run):
+def test_dev_null_is_no_urdf(run):
     assert_fails(run("info", "/dev/null"), 1, "/dev/null")
+
+
+@pytest.mark.xfail(raises=subprocess.TimeoutExpired, strict=True,
+                   reason="casadyn blocks opening a FIFO that has no writer, instead of refusing "
+                          "a file that is not a regular file")
+def test_fifo_is_no_urdf(tmp_path, run):
+    fifo = tmp_path / "robot.urdf"
+    os.mkfifo(fifo)
+    assert_fails(run("info", fifo, timeout=5), 1, str(fifo))
 
 
 @pytest.mark.parametrize("args", [
@@ -264,8 +273,36 @@ def test_binary_stdin(run, ur5):
     assert_fails(r, 1, "error: ")
 
 
-def test_numeric_error_is_a_bad_sample(tmp_path, run, ur5):
-    # A sample at which forward dynamics is singular: the joint is named, exit 1.
+NEGATIVE_INERTIA = """<robot name="r">
+<link name="base"/>
+<link name="n"><inertial><mass value="1"/>
+  <inertia ixx="-1" ixy="0" ixz="0" iyy="-1" iyz="0" izz="-1"/></inertial></link>
+<joint name="jn" type="continuous"><parent link="base"/><child link="n"/><axis xyz="0 0 1"/></joint>
+<link name="c"><inertial><mass value="1"/>
+  <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+<joint name="jc" type="continuous"><parent link="n"/><child link="c"/></joint>
+</robot>
+"""
+
+
+def test_numeric_error_is_a_bad_sample(tmp_path, run):
+    # A sample at which forward dynamics is singular (an unphysical inertia: only a warning
+    # when read, a non-positive pivot when used): the joint or dof is named, exit 1, and the
+    # samples before it are answered.
+    urdf = tmp_path / "negative_inertia.urdf"
+    urdf.write_text(NEGATIVE_INERTIA)
+    zero = json.dumps({"q": [0, 0], "v": [0, 0], "tau": [0, 0]})
+    r = run("eval", urdf, "--function", "forward_dynamics", stdin=samples(zero))
+    assert_fails(r, 1, "stdin:1: error: articulated inertia is singular at joint 'jn'")
+    r = run("eval", urdf, "--function", "forward_dynamics_crba", stdin=samples(zero))
+    assert_fails(r, 1, "stdin:1: error: mass matrix is not positive definite at dof 0")
+    # The other functions still answer (M is not positive definite, but it is M).
+    r = run("eval", urdf, "--function", "mass_matrix", stdin=samples('{"q": [0, 0]}'))
+    assert r.returncode == 0, r.stderr.decode()[-2000:]
+    assert json.loads(r.stdout)["M"][1] == [0.0, 0.1]
+
+
+def test_wrong_number_of_wrenches_is_a_bad_sample(run, ur5):
     r = run("eval", ur5, "--function", "forward_dynamics_fext",
             stdin=samples(json.dumps({"q": [0] * 6, "v": [0] * 6, "tau": [0] * 6,
                                       "f_ext": [[0] * 6] * 7})))
