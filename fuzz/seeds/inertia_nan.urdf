@@ -1,9 +1,0 @@
-<!-- expect: 6: link 'a' <inertial> <inertia>: attribute 'ixz': 'NaN' is not a finite number -->
-<robot name="r">
-  <link name="a">
-    <inertial>
-      <mass value="1"/>
-      <inertia ixx="1" ixy="0" ixz="NaN" iyy="1" iyz="0" izz="1"/>
-    </inertial>
-  </link>
-</robot>

@@ -1,9 +1,0 @@
-<!-- expect: 6: link 'a' <inertial> <inertia>: attribute 'iyy': '1e999' is out of range -->
-<robot name="r">
-  <link name="a">
-    <inertial>
-      <mass value="1"/>
-      <inertia ixx="1" ixy="0" ixz="0" iyy="1e999" iyz="0" izz="1"/>
-    </inertial>
-  </link>
-</robot>

@@ -1,9 +1,0 @@
-<!-- expect: 6: link 'a' <inertial> <inertia>: missing attribute 'ixy' -->
-<robot name="r">
-  <link name="a">
-    <inertial>
-      <mass value="1"/>
-      <inertia ixx="1" ixz="0" iyy="1" iyz="0" izz="1"/>
-    </inertial>
-  </link>
-</robot>

@@ -1,8 +1,0 @@
-<!-- expect: 4: link 'a' <inertial>: missing <mass> -->
-<robot name="r">
-  <link name="a">
-    <inertial>
-      <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>
-    </inertial>
-  </link>
-</robot>

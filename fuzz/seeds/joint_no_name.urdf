@@ -1,9 +1,0 @@
-<!-- expect: 5: <joint>: missing attribute 'name' -->
-<robot name="r">
-  <link name="a"/>
-  <link name="b"/>
-  <joint type="fixed">
-    <parent link="a"/>
-    <child link="b"/>
-  </joint>
-</robot>

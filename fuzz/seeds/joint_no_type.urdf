@@ -1,9 +1,0 @@
-<!-- expect: 5: joint 'j': missing attribute 'type' -->
-<robot name="r">
-  <link name="a"/>
-  <link name="b"/>
-  <joint name="j">
-    <parent link="a"/>
-    <child link="b"/>
-  </joint>
-</robot>

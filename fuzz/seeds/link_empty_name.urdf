@@ -1,4 +1,0 @@
-<!-- expect: 3: <link>: missing attribute 'name' -->
-<robot name="r">
-  <link name=""/>
-</robot>

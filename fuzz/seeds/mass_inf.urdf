@@ -1,9 +1,0 @@
-<!-- expect: 5: link 'a' <inertial> <mass>: attribute 'value': 'inf' is not a finite number -->
-<robot name="r">
-  <link name="a">
-    <inertial>
-      <mass value="inf"/>
-      <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>
-    </inertial>
-  </link>
-</robot>

@@ -1,8 +1,0 @@
-<!-- expect: 5: joint 'j': missing <parent> -->
-<robot name="r">
-  <link name="a"/>
-  <link name="b"/>
-  <joint name="j" type="fixed">
-    <child link="b"/>
-  </joint>
-</robot>

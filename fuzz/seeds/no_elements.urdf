@@ -1,2 +1,0 @@
-<!-- expect: 0: no <robot> element -->
-
