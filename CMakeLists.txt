@@ -19,11 +19,14 @@ if(CASADYN_SANITIZE)
 endif()
 
 include(GNUInstallDirs)
+include(cmake/CasadynWarnings.cmake)
 include(cmake/FindCasadiFromPython.cmake)
 
 find_package(tinyxml2 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+casadyn_system_dependencies(casadi::casadi tinyxml2::tinyxml2 nlohmann_json::nlohmann_json
+  CLI11::CLI11)
 
 # Layers 1-4: the URDF reader, spatial algebra, model and algorithms on double. No CasADi.
 file(GLOB CASADYN_CORE_SOURCES CONFIGURE_DEPENDS
@@ -36,7 +39,7 @@ target_include_directories(casadyn_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(casadyn_core PRIVATE tinyxml2::tinyxml2)
-target_compile_options(casadyn_core PRIVATE -Wall -Wextra)
+casadyn_strict_warnings(casadyn_core)
 
 # Layers 5-6: the symbolic functions and code generation, on CasADi.
 file(GLOB CASADYN_SOURCES CONFIGURE_DEPENDS src/symbolic/*.cpp src/codegen/*.cpp)
@@ -46,7 +49,7 @@ set_target_properties(casadyn PROPERTIES EXPORT_NAME casadyn POSITION_INDEPENDEN
 target_link_libraries(casadyn PUBLIC casadyn_core casadi::casadi)
 # nlohmann_json (header-only): the manifest in codegen/manifest.hpp.
 target_link_libraries(casadyn PUBLIC $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-target_compile_options(casadyn PRIVATE -Wall -Wextra)
+casadyn_strict_warnings(casadyn)
 
 # Layer 7: the command-line tool.
 file(GLOB CASADYN_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
@@ -55,7 +58,7 @@ set_target_properties(casadyn_cli PROPERTIES OUTPUT_NAME casadyn
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
   INSTALL_RPATH "${CASADI_LIBRARY_DIR}" BUILD_RPATH "${CASADI_LIBRARY_DIR}")
 target_link_libraries(casadyn_cli PRIVATE casadyn nlohmann_json::nlohmann_json CLI11::CLI11)
-target_compile_options(casadyn_cli PRIVATE -Wall -Wextra)
+casadyn_strict_warnings(casadyn_cli)
 
 install(TARGETS casadyn_core casadyn EXPORT casadynTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -15,7 +15,7 @@ target_compile_definitions(casadyn_bench PRIVATE
   CASADYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CASADYN_PYTHON="${Python3_EXECUTABLE}"
   CASADYN_CXX_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   CASADYN_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bench_config}}")
-target_compile_options(casadyn_bench PRIVATE -Wall -Wextra)
+casadyn_strict_warnings(casadyn_bench)
 
 casadyn_find_pinocchio()
 if(TARGET pinocchio::pinocchio)
@@ -24,6 +24,8 @@ if(TARGET pinocchio::pinocchio)
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
     BUILD_RPATH "${CASADYN_CMEEL_PREFIX}/lib;${CASADYN_CMEEL_PREFIX}/lib64")
   target_link_libraries(casadyn_bench_pinocchio PRIVATE pinocchio::pinocchio)
+  casadyn_system_dependencies(pinocchio::pinocchio)
+  casadyn_strict_warnings(casadyn_bench_pinocchio)
 else()
   message(WARNING "casadyn: Pinocchio's C++ library not found under ${CASADYN_CMEEL_PREFIX}; "
     "casadyn-bench-pinocchio is not built (run ./setup.sh)")
@@ -35,6 +37,7 @@ if(TARGET casadyn_peer_kdl)
   set_target_properties(casadyn_bench_kdl PROPERTIES OUTPUT_NAME casadyn-bench-kdl
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   target_link_libraries(casadyn_bench_kdl PRIVATE casadyn_peer_kdl)
+  casadyn_strict_warnings(casadyn_bench_kdl)
 else()
   message(WARNING "casadyn: KDL or kdl_parser not found; casadyn-bench-kdl is not built")
 endif()

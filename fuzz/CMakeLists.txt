@@ -6,10 +6,13 @@ project(casadyn_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
+get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR} DIRECTORY)
+include(${ROOT}/cmake/CasadynWarnings.cmake)
+
 find_package(tinyxml2 CONFIG REQUIRED)
+casadyn_system_dependencies(tinyxml2::tinyxml2)
 
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR} DIRECTORY)
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS
   ${ROOT}/src/urdf/*.cpp ${ROOT}/src/model/*.cpp ${ROOT}/src/algorithms/*.cpp)
 
@@ -17,8 +20,10 @@ add_library(fuzz_core STATIC ${CORE_SOURCES})
 target_include_directories(fuzz_core PUBLIC ${ROOT}/include)
 target_compile_options(fuzz_core PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-link -g -O1)
 target_link_libraries(fuzz_core PRIVATE tinyxml2::tinyxml2)
+casadyn_strict_warnings(fuzz_core)
 
 add_executable(fuzz_urdf fuzz_urdf.cpp)
 target_compile_options(fuzz_urdf PRIVATE ${SANITIZE} -g -O1)
 target_link_options(fuzz_urdf PRIVATE ${SANITIZE} -fsanitize=fuzzer)
 target_link_libraries(fuzz_urdf PRIVATE fuzz_core)
+casadyn_strict_warnings(fuzz_urdf)
