@@ -29,8 +29,9 @@ casadyn_system_dependencies(casadi::casadi tinyxml2::tinyxml2 nlohmann_json::nlo
   CLI11::CLI11)
 
 # Layers 1-4: the URDF reader, spatial algebra, model and algorithms on double. No CasADi.
-file(GLOB CASADYN_CORE_SOURCES CONFIGURE_DEPENDS
-  src/urdf/*.cpp src/model/*.cpp src/algorithms/*.cpp src/catalogue/*.cpp)
+# Source lists are explicit (no file(GLOB)): a new file is added to its target's list. The
+# core's is in cmake/CasadynSources.cmake, shared with the fuzz build (fuzz/CMakeLists.txt).
+include(cmake/CasadynSources.cmake)
 add_library(casadyn_core ${CASADYN_CORE_SOURCES})
 add_library(casadyn::core ALIAS casadyn_core)
 set_target_properties(casadyn_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
@@ -42,8 +43,17 @@ target_link_libraries(casadyn_core PRIVATE tinyxml2::tinyxml2)
 casadyn_strict_warnings(casadyn_core)
 
 # Layers 5-6: the symbolic functions and code generation, on CasADi.
-file(GLOB CASADYN_SOURCES CONFIGURE_DEPENDS src/symbolic/*.cpp src/codegen/*.cpp)
-add_library(casadyn ${CASADYN_SOURCES})
+add_library(casadyn
+  src/codegen/cache.cpp
+  src/codegen/compile_policy.cpp
+  src/codegen/estimate.cpp
+  src/codegen/generate.cpp
+  src/codegen/manifest.cpp
+  src/codegen/process.cpp
+  src/codegen/sha256.cpp
+  src/symbolic/dynamics.cpp
+  src/symbolic/instantiate_sx.cpp
+  src/symbolic/version.cpp)
 add_library(casadyn::casadyn ALIAS casadyn)
 set_target_properties(casadyn PROPERTIES EXPORT_NAME casadyn POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(casadyn PUBLIC casadyn_core casadi::casadi)
@@ -52,8 +62,11 @@ target_link_libraries(casadyn PUBLIC $<BUILD_INTERFACE:nlohmann_json::nlohmann_j
 casadyn_strict_warnings(casadyn)
 
 # Layer 7: the command-line tool.
-file(GLOB CASADYN_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
-add_executable(casadyn_cli ${CASADYN_CLI_SOURCES})
+add_executable(casadyn_cli
+  cli/eval.cpp
+  cli/generate.cpp
+  cli/info.cpp
+  cli/main.cpp)
 set_target_properties(casadyn_cli PROPERTIES OUTPUT_NAME casadyn
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
   INSTALL_RPATH "${CASADI_LIBRARY_DIR}" BUILD_RPATH "${CASADI_LIBRARY_DIR}")

@@ -13,10 +13,9 @@ find_package(tinyxml2 CONFIG REQUIRED)
 casadyn_system_dependencies(tinyxml2::tinyxml2)
 
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS
-  ${ROOT}/src/urdf/*.cpp ${ROOT}/src/model/*.cpp ${ROOT}/src/algorithms/*.cpp)
+include(${ROOT}/cmake/CasadynSources.cmake)  # CASADYN_CORE_SOURCES
 
-add_library(fuzz_core STATIC ${CORE_SOURCES})
+add_library(fuzz_core STATIC ${CASADYN_CORE_SOURCES})
 target_include_directories(fuzz_core PUBLIC ${ROOT}/include)
 target_compile_options(fuzz_core PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-link -g -O1)
 target_link_libraries(fuzz_core PRIVATE tinyxml2::tinyxml2)
