@@ -28,6 +28,10 @@ find_package(CLI11 CONFIG REQUIRED)
 casadyn_system_dependencies(casadi::casadi tinyxml2::tinyxml2 nlohmann_json::nlohmann_json
   CLI11::CLI11)
 
+# casadyn/version.hpp (casadyn::version and its parts), from project(VERSION).
+configure_file(include/casadyn/version.hpp.in
+  ${PROJECT_BINARY_DIR}/include/casadyn/version.hpp @ONLY)
+
 # Layers 1-4: the URDF reader, spatial algebra, model and algorithms on double. No CasADi.
 # Source lists are explicit (no file(GLOB)): a new file is added to its target's list. The
 # core's is in cmake/CasadynSources.cmake, shared with the fuzz build (fuzz/CMakeLists.txt).
@@ -38,6 +42,7 @@ set_target_properties(casadyn_core PROPERTIES EXPORT_NAME core POSITION_INDEPEND
 target_compile_features(casadyn_core PUBLIC cxx_std_17)
 target_include_directories(casadyn_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(casadyn_core PRIVATE tinyxml2::tinyxml2)
 casadyn_strict_warnings(casadyn_core)
@@ -76,7 +81,9 @@ casadyn_strict_warnings(casadyn_cli)
 install(TARGETS casadyn_core casadyn EXPORT casadynTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS casadyn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/casadyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/casadyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "*.in" EXCLUDE)
+install(FILES ${PROJECT_BINARY_DIR}/include/casadyn/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/casadyn)
 install(EXPORT casadynTargets NAMESPACE casadyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/casadyn)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/casadynConfig.cmake.in

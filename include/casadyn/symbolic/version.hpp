@@ -2,9 +2,11 @@
 
 #include <string>
 
-namespace casadyn {
+// casadyn::version, version_major, version_minor, version_patch (generated from the project's
+// version by CMake).
+#include "casadyn/version.hpp"
 
-inline constexpr const char* version = "0.1.0";
+namespace casadyn {
 
 // The version of the CasADi library casadyn is linked with.
 std::string casadi_version();
