@@ -10,7 +10,7 @@ cd "$(dirname "$0")"
 DEB_PACKAGES=(build-essential cmake pkg-config python3-venv ca-certificates
   libtinyxml2-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev liborocos-kdl-dev libkdl-parser-dev libtinyxml-dev liburdfdom-dev
-  clang libclang-rt-14-dev locales)
+  clang libclang-rt-14-dev clang-format locales)
 # cmeel-urdfdom-headers: the headers Pinocchio's C++ API needs (the pin wheel does not bring
 # them); its version matches the urdfdom_headers libpinocchio was built against.
 PY_PACKAGES=(casadi==3.8.2 pin==4.1.0 cmeel-urdfdom-headers==3.0.0 example-robot-data==6.0.0
