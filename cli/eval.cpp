@@ -1,6 +1,7 @@
 // `casadyn eval URDF --function NAME [--floating] [--gravity GX GY GZ]`: the numeric (double)
 // path of the catalogue functions. One JSON sample per line on stdin, inputs by name; one
 // JSON line per sample on stdout, outputs by name (matrices as lists of rows).
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -135,6 +136,21 @@ std::vector<std::vector<double>> parse_sample(const std::string& line,
   return values;
 }
 
+// The catalogue for a message: the frame-less functions, then the frame functions of up to
+// 50 frames (a 20 000-link chain's would be 60 000 lines).
+std::string function_list(const FunctionNames& names, const Model& model) {
+  std::string list;
+  for (const FunctionName& f : default_dynamics_functions()) list += "\n  " + names.plain(f);
+  const std::size_t shown = std::min<std::size_t>(model.frames.size(), 50);
+  std::vector<std::string> links;
+  for (std::size_t i = 0; i < shown; ++i) links.push_back(model.frames[i].name);
+  for (const FunctionName& f : names.frame_functions(links)) list += "\n  " + names.plain(f);
+  if (shown < model.frames.size())
+    list += "\n  ... and the same for " + std::to_string(model.frames.size() - shown) + " more frames";
+  list += "\n  (each also with _derivatives or _derivatives_raw, or spelled KIND:FRAME[:derivatives])";
+  return list;
+}
+
 bool blank(const std::string& line) {
   return line.find_first_not_of(" \t\r\n") == std::string::npos;
 }
@@ -151,7 +167,8 @@ int run_eval(const EvalOptions& options) {
   try {
     function = names.parse(options.function);
   } catch (const FunctionNameError& e) {
-    throw UsageError(e.what());
+    if (!e.readings().empty()) throw UsageError(e.what());
+    throw UsageError(std::string(e.what()) + "; the functions are:" + function_list(names, model));
   }
   // Derivatives on the numeric path: the analytical ones, in the tangent space (also the raw
   // ones where every joint is additive, so that the two are the same).

@@ -203,9 +203,18 @@ class Sampler:
 
 def make_samples(model_info: dict, n: int, seed: int, tau: bool = False) -> list[dict]:
     """n samples of every input a catalogue function takes: v in [-2, 2], a in [-3, 3], f_ext
-    in [-5, 5] (and tau in [-5, 5] if asked; else the caller sets it)."""
+    in [-5, 5] (and tau in [-5, 5] if asked; else the caller sets it), dv in [-1, 1], q0 = q
+    and another configuration q1."""
     sampler = Sampler(model_info, seed)
-    return [sampler.sample(tau=5.0 if tau else None) for _ in range(n)]
+    # integrate's dv and difference's q0, q1 from a stream of their own (the others' numbers
+    # stay those of before these functions existed)
+    other = Sampler(model_info, seed + 1000)
+    samples = []
+    for _ in range(n):
+        sample = sampler.sample(tau=5.0 if tau else None)
+        sample.update({"dv": other.v(1.0), "q0": sample["q"], "q1": other.q()})
+        samples.append(sample)
+    return samples
 
 
 def inputs_of(function: str, sample: dict) -> dict:

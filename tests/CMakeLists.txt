@@ -1,10 +1,11 @@
-# The tests mirror the layers (DESIGN.md "Layers"), one folder each:
+# The tests mirror the layers (docs/design.md "Layers"), one folder each:
 #   urdf/        layer 1, the URDF reader (and corpus/, the bad and warning URDFs)
 #   model/       layers 2-3, the model
 #   algorithms/  layer 4, the algorithms on double
-#   symbolic/    layer 5, the algorithms on casadi::SX and the catalogue's functions
-#   codegen/     layer 6, code generation (C++ and pytest)
-#   cli/         layer 7, the command line (pytest)
+#   catalogue/   layer 5, the function catalogue and its names
+#   symbolic/    layer 6, the algorithms on casadi::SX and the catalogue's functions
+#   codegen/     layer 7, code generation (C++ and pytest)
+#   cli/         layer 8, the command line (pytest)
 #   hostile/     the command line on hostile input (pytest)
 #   peers/       cross-checks against Pinocchio, KDL and PyBullet
 #   install/     the installed package, used by a separate project
@@ -55,6 +56,7 @@ endfunction()
 add_subdirectory(urdf)
 add_subdirectory(model)
 add_subdirectory(algorithms)
+add_subdirectory(catalogue)
 add_subdirectory(symbolic)
 add_subdirectory(codegen)
 add_subdirectory(cli)

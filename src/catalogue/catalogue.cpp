@@ -76,6 +76,13 @@ Argument resolve(const Model& model, const ArgumentSpec& s) {
 
 }  // namespace
 
+std::vector<FunctionName> default_dynamics_functions() {
+  std::vector<FunctionName> functions;
+  for (const FunctionSpec& s : catalogue())
+    if (!s.per_frame && s.in_default_set) functions.push_back({s.kind, -1, DerivativeForm::none});
+  return functions;
+}
+
 bool has_analytical_derivatives(FunctionKind kind) {
 switch (kind) {
     case FunctionKind::inverse_dynamics:

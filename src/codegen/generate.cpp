@@ -335,9 +335,7 @@ std::vector<FunctionName> generate_functions(const Model& model, const GenerateO
   const FunctionNames names(model);
   std::vector<FunctionName> base;
   for (const std::string& text : options.functions) base.push_back(names.parse(text));
-  if (options.functions.empty())
-    for (const FunctionSpec& s : catalogue())
-      if (!s.per_frame && s.in_default_set) base.push_back({s.kind, -1, DerivativeForm::none});
+  if (options.functions.empty()) base = default_dynamics_functions();
   std::vector<std::string> frames = options.frames;
   if (frames.empty() && options.functions.empty()) frames = model.leaf_links();
   for (const FunctionName& f : names.frame_functions(frames)) base.push_back(f);

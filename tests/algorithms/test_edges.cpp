@@ -184,7 +184,7 @@ TEST(Edges, MassesFromMicrogramsToTonnesInOneChain) {
       double max_diag = 0, min_pivot = std::numeric_limits<double>::infinity();
       for (int i = 0; i < model.nv; ++i) {
         max_diag = std::max(max_diag, M[i + model.nv * i]);
-        min_pivot = std::min(min_pivot, data.C[i + model.nv * i]);
+        min_pivot = std::min(min_pivot, data.ltdl[i + model.nv * i]);
       }
       const double cond = max_diag / min_pivot;
       // the test is about a badly conditioned M (light first: ~1e6, heavy first: ~1e10)
@@ -323,13 +323,15 @@ TEST(Edges, NanInputsToTheSymbolicFunctions) {
   const Model model = Model::from_file(ur5_path());
   const SymbolicDynamics dynamics(model);
   test::Sampler s(model, 23);
-  for (const std::string& name : SymbolicDynamics::dynamics_names()) {
+  for (const FunctionName& function : default_dynamics_functions()) {
+    const std::string name = dynamics.names().plain(function);
     SCOPED_TRACE(name);
     const casadi::Function f = dynamics.function(name);
     for (casadi_int nan_input = 0; nan_input < f.n_in(); ++nan_input) {
       std::vector<casadi::DM> args;
       for (casadi_int i = 0; i < f.n_in(); ++i) {
-        std::vector<double> x = f.name_in(i) == "q" ? s.q() : s.vector(f.nnz_in(i));
+        const bool configuration = f.name_in(i) == "q" || f.name_in(i) == "q0" || f.name_in(i) == "q1";
+        std::vector<double> x = configuration ? s.q() : s.vector(f.nnz_in(i));
         if (i == nan_input) x.assign(x.size(), kNaN);
         args.push_back(casadi::DM::reshape(casadi::DM(x), f.size1_in(i), f.size2_in(i)));
       }

@@ -55,12 +55,7 @@ fs::path fresh_dir(const std::string& name) {
 std::vector<double> numeric(const Model& m, const std::string& name, const std::vector<std::vector<double>>& in) {
   Data<double> d(m);
   const std::vector<double>& q = in.at(0);
-  auto frame_of = [&](const std::string& prefix) {
-    const std::string id = name.substr(prefix.size());
-    for (std::size_t i = 0; i < m.frames.size(); ++i)
-      if (c_identifier(m.frames[i].name) == id) return int(i);
-    throw std::invalid_argument(name);
-  };
+  auto frame_of = [&](const std::string&) { return FunctionNames(m).parse(name).frame; };
   if (name == "inverse_dynamics") return rnea(m, d, q, in[1], in[2]);
   if (name == "inverse_dynamics_fext") return rnea(m, d, q, in[1], in[2], &in[3]);
   if (name == "forward_dynamics") return aba(m, d, q, in[1], in[2]);
@@ -76,6 +71,8 @@ std::vector<double> numeric(const Model& m, const std::string& name, const std::
     const Vec3<double> c = center_of_mass(m, d, q);
     return {c[0], c[1], c[2]};
   }
+  if (name == "integrate") return integrate(m, d, q, in[1]);
+  if (name == "difference") return difference(m, d, q, in[1]);
   if (name.rfind("pose_", 0) == 0) {
     forward_kinematics(m, d, q);
     const Transform<double> X = frame_pose(m, d, frame_of("pose_"));
@@ -143,13 +140,15 @@ const Generated& mixed() {
     // -O1 to keep the test short.
     const Model m = Model::from_file(test::source_path("tests/models/mixed_joints.urdf"));
     GenerateOptions o;
-    o.functions = SymbolicDynamics::dynamics_names();
-    const std::vector<std::string> frames = SymbolicDynamics(m).frame_function_names(m.leaf_links());
+    const FunctionNames names(m);
+    for (const FunctionName& f : default_dynamics_functions()) o.functions.push_back(names.plain(f));
+    std::vector<std::string> frames;
+    for (const FunctionName& f : names.frame_functions(m.leaf_links())) frames.push_back(names.plain(f));
     o.functions.insert(o.functions.end(), frames.begin(), frames.end());
     for (const char* f : {"inverse_dynamics_fext", "forward_dynamics", "mass_matrix", "kinetic_energy"})
       o.functions.push_back(std::string(f) + "_derivatives");
     o.functions.push_back(frames.at(1) + "_derivatives");  // jacobian_<first leaf>
-    o.cflags = "-O1";
+    o.policy = CompilePolicy::exactly("-O1");
     return generate_into("tests/models/mixed_joints.urdf", true, fresh_dir("mixed"), o);
   }();
   return g;
@@ -166,10 +165,14 @@ void check_against_numeric(const Generated& g, unsigned seed) {
     const casadi::Function compiled = casadi::external(symbol, so.string());
     for (int sample = 0; sample < 3; ++sample) {
       std::vector<std::vector<double>> in;
+      std::vector<bool> is_configuration;
       std::vector<casadi::DM> args;
       for (const nlohmann::json& input : entry.at("inputs")) {
         const int rows = input.at("rows").get<int>(), cols = input.at("cols").get<int>();
-        in.push_back(input.at("name") == "q" ? s.q() : s.vector(rows * cols));
+        const std::string input_name = input.at("name");
+        const bool configuration = input_name == "q" || input_name == "q0" || input_name == "q1";
+        in.push_back(configuration ? s.q() : s.vector(rows * cols));
+        is_configuration.push_back(configuration);
         args.push_back(casadi::DM::reshape(casadi::DM(in.back()), rows, cols));  // f_ext: 6 x nb
       }
       const std::vector<casadi::DM> out = compiled(args);
@@ -183,15 +186,26 @@ void check_against_numeric(const Generated& g, unsigned seed) {
       const std::string base = name.substr(0, name.size() - 12);
       for (std::size_t i = 0; i < in.size(); ++i) {
         expect_close(dense(out[i]), dense(want[i]), 1e-10, name + " vs its .casadi, output " + std::to_string(i));
-        // central differences of the numeric path, column by column
+        // central differences of the numeric path, column by column; in the tangent space
+        // for configurations (a step along integrate; q_next's rows by difference)
         const std::vector<double> d = dense(out[i]);
-        const std::size_t rows = d.size() / in[i].size();
+        const std::size_t cols = is_configuration[i] ? std::size_t(g.model.nv) : in[i].size();
+        const std::size_t rows = d.size() / cols;
         std::vector<double> fd(d.size());
         const double h = 1e-6;
-        for (std::size_t c = 0; c < in[i].size(); ++c) {
+        Data<double> data(g.model);
+        const std::vector<double> y0 = numeric(g.model, base, in);
+        for (std::size_t c = 0; c < cols; ++c) {
           std::vector<std::vector<double>> plus = in, minus = in;
-          plus[i][c] += h, minus[i][c] -= h;
-          const std::vector<double> fp = numeric(g.model, base, plus), fm = numeric(g.model, base, minus);
+          if (is_configuration[i]) {
+            std::vector<double> e(cols, 0.0);
+            e[c] = h, plus[i] = integrate(g.model, data, in[i], e);
+            e[c] = -h, minus[i] = integrate(g.model, data, in[i], e);
+          } else {
+            plus[i][c] += h, minus[i][c] -= h;
+          }
+          std::vector<double> fp = numeric(g.model, base, plus), fm = numeric(g.model, base, minus);
+          if (base == "integrate") fp = difference(g.model, data, y0, fp), fm = difference(g.model, data, y0, fm);
           for (std::size_t r = 0; r < rows; ++r) fd[r + rows * c] = (fp[r] - fm[r]) / (2 * h);
         }
         expect_close(d, fd, 1e-5, name + " vs central differences, output " + std::to_string(i));
@@ -300,7 +314,7 @@ TEST(Codegen, SecondGenerateReusesTheCache) {
   EXPECT_FALSE(generate_into("models/paper/pantilt.urdf", false, dir, small).result.cached);
   EXPECT_TRUE(fs::exists(dir / "gravity.casadi"));
   // other options: regenerated
-  small.cflags = "-O1";
+  small.policy = CompilePolicy::exactly("-O1");
   const Generated changed = generate_into("models/paper/pantilt.urdf", false, dir, small);
   EXPECT_FALSE(changed.result.cached);
   EXPECT_EQ(changed.manifest.at("cflags"), "-O1");

@@ -126,10 +126,13 @@ TEST(Model, NumericPathAllocatesNothingPerCall) {
   Data<double> data(model);
   test::Sampler s(model, 42);
   const std::vector<double> q = s.q(), v = s.v(), a = s.a(), f = s.vector(6 * model.nb());
-  // warm up: the first crba and coriolis_matrix size the dense M and C
+  // warm up: the first crba, forward_dynamics_crba, coriolis_matrix and rnea_derivatives size
+  // the dense M, its factor, C and dtau/dq, dtau/dv
   rnea(model, data, q, v, a, &f);
   crba(model, data, q);
+  forward_dynamics_crba(model, data, q, v, a);
   coriolis_matrix(model, data, q, v);
+  rnea_derivatives(model, data, q, v, a, &f);
   const long before = g_allocations.load();
   for (int n = 0; n < 10; ++n) {
     rnea(model, data, q, v, a, &f);
@@ -143,6 +146,9 @@ TEST(Model, NumericPathAllocatesNothingPerCall) {
     potential_energy(model, data, q);
     center_of_mass(model, data, q);
     frame_jacobian(model, data, q, 3, JacobianFrame::world);
+    integrate(model, data, q, v);
+    difference(model, data, q, q);
+    rnea_derivatives(model, data, q, v, a, &f);
   }
   EXPECT_EQ(g_allocations.load() - before, 0);
 }

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "casadyn/algorithms/algorithms.hpp"
-#include "casadyn/algorithms/jcalc.hxx"
+#include "casadyn/model/jcalc.hxx"
 #include "sampler.hpp"
 
 namespace casadyn::test {

@@ -1,5 +1,6 @@
-# Layer 5: CasADi itself (the wheel's C++ side links), the algorithms on casadi::SX, and the
+# Layer 6: CasADi itself (the wheel's C++ side links), the algorithms on casadi::SX, and the
 # catalogue's casadi::Functions and their derivatives against the numeric path.
 casadyn_add_test(test_casadi_smoke SOURCES test_casadi_smoke.cpp LIBS casadyn)
 casadyn_add_test(test_symbolic_rnea SOURCES test_symbolic_rnea.cpp LIBS casadyn)
 casadyn_add_test(test_symbolic SOURCES test_symbolic.cpp LIBS casadyn)
+casadyn_add_test(test_tangent SOURCES test_tangent.cpp LIBS casadyn)

@@ -41,7 +41,16 @@ std::vector<double> numeric(const Model& model, const std::string& name, const s
   if (name == "kinetic_energy") return {kinetic_energy(model, d, q, get("v"))};
   if (name == "potential_energy") return {potential_energy(model, d, q)};
   if (name == "center_of_mass") { const Vec3<double> c = center_of_mass(model, d, q); return {c[0], c[1], c[2]}; }
+  if (name == "integrate") return integrate(model, d, q, get("dv"));
+  if (name == "difference") return difference(model, d, get("q0"), get("q1"));
   throw std::invalid_argument(name);
+}
+
+// The frame-less functions of the default set, by their plain names.
+std::vector<std::string> dynamics_names(const SymbolicDynamics& dynamics) {
+  std::vector<std::string> names;
+  for (const FunctionName& f : default_dynamics_functions()) names.push_back(dynamics.names().plain(f));
+  return names;
 }
 
 class Symbolic : public ::testing::TestWithParam<Case> {
@@ -53,7 +62,8 @@ class Symbolic : public ::testing::TestWithParam<Case> {
     dynamics_ = std::make_unique<SymbolicDynamics>(*model_);
   }
   std::map<std::string, std::vector<double>> sample(test::Sampler& s) const {
-    return {{"q", s.q()}, {"v", s.v()}, {"a", s.a()}, {"tau", s.tau()}, {"f_ext", s.vector(6 * model_->nb())}};
+    return {{"q", s.q()},     {"v", s.v()},      {"a", s.a()},   {"tau", s.tau()},
+            {"dv", s.v()},    {"q0", s.q()},     {"q1", s.q()},  {"f_ext", s.vector(6 * model_->nb())}};
   }
   std::unique_ptr<Model> model_;
   std::unique_ptr<SymbolicDynamics> dynamics_;
@@ -61,7 +71,7 @@ class Symbolic : public ::testing::TestWithParam<Case> {
 
 TEST_P(Symbolic, EveryFunctionEqualsTheNumericPath) {
   test::Sampler s(*model_, 5);
-  for (const std::string& name : SymbolicDynamics::dynamics_names()) {
+  for (const std::string& name : dynamics_names(*dynamics_)) {
     const casadi::Function f = dynamics_->function(name);
     for (int n = 0; n < 5; ++n) {
       const auto in = sample(s);
@@ -78,9 +88,10 @@ TEST_P(Symbolic, EveryFunctionEqualsTheNumericPath) {
 TEST_P(Symbolic, DerivativesEqualFiniteDifferences) {
   test::Sampler s(*model_, 6);
   const double h = 1e-6;
-  for (const std::string& name : SymbolicDynamics::dynamics_names()) {
+  // raw q: the entries as they are, differenced one by one (the tangent space: test_tangent)
+  for (const std::string& name : dynamics_names(*dynamics_)) {
     if (name == "coriolis_matrix" && model_->nv > 20) continue;  // the largest; covered on the small models
-    const casadi::Function d = dynamics_->function(name + "_derivatives");
+    const casadi::Function d = dynamics_->function(name + "_derivatives_raw");
     const auto in = sample(s);
     std::vector<DM> args;
     for (casadi_int i = 0; i < d.n_in(); ++i) args.push_back(argument(d, i, in.at(d.name_in(i))));
@@ -130,7 +141,7 @@ TEST_P(Symbolic, FrameFunctionsEqualTheNumericPath) {
   forward_kinematics(*model_, d, q);
   for (const std::string& link : model_->leaf_links()) {
     const int frame = model_->frame_index(link);
-    const std::vector<std::string> names = dynamics_->frame_function_names({link});
+    const std::vector<std::string> names = {"pose:" + link, "jacobian:" + link, "jacobian_local:" + link};
     const DM T = dynamics_->function(names[0])(std::vector<DM>{DM(q)}).at(0);
     forward_kinematics(*model_, d, q);
     const Transform<double> X = frame_pose(*model_, d, frame);

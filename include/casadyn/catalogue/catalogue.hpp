@@ -94,6 +94,9 @@ struct FunctionName {
   }
 };
 
+// The frame-less functions of generate's default set, in catalogue order.
+std::vector<FunctionName> default_dynamics_functions();
+
 // The function's inputs and outputs for a model. A derivative has the base's inputs and one
 // output per (output, input) pair, outputs outer, named d<out>_d<in>, rows = the output's
 // entries, columns = the input's entries; in the tangent form nv for a configuration (columns

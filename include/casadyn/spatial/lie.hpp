@@ -33,6 +33,13 @@ Scalar guarded(const Scalar& theta2, double small, Exact&& exact, Series&& serie
   return T<Scalar>::if_less(theta2, Scalar(small), series(theta2), exact(T<Scalar>::sqrt(safe)));
 }
 
+// 1 - cos(t) as 2 sin^2(t / 2), without the cancellation near 0.
+template <class Scalar>
+Scalar one_minus_cos(const Scalar& t) {
+  const Scalar s = T<Scalar>::sin(Scalar(0.5) * t);
+  return Scalar(2.0) * s * s;
+}
+
 // exp(omega) as a unit quaternion, +-[sin(theta/2) omega/theta, cos(theta/2)], theta = |omega|.
 template <class Scalar>
 Quaternion<Scalar> exp3(const Vec3<Scalar>& omega) {
@@ -69,7 +76,7 @@ template <class Scalar>
 Vec3<Scalar> exp_translation(const Vec3<Scalar>& omega, const Vec3<Scalar>& u) {
   const Scalar t2 = dot(omega, omega);
   const Scalar A = guarded(
-      t2, 1e-6, [](const Scalar& t) { return (Scalar(1.0) - T<Scalar>::cos(t)) / (t * t); },
+      t2, 1e-6, [](const Scalar& t) { return one_minus_cos(t) / (t * t); },
       [](const Scalar& x) { return Scalar(0.5) - x / Scalar(24.0) + x * x / Scalar(720.0); });
   const Scalar B = guarded(
       t2, 1e-6, [](const Scalar& t) { return (t - T<Scalar>::sin(t)) / (t * t * t); },
@@ -86,8 +93,9 @@ Vec3<Scalar> log_translation(const Vec3<Scalar>& omega, const Vec3<Scalar>& p) {
   const Scalar C = guarded(
       t2, 1e-6,
       [](const Scalar& t) {
-        return (Scalar(1.0) - t * T<Scalar>::sin(t) / (Scalar(2.0) * (Scalar(1.0) - T<Scalar>::cos(t)))) /
-               (t * t);
+        // theta sin(theta) / (2 (1 - cos theta)) = (theta / 2) cot(theta / 2)
+        const Scalar half = Scalar(0.5) * t;
+        return (Scalar(1.0) - half * T<Scalar>::cos(half) / T<Scalar>::sin(half)) / (t * t);
       },
       [](const Scalar& x) { return Scalar(1.0 / 12.0) + x / Scalar(720.0) + x * x / Scalar(30240.0); });
   const Vec3<Scalar> wp = cross(omega, p);
@@ -105,7 +113,7 @@ void se2_coefficients(const Scalar& omega, Scalar& a, Scalar& b) {
   // b / omega is even in omega: b = omega (1/2 - omega^2 / 24 + ...)
   b = omega * guarded(
                   t2, 1e-6,
-                  [](const Scalar& t) { return (Scalar(1.0) - T<Scalar>::cos(t)) / (t * t); },
+                  [](const Scalar& t) { return one_minus_cos(t) / (t * t); },
                   [](const Scalar& x) { return Scalar(0.5) - x / Scalar(24.0) + x * x / Scalar(720.0); });
 }
 
