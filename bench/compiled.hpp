@@ -13,10 +13,13 @@ namespace casadyn::bench {
 // One shared library, open for the life of the object.
 class SharedLibrary {
  public:
-  explicit SharedLibrary(const std::string& path) : handle_(dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) {
+  explicit SharedLibrary(const std::string& path)
+      : handle_(dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) {
     if (!handle_) throw std::runtime_error("dlopen " + path + ": " + dlerror());
   }
-  ~SharedLibrary() { if (handle_) dlclose(handle_); }
+  ~SharedLibrary() {
+    if (handle_) dlclose(handle_);
+  }
   SharedLibrary(const SharedLibrary&) = delete;
   SharedLibrary& operator=(const SharedLibrary&) = delete;
   void* symbol(const std::string& name, bool required = true) const {

@@ -64,8 +64,8 @@ std::vector<std::string> default_functions(bool derivatives) {
 }
 
 const std::vector<std::string> kLibraries = {
-    "casadyn-compiled", "casadyn-numeric", "casadyn-casadi-vm", "pinocchio", "kdl",
-    "pybullet", "casadyn-compiled-python", "urdf2casadi-compiled"};
+    "casadyn-compiled", "casadyn-numeric",         "casadyn-casadi-vm",   "pinocchio", "kdl",
+    "pybullet",         "casadyn-compiled-python", "urdf2casadi-compiled"};
 
 std::vector<std::string> split(const std::string& list) {
   std::vector<std::string> out;
@@ -142,7 +142,8 @@ Samples draw_samples(const casadyn::Model& model, int n, unsigned seed) {
           break;
         }
         case casadyn::JointKind::planar:
-          x[0] = cb::draw(rng, -1, 1), x[1] = cb::draw(rng, -1, 1), x[2] = cb::draw(rng, -M_PI, M_PI);
+          x[0] = cb::draw(rng, -1, 1), x[1] = cb::draw(rng, -1, 1),
+          x[2] = cb::draw(rng, -M_PI, M_PI);
           break;
         default: {
           const double range = j.kind == casadyn::JointKind::revolute ? M_PI : 1.0;
@@ -184,9 +185,11 @@ Inputs make_inputs(const std::vector<long long>& nnz, const std::vector<std::str
   std::mt19937_64 rng(seed + 7);
   for (std::size_t k = 0; k < nnz.size(); ++k) {
     const std::string name = k < names.size() ? names[k] : "";
-    const std::vector<std::vector<double>>* source =
-        (k == 0 || name == "q") ? &s.q : name == "v" ? &s.v : name == "a" ? &s.a
-        : name == "tau" ? &s.tau : nullptr;
+    const std::vector<std::vector<double>>* source = (k == 0 || name == "q") ? &s.q
+                                                     : name == "v"           ? &s.v
+                                                     : name == "a"           ? &s.a
+                                                     : name == "tau"         ? &s.tau
+                                                                             : nullptr;
     std::vector<double> flat;
     for (int i = 0; i < s.n; ++i) {
       if (source && static_cast<long long>((*source)[i].size()) == nnz[k]) {
@@ -206,12 +209,14 @@ cb::Result time_vm(const casadi::Function& f, const std::string& name, const Sam
                    const cb::Options& options) {
   std::vector<long long> nnz;
   std::vector<std::string> names;
-  for (casadi_int k = 0; k < f.n_in(); ++k) nnz.push_back(f.nnz_in(k)), names.push_back(f.name_in(k));
+  for (casadi_int k = 0; k < f.n_in(); ++k)
+    nnz.push_back(f.nnz_in(k)), names.push_back(f.name_in(k));
   const Inputs in = make_inputs(nnz, names, s, options.seed);
   std::vector<const double*> arg(f.sz_arg());
   std::vector<std::vector<double>> out;
   std::vector<double*> res(f.sz_res());
-  for (casadi_int k = 0; k < f.n_out(); ++k) out.emplace_back(f.nnz_out(k) + 1), res[k] = out[k].data();
+  for (casadi_int k = 0; k < f.n_out(); ++k)
+    out.emplace_back(f.nnz_out(k) + 1), res[k] = out[k].data();
   std::vector<casadi_int> iw(f.sz_iw() + 1);
   std::vector<double> w(f.sz_w() + 1);
   const int mem = f.checkout();
@@ -236,8 +241,9 @@ cb::Result time_compiled(const cb::SharedLibrary& lib, const std::string& symbol
 
 // The catalogue's evaluation on double (the numeric path of eval and Python), every function
 // but the derivatives.
-std::vector<cb::Result> time_numeric(const casadyn::Model& model, const std::vector<std::string>& names,
-                                     const Samples& s, const cb::Options& options) {
+std::vector<cb::Result> time_numeric(const casadyn::Model& model,
+                                     const std::vector<std::string>& names, const Samples& s,
+                                     const cb::Options& options) {
   casadyn::Data<double> data(model);
   const casadyn::FunctionNames function_names(model);
   std::vector<cb::Result> results;
@@ -249,11 +255,12 @@ std::vector<cb::Result> time_numeric(const casadyn::Model& model, const std::vec
     std::vector<std::vector<std::vector<double>>> in(std::size_t(s.n));  // per sample, per input
     for (int i = 0; i < s.n; ++i)
       for (const casadyn::Argument& arg : casadyn::inputs(model, f))
-        in[std::size_t(i)].push_back(arg.name == "q"     ? s.q[i]
-                                     : arg.name == "v"   ? s.v[i]
-                                     : arg.name == "a"   ? s.a[i]
-                                     : arg.name == "tau" ? s.tau[i]
-                                                         : std::vector<double>(std::size_t(arg.numel()), 0.1));
+        in[std::size_t(i)].push_back(arg.name == "q"   ? s.q[i]
+                                     : arg.name == "v" ? s.v[i]
+                                     : arg.name == "a" ? s.a[i]
+                                     : arg.name == "tau"
+                                         ? s.tau[i]
+                                         : std::vector<double>(std::size_t(arg.numel()), 0.1));
     results.push_back(cb::measure(name, "casadyn-numeric", options, [&](int i) {
       casadyn::evaluate(model, data, f, in[std::size_t(i)], out);
       return out[0][0];
@@ -263,15 +270,16 @@ std::vector<cb::Result> time_numeric(const casadyn::Model& model, const std::vec
 }
 
 // A worker's JSON (a peer executable or a Python script); its results are appended.
-void run_worker(const std::string& command, const std::string& label, std::vector<cb::Result>& results,
-                json& versions, json& skipped) {
+void run_worker(const std::string& command, const std::string& label,
+                std::vector<cb::Result>& results, json& versions, json& skipped) {
   int status = 0;
   const std::string out = run(command, &status);
   json j;
   try {
     j = json::parse(out.substr(out.find('{')));
   } catch (const std::exception&) {
-    std::cerr << "casadyn-bench: " << label << " gave no result (status " << status << "): " << command << "\n";
+    std::cerr << "casadyn-bench: " << label << " gave no result (status " << status
+              << "): " << command << "\n";
     skipped[label] = "failed (status " + std::to_string(status) + ")";
     return;
   }
@@ -279,17 +287,18 @@ void run_worker(const std::string& command, const std::string& label, std::vecto
   if (j.contains("version")) versions[j.value("library", label)] = j["version"];
   if (j.contains("skipped")) skipped[label] = j["skipped"];
   for (const json& r : j.value("results", json::array()))
-    results.push_back({r["function"], r["library"], r["median_s"], r.value("min_s", r["median_s"].get<double>()),
-                       r["samples"], r["repeats"]});
+    results.push_back({r["function"], r["library"], r["median_s"],
+                       r.value("min_s", r["median_s"].get<double>()), r["samples"], r["repeats"]});
 }
 
 // Compiles every .casadi in dir with casadyn's default code generator flags (the same
 // optimisation levels by instruction count as casadyn::generate) into dir/lib_bench.so.
 // Returns (function name, symbol).
-std::vector<std::pair<std::string, std::string>> compile_casadi_dir(const fs::path& dir, json& cflags,
-                                                                    const std::string& flags_override) {
-  const casadyn::CompilePolicy policy = flags_override.empty() ? casadyn::CompilePolicy()
-                                                               : casadyn::CompilePolicy::exactly(flags_override);
+std::vector<std::pair<std::string, std::string>> compile_casadi_dir(
+    const fs::path& dir, json& cflags, const std::string& flags_override) {
+  const casadyn::CompilePolicy policy = flags_override.empty()
+                                            ? casadyn::CompilePolicy()
+                                            : casadyn::CompilePolicy::exactly(flags_override);
   const std::string compiler = casadyn::GenerateOptions().compiler;
   std::vector<std::pair<std::string, std::string>> functions;
   std::vector<fs::path> files;
@@ -307,7 +316,8 @@ std::vector<std::pair<std::string, std::string>> compile_casadi_dir(const fs::pa
     gen.add(f);
     gen.generate((dir / "").string());
     const fs::path c = dir / (f.name() + ".c"), o = dir / (f.name() + ".o");
-    jobs.push_back(compiler + " -c -fPIC " + flags + " -o " + quote(o.string()) + " " + quote(c.string()));
+    jobs.push_back(compiler + " -c -fPIC " + flags + " -o " + quote(o.string()) + " " +
+                   quote(c.string()));
     objects += " " + quote(o.string());
     functions.emplace_back(name, f.name());
   }
@@ -323,7 +333,8 @@ std::vector<std::pair<std::string, std::string>> compile_casadi_dir(const fs::pa
   }
   for (std::size_t k = 0; k < jobs.size(); ++k)
     if (status[k] != 0) throw std::runtime_error("compiling failed: " + jobs[k]);
-  const std::string link = compiler + " -shared -fPIC -o " + quote((dir / "lib_bench.so").string()) + objects + " -lm";
+  const std::string link =
+      compiler + " -shared -fPIC -o " + quote((dir / "lib_bench.so").string()) + objects + " -lm";
   if (std::system(link.c_str()) != 0) throw std::runtime_error("linking failed: " + link);
   return functions;
 }
@@ -332,14 +343,19 @@ void print_table(const std::string& robot, bool floating, const std::vector<cb::
   std::vector<std::string> functions, libraries;
   std::map<std::pair<std::string, std::string>, double> t;
   for (const cb::Result& r : results) {
-    if (std::find(functions.begin(), functions.end(), r.function) == functions.end()) functions.push_back(r.function);
+    if (std::find(functions.begin(), functions.end(), r.function) == functions.end())
+      functions.push_back(r.function);
     t[{r.function, r.library}] = r.median_s;
   }
   for (const std::string& l : kLibraries)
     for (const cb::Result& r : results)
-      if (r.library == l) { libraries.push_back(l); break; }
+      if (r.library == l) {
+        libraries.push_back(l);
+        break;
+      }
   for (const cb::Result& r : results)
-    if (std::find(libraries.begin(), libraries.end(), r.library) == libraries.end()) libraries.push_back(r.library);
+    if (std::find(libraries.begin(), libraries.end(), r.library) == libraries.end())
+      libraries.push_back(r.library);
   std::printf("\n%s%s: median ns per call (speed-up over Pinocchio: Pinocchio time / this time)\n",
               robot.c_str(), floating ? " (floating base)" : "");
   std::printf("%-34s", "function");
@@ -353,9 +369,9 @@ void print_table(const std::string& robot, bool floating, const std::vector<cb::
       char cell[64] = "-";
       if (it != t.end()) {
         if (pin != t.end() && l != "pinocchio")
-          std::snprintf(cell, sizeof cell, "%.0f (%.2fx)", it->second * 1e9, pin->second / it->second);
-        else
-          std::snprintf(cell, sizeof cell, "%.0f", it->second * 1e9);
+          std::snprintf(cell, sizeof cell, "%.0f (%.2fx)", it->second * 1e9,
+                        pin->second / it->second);
+        else std::snprintf(cell, sizeof cell, "%.0f", it->second * 1e9);
       }
       std::printf(" %22s", cell);
     }
@@ -366,8 +382,12 @@ void print_table(const std::string& robot, bool floating, const std::vector<cb::
 json results_json(const std::vector<cb::Result>& results) {
   json out = json::array();
   for (const cb::Result& r : results)
-    out.push_back({{"function", r.function}, {"library", r.library}, {"median_s", r.median_s},
-                   {"min_s", r.min_s}, {"samples", r.samples}, {"repeats", r.repeats}});
+    out.push_back({{"function", r.function},
+                   {"library", r.library},
+                   {"median_s", r.median_s},
+                   {"min_s", r.min_s},
+                   {"samples", r.samples},
+                   {"repeats", r.repeats}});
   return out;
 }
 
@@ -396,9 +416,10 @@ int time_casadi_main(const std::string& dir, const std::string& library, const s
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"casadyn-bench: casadyn beside Pinocchio, KDL, PyBullet and urdf2casadi", "casadyn-bench"};
-  std::string urdf, json_file, functions_list, only_list, libraries_list, cache, time_casadi, library,
-      cflags_opt;
+  CLI::App app{"casadyn-bench: casadyn beside Pinocchio, KDL, PyBullet and urdf2casadi",
+               "casadyn-bench"};
+  std::string urdf, json_file, functions_list, only_list, libraries_list, cache, time_casadi,
+      library, cflags_opt;
   bool floating = false, no_derivatives = false, quiet = false;
   cb::Options options;
   app.add_option("urdf", urdf, "URDF file");
@@ -409,20 +430,26 @@ int main(int argc, char** argv) {
   app.add_option("--seed", options.seed, "Seed of the inputs (default 1)");
   app.add_option("--max-seconds", options.max_seconds,
                  "Fewer repeats (at least 3) where a measurement would take longer (default 4)");
-  app.add_option("--functions", functions_list, "Comma-separated catalogue names (default: the dynamics and derivatives)");
+  app.add_option("--functions", functions_list,
+                 "Comma-separated catalogue names (default: the dynamics and derivatives)");
   app.add_flag("--no-derivatives", no_derivatives, "Leave out the _derivatives functions");
   app.add_option("--only", only_list,
                  "Time only these of the functions (the generated set stays --functions')");
   app.add_option("--libraries", libraries_list, "Comma-separated libraries (default: all)");
-  app.add_option("--cache", cache, "Folder for the generated code (default: build/bench-cache/<robot>)");
-  app.add_option("--cflags", cflags_opt, "Flags for every generated function (default: casadyn generate's, by size)");
+  app.add_option("--cache", cache,
+                 "Folder for the generated code (default: build/bench-cache/<robot>)");
+  app.add_option("--cflags", cflags_opt,
+                 "Flags for every generated function (default: casadyn generate's, by size)");
   app.add_flag("--quiet", quiet, "No table on stdout");
-  app.add_option("--time-casadi", time_casadi, "Compile and time every DIR/*.casadi (urdf2casadi mode)");
+  app.add_option("--time-casadi", time_casadi,
+                 "Compile and time every DIR/*.casadi (urdf2casadi mode)");
   app.add_option("--library", library, "Library name of --time-casadi results");
   CLI11_PARSE(app, argc, argv);
 
   try {
-    if (!time_casadi.empty()) return time_casadi_main(time_casadi, library.empty() ? "external" : library, urdf, cflags_opt, options);
+    if (!time_casadi.empty())
+      return time_casadi_main(time_casadi, library.empty() ? "external" : library, urdf, cflags_opt,
+                              options);
     if (urdf.empty()) {
       std::cerr << "casadyn-bench: a URDF is required\n" << app.help();
       return 2;
@@ -430,24 +457,30 @@ int main(int argc, char** argv) {
     casadyn::ModelOptions model_options;
     model_options.floating_base = floating;
     const casadyn::Model model = casadyn::Model::from_file(urdf, model_options);
-    const std::vector<std::string> libraries = libraries_list.empty() ? kLibraries : split(libraries_list);
-    auto uses = [&](const std::string& l) { return std::find(libraries.begin(), libraries.end(), l) != libraries.end(); };
+    const std::vector<std::string> libraries =
+        libraries_list.empty() ? kLibraries : split(libraries_list);
+    auto uses = [&](const std::string& l) {
+      return std::find(libraries.begin(), libraries.end(), l) != libraries.end();
+    };
     std::vector<std::string> names = split(functions_list);
     if (names.empty()) names = default_functions(!no_derivatives);
     const casadyn::FunctionNames function_names(model);
     for (std::string& n : names) n = function_names.plain(function_names.parse(n));  // any spelling
     if (!model.singular_joints().empty())  // no forward dynamics for this model
-      names.erase(std::remove_if(names.begin(), names.end(),
-                                 [](const std::string& n) { return n.rfind("forward_dynamics", 0) == 0; }),
-                  names.end());
+      names.erase(
+          std::remove_if(names.begin(), names.end(),
+                         [](const std::string& n) { return n.rfind("forward_dynamics", 0) == 0; }),
+          names.end());
 
     const Samples s = draw_samples(model, options.samples, options.seed);
     std::vector<std::string> timed = names;  // generated: names; timed: --only of them
     if (!only_list.empty()) {
       const std::vector<std::string> only = split(only_list);
-      timed.erase(std::remove_if(timed.begin(), timed.end(), [&](const std::string& n) {
-                    return std::find(only.begin(), only.end(), n) == only.end();
-                  }), timed.end());
+      timed.erase(std::remove_if(timed.begin(), timed.end(),
+                                 [&](const std::string& n) {
+                                   return std::find(only.begin(), only.end(), n) == only.end();
+                                 }),
+                  timed.end());
     }
     std::vector<cb::Result> results;
     json versions = {{"casadyn", casadyn::version}, {"casadi", casadyn::casadi_version()}};
@@ -458,60 +491,77 @@ int main(int argc, char** argv) {
     std::string library_path;
     json generated_cflags = json::object();
 
-    const bool need_generated = uses("casadyn-compiled") || uses("casadyn-casadi-vm") || uses("casadyn-compiled-python");
+    const bool need_generated =
+        uses("casadyn-compiled") || uses("casadyn-casadi-vm") || uses("casadyn-compiled-python");
     if (need_generated) {
       casadyn::GenerateOptions g;
       g.out_dir = out_dir.string();
       g.functions = names;
       g.urdf_path = urdf;
       if (!cflags_opt.empty()) g.policy = casadyn::CompilePolicy::exactly(cflags_opt);
-      if (!quiet) std::cerr << "casadyn-bench: generating " << names.size() << " functions into " << out_dir << "\n";
+      if (!quiet)
+        std::cerr << "casadyn-bench: generating " << names.size() << " functions into " << out_dir
+                  << "\n";
       const casadyn::GenerateResult gen = casadyn::generate(model, g);
       for (const std::string& f : gen.files)
-        if (f.rfind("lib", 0) == 0 && f.size() > 3 && f.substr(f.size() - 3) == ".so") library_path = (out_dir / f).string();
+        if (f.rfind("lib", 0) == 0 && f.size() > 3 && f.substr(f.size() - 3) == ".so")
+          library_path = (out_dir / f).string();
       std::ifstream manifest_in(out_dir / "manifest.json");
       const json manifest = json::parse(manifest_in);
       std::map<std::string, std::string> symbol_of;
       std::map<std::string, std::vector<std::string>> inputs_of;
       for (const json& f : manifest["functions"]) {
         symbol_of[f["name"]] = f["symbol"];
-        generated_cflags[f["name"].get<std::string>()] = f.value("cflags", manifest.value("cflags", ""));
+        generated_cflags[f["name"].get<std::string>()] =
+            f.value("cflags", manifest.value("cflags", ""));
         for (const json& in : f["inputs"]) inputs_of[f["name"]].push_back(in["name"]);
       }
-      if (library_path.empty()) library_path = (out_dir / manifest["library"].get<std::string>()).string();
+      if (library_path.empty())
+        library_path = (out_dir / manifest["library"].get<std::string>()).string();
       if (uses("casadyn-compiled")) {
         const cb::SharedLibrary lib(library_path);
         for (const std::string& n : timed)
           if (symbol_of.count(n))
-            results.push_back(time_compiled(lib, symbol_of[n], n, "casadyn-compiled", inputs_of[n], s, options));
+            results.push_back(
+                time_compiled(lib, symbol_of[n], n, "casadyn-compiled", inputs_of[n], s, options));
       }
       if (uses("casadyn-casadi-vm"))
         for (const std::string& n : timed)
           if (symbol_of.count(n))
-            results.push_back(time_vm(casadi::Function::load((out_dir / (symbol_of[n] + ".casadi")).string()), n, s, options));
+            results.push_back(
+                time_vm(casadi::Function::load((out_dir / (symbol_of[n] + ".casadi")).string()), n,
+                        s, options));
     }
     if (uses("casadyn-numeric")) {
       const std::vector<cb::Result> r = time_numeric(model, timed, s, options);
       results.insert(results.end(), r.begin(), r.end());
     }
 
-    std::string worker_args = " " + quote(urdf) + (floating ? " --floating" : "") +
-                              " --samples " + std::to_string(options.samples) + " --repeats " +
-                              std::to_string(options.repeats) + " --seed " + std::to_string(options.seed) +
-                              " --max-seconds " + std::to_string(options.max_seconds) +
-                              " --functions " + quote([&] { std::string l; for (auto& n : timed) l += n + ","; return l; }());
+    std::string worker_args = " " + quote(urdf) + (floating ? " --floating" : "") + " --samples " +
+                              std::to_string(options.samples) + " --repeats " +
+                              std::to_string(options.repeats) + " --seed " +
+                              std::to_string(options.seed) + " --max-seconds " +
+                              std::to_string(options.max_seconds) + " --functions " + quote([&] {
+                                std::string l;
+                                for (auto& n : timed) l += n + ",";
+                                return l;
+                              }());
     if (uses("pinocchio"))
-      run_worker(quote((bin_dir / "casadyn-bench-pinocchio").string()) + worker_args, "pinocchio", results, versions, skipped);
+      run_worker(quote((bin_dir / "casadyn-bench-pinocchio").string()) + worker_args, "pinocchio",
+                 results, versions, skipped);
     if (uses("kdl"))
-      run_worker(quote((bin_dir / "casadyn-bench-kdl").string()) + worker_args, "kdl", results, versions, skipped);
-    const std::string python = CASADYN_PYTHON, scripts = std::string(CASADYN_SOURCE_DIR) + "/scripts/";
+      run_worker(quote((bin_dir / "casadyn-bench-kdl").string()) + worker_args, "kdl", results,
+                 versions, skipped);
+    const std::string python = CASADYN_PYTHON,
+                      scripts = std::string(CASADYN_SOURCE_DIR) + "/scripts/";
     if ((uses("pybullet") || uses("casadyn-compiled-python")) && !library_path.empty())
-      run_worker(quote(python) + " " + quote(scripts + "bench_pybullet.py") + worker_args + " --casadyn-lib " +
-                     quote(library_path),
+      run_worker(quote(python) + " " + quote(scripts + "bench_pybullet.py") + worker_args +
+                     " --casadyn-lib " + quote(library_path),
                  "pybullet", results, versions, skipped);
     if (uses("urdf2casadi-compiled"))
-      run_worker(quote(python) + " " + quote(scripts + "bench_urdf2casadi.py") + worker_args + " --bench " +
-                     quote((bin_dir / "casadyn-bench").string()) + " --work " + quote((out_dir / "urdf2casadi").string()),
+      run_worker(quote(python) + " " + quote(scripts + "bench_urdf2casadi.py") + worker_args +
+                     " --bench " + quote((bin_dir / "casadyn-bench").string()) + " --work " +
+                     quote((out_dir / "urdf2casadi").string()),
                  "urdf2casadi-compiled", results, versions, skipped);
 
     if (!quiet) {
@@ -531,8 +581,12 @@ int main(int argc, char** argv) {
           {"generated_code_cflags", generated_cflags},
           {"library_versions", versions},
           {"skipped", skipped}};
-      const json j = {{"machine", machine}, {"robot", model.name}, {"urdf", urdf},
-                      {"floating_base", floating}, {"nq", model.nq}, {"nv", model.nv},
+      const json j = {{"machine", machine},
+                      {"robot", model.name},
+                      {"urdf", urdf},
+                      {"floating_base", floating},
+                      {"nq", model.nq},
+                      {"nv", model.nv},
                       {"results", results_json(results)}};
       std::ofstream(json_file) << j.dump(1) << "\n";
     }

@@ -86,10 +86,11 @@ inline void print_worker_json(const std::string& library, const std::string& ver
   std::printf(", \"results\": [");
   for (std::size_t i = 0; i < results.size(); ++i) {
     const Result& r = results[i];
-    std::printf("%s{\"function\": \"%s\", \"library\": \"%s\", \"median_s\": %.6e, \"min_s\": %.6e, "
-                "\"samples\": %d, \"repeats\": %d}",
-                i ? ", " : "", r.function.c_str(), r.library.c_str(), r.median_s, r.min_s,
-                r.samples, r.repeats);
+    std::printf(
+        "%s{\"function\": \"%s\", \"library\": \"%s\", \"median_s\": %.6e, \"min_s\": %.6e, "
+        "\"samples\": %d, \"repeats\": %d}",
+        i ? ", " : "", r.function.c_str(), r.library.c_str(), r.median_s, r.min_s, r.samples,
+        r.repeats);
   }
   std::printf("]}\n");
 }
@@ -102,7 +103,8 @@ struct WorkerArgs {
   Options options;
   std::vector<std::string> functions;  // empty: all the worker offers
   bool wants(const std::string& name) const {
-    return functions.empty() || std::find(functions.begin(), functions.end(), name) != functions.end();
+    return functions.empty() ||
+           std::find(functions.begin(), functions.end(), name) != functions.end();
   }
 };
 

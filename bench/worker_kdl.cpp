@@ -88,10 +88,22 @@ int main(int argc, char** argv) {
   auto time = [&](const char* name, auto&& call) {
     if (args.wants(name)) results.push_back(cb::measure(name, "kdl", args.options, call));
   };
-  time("inverse_dynamics", [&](int i) { id.CartToJnt(q[i], v[i], a[i], f_ext, out); return out(0); });
-  time("mass_matrix", [&](int i) { dyn.JntToMass(q[i], M); return M(0, 0); });
-  time("gravity", [&](int i) { dyn.JntToGravity(q[i], out); return out(0); });
-  time("coriolis", [&](int i) { dyn.JntToCoriolis(q[i], v[i], out); return out(0); });
+  time("inverse_dynamics", [&](int i) {
+    id.CartToJnt(q[i], v[i], a[i], f_ext, out);
+    return out(0);
+  });
+  time("mass_matrix", [&](int i) {
+    dyn.JntToMass(q[i], M);
+    return M(0, 0);
+  });
+  time("gravity", [&](int i) {
+    dyn.JntToGravity(q[i], out);
+    return out(0);
+  });
+  time("coriolis", [&](int i) {
+    dyn.JntToCoriolis(q[i], v[i], out);
+    return out(0);
+  });
   cb::print_worker_json("kdl", version, results);
   return 0;
 }

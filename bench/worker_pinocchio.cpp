@@ -73,7 +73,8 @@ int main(int argc, char** argv) {
   if (!cb::parse_worker_args(argc, argv, args, "casadyn-bench-pinocchio")) return 2;
   try {
     pinocchio::Model model;
-    if (args.floating) pinocchio::urdf::buildModel(args.urdf, pinocchio::JointModelFreeFlyer(), model);
+    if (args.floating)
+      pinocchio::urdf::buildModel(args.urdf, pinocchio::JointModelFreeFlyer(), model);
     else pinocchio::urdf::buildModel(args.urdf, model);
     pinocchio::Data data(model);
 
@@ -91,11 +92,15 @@ int main(int argc, char** argv) {
     auto time = [&](const char* name, auto&& call) {
       if (args.wants(name)) results.push_back(cb::measure(name, "pinocchio", args.options, call));
     };
-    time("inverse_dynamics", [&](int i) { return pinocchio::rnea(model, data, q[i], v[i], a[i])[0]; });
-    time("forward_dynamics", [&](int i) { return pinocchio::aba(model, data, q[i], v[i], tau[i])[0]; });
+    time("inverse_dynamics",
+         [&](int i) { return pinocchio::rnea(model, data, q[i], v[i], a[i])[0]; });
+    time("forward_dynamics",
+         [&](int i) { return pinocchio::aba(model, data, q[i], v[i], tau[i])[0]; });
     time("mass_matrix", [&](int i) { return pinocchio::crba(model, data, q[i])(0, 0); });
-    time("gravity", [&](int i) { return pinocchio::computeGeneralizedGravity(model, data, q[i])[0]; });
-    time("coriolis", [&](int i) { return pinocchio::nonLinearEffects(model, data, q[i], v[i])[0]; });
+    time("gravity",
+         [&](int i) { return pinocchio::computeGeneralizedGravity(model, data, q[i])[0]; });
+    time("coriolis",
+         [&](int i) { return pinocchio::nonLinearEffects(model, data, q[i], v[i])[0]; });
     time("coriolis_matrix",
          [&](int i) { return pinocchio::computeCoriolisMatrix(model, data, q[i], v[i])(0, 0); });
     time("inverse_dynamics_derivatives", [&](int i) {

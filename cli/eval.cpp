@@ -61,7 +61,9 @@ std::string shortened(const std::string& text) {
 
 // What a JSON value is, for a message: short values as written, the type of others (a
 // deeply nested array dumped back would be as long as the line and recurse as deep).
-std::string describe(const json& x) { return x.is_structured() ? x.type_name() : shortened(x.dump()); }
+std::string describe(const json& x) {
+  return x.is_structured() ? x.type_name() : shortened(x.dump());
+}
 
 double finite_number(const json& x, const std::string& what) {
   if (!x.is_number()) throw SampleError(what + " is not a number: " + describe(x));
@@ -146,8 +148,10 @@ std::string function_list(const FunctionNames& names, const Model& model) {
   for (std::size_t i = 0; i < shown; ++i) links.push_back(model.frames[i].name);
   for (const FunctionName& f : names.frame_functions(links)) list += "\n  " + names.plain(f);
   if (shown < model.frames.size())
-    list += "\n  ... and the same for " + std::to_string(model.frames.size() - shown) + " more frames";
-  list += "\n  (each also with _derivatives or _derivatives_raw, or spelled KIND:FRAME[:derivatives])";
+    list +=
+        "\n  ... and the same for " + std::to_string(model.frames.size() - shown) + " more frames";
+  list +=
+      "\n  (each also with _derivatives or _derivatives_raw, or spelled KIND:FRAME[:derivatives])";
   return list;
 }
 
@@ -174,15 +178,16 @@ int run_eval(const EvalOptions& options) {
   // ones where every joint is additive, so that the two are the same).
   bool additive = true;
   for (const Body& body : model.bodies)
-    additive = additive && (body.joint.kind == JointKind::revolute ||
-                            body.joint.kind == JointKind::prismatic);
+    additive = additive &&
+               (body.joint.kind == JointKind::revolute || body.joint.kind == JointKind::prismatic);
   const bool derivative = function.derivative != DerivativeForm::none;
   if (derivative && (!has_analytical_derivatives(function.kind) ||
                      (function.derivative == DerivativeForm::raw && !additive)))
     throw UsageError("'" + options.function +
                      "': the numeric path has the analytical derivatives of inverse and forward "
                      "dynamics, coriolis and gravity (tangent space) only; generate this one "
-                     "(casadyn generate --functions " + names.spelled(function) + ")");
+                     "(casadyn generate --functions " +
+                     names.spelled(function) + ")");
   if (function.spec().needs_forward_dynamics) {
     try {
       model.require_forward_dynamics();
@@ -201,8 +206,7 @@ int run_eval(const EvalOptions& options) {
     try {
       if (derivative)
         evaluate_derivatives(model, data, function, parse_sample(line, inputs), values);
-      else
-        evaluate(model, data, function, parse_sample(line, inputs), values);
+      else evaluate(model, data, function, parse_sample(line, inputs), values);
       json answer = json::object();
       for (std::size_t k = 0; k < outputs.size(); ++k)
         answer[outputs[k].name] = output_json(outputs[k], values[k]);

@@ -82,7 +82,8 @@ int run_generate(const GenerateCliOptions& o) {
 
   const GenerateResult result = generate(model, options, progress_line);
   if (result.cached)
-    std::cerr << "casadyn: " << o.out << " is up to date (cache key matches), nothing regenerated\n";
+    std::cerr << "casadyn: " << o.out
+              << " is up to date (cache key matches), nothing regenerated\n";
   for (const std::string& message : result.left_out)
     std::cerr << "casadyn: left out " << message << '\n';
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "commands.hpp"
 #include "casadyn/codegen/manifest.hpp"
+#include "commands.hpp"
 
 namespace casadyn::cli {
 namespace {
@@ -89,9 +89,8 @@ void print_frames(const Model& model, std::ostream& out) {
   for (const Frame& frame : model.frames) {
     const urdf::Vec3 rpy = rpy_of(frame.X_body_frame.R);
     const Vec3<double>& p = frame.X_body_frame.p;
-    out << "  " << pad(frame.name, 24) << "body " << pad(body_name(model, frame.body), 20)
-        << "xyz " << triple(p[0], p[1], p[2]) << "  rpy " << triple(rpy[0], rpy[1], rpy[2])
-        << '\n';
+    out << "  " << pad(frame.name, 24) << "body " << pad(body_name(model, frame.body), 20) << "xyz "
+        << triple(p[0], p[1], p[2]) << "  rpy " << triple(rpy[0], rpy[1], rpy[2]) << '\n';
   }
 }
 
@@ -119,10 +118,8 @@ int run_info(const InfoOptions& options) {
   model_options.floating_base = options.floating;
   model_options.strict = options.strict;
   const Model model = load_model(options.urdf, model_options);
-  if (options.json)
-    std::cout << model_manifest(model).dump(2) << '\n';
-  else
-    print_info(model, std::cout);
+  if (options.json) std::cout << model_manifest(model).dump(2) << '\n';
+  else print_info(model, std::cout);
   return 0;
 }
 

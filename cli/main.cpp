@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", casadyn::version);
 
   const std::vector<cli::Command> commands{cli::add_info(app), cli::add_eval(app),
-                                          cli::add_generate(app)};
+                                           cli::add_generate(app)};
 
   try {
     app.parse(argc, argv);

@@ -34,11 +34,21 @@ const std::vector<FunctionSpec>& catalogue() {
   // kind, name, per_frame, inputs, outputs, needs_forward_dynamics, in_default_set
   static const std::vector<FunctionSpec> table = {
       {K::inverse_dynamics, "inverse_dynamics", false, {q, v, a}, {tau}, false, true},
-      {K::inverse_dynamics_fext, "inverse_dynamics_fext", false, {q, v, a, f_ext}, {tau}, false,
+      {K::inverse_dynamics_fext,
+       "inverse_dynamics_fext",
+       false,
+       {q, v, a, f_ext},
+       {tau},
+       false,
        true},
       {K::forward_dynamics, "forward_dynamics", false, {q, v, tau}, {a}, true, true},
-      {K::forward_dynamics_fext, "forward_dynamics_fext", false, {q, v, tau, f_ext}, {a},
-       true, true},
+      {K::forward_dynamics_fext,
+       "forward_dynamics_fext",
+       false,
+       {q, v, tau, f_ext},
+       {a},
+       true,
+       true},
       {K::forward_dynamics_crba, "forward_dynamics_crba", false, {q, v, tau}, {a}, true, true},
       {K::mass_matrix, "mass_matrix", false, {q}, {{"M", kNv, kNv}}, false, true},
       {K::coriolis, "coriolis", false, {q, v}, {{"c", kNv, k1}}, false, true},
@@ -47,10 +57,20 @@ const std::vector<FunctionSpec>& catalogue() {
       {K::kinetic_energy, "kinetic_energy", false, {q, v}, {{"T", k1, k1}}, false, true},
       {K::potential_energy, "potential_energy", false, {q}, {{"U", k1, k1}}, false, true},
       {K::center_of_mass, "center_of_mass", false, {q}, {{"com", k3, k1}}, false, true},
-      {K::integrate, "integrate", false, {q, {"dv", kNv, k1}}, {{"q_next", kNq, k1, true}}, false,
+      {K::integrate,
+       "integrate",
+       false,
+       {q, {"dv", kNv, k1}},
+       {{"q_next", kNq, k1, true}},
+       false,
        true},
-      {K::difference, "difference", false, {{"q0", kNq, k1, true}, {"q1", kNq, k1, true}},
-       {{"dv", kNv, k1}}, false, true},
+      {K::difference,
+       "difference",
+       false,
+       {{"q0", kNq, k1, true}, {"q1", kNq, k1, true}},
+       {{"dv", kNv, k1}},
+       false,
+       true},
       {K::pose, "pose", true, {q}, {{"T", k4, k4}}, false, true},
       {K::jacobian, "jacobian", true, {q}, {{"J", k6, kNv}}, false, true},
       {K::jacobian_local, "jacobian_local", true, {q}, {{"J", k6, kNv}}, false, true},
@@ -68,7 +88,7 @@ namespace {
 
 Argument resolve(const Model& model, const ArgumentSpec& s) {
   const auto one = [](const Dim& d) { return d.of == Dim::constant && d.value == 1; };
-  const Argument::Shape shape = !one(s.cols) ? Argument::matrix
+  const Argument::Shape shape = !one(s.cols)  ? Argument::matrix
                                 : one(s.rows) ? Argument::scalar
                                               : Argument::vector;
   return {s.name, s.rows.resolve(model), s.cols.resolve(model), shape, s.configuration};
@@ -84,7 +104,7 @@ std::vector<FunctionName> default_dynamics_functions() {
 }
 
 bool has_analytical_derivatives(FunctionKind kind) {
-switch (kind) {
+  switch (kind) {
     case FunctionKind::inverse_dynamics:
     case FunctionKind::inverse_dynamics_fext:
     case FunctionKind::forward_dynamics:
@@ -112,9 +132,9 @@ std::vector<Argument> outputs(const Model& model, const FunctionName& f) {
   const bool tangent = f.derivative == DerivativeForm::tangent;
   for (const Argument& out : outs)
     for (const Argument& in : inputs(model, f))
-      derivatives.push_back({"d" + out.name + "_d" + in.name,
-                             tangent && out.configuration ? model.nv : out.numel(),
-                             tangent && in.configuration ? model.nv : in.numel(), Argument::matrix});
+      derivatives.push_back(
+          {"d" + out.name + "_d" + in.name, tangent && out.configuration ? model.nv : out.numel(),
+           tangent && in.configuration ? model.nv : in.numel(), Argument::matrix});
   return derivatives;
 }
 

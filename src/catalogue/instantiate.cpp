@@ -6,5 +6,6 @@ namespace casadyn {
 template void evaluate(const Model&, Data<double>&, const FunctionName&,
                        const std::vector<Vector<double>>&, std::vector<Vector<double>>&);
 template void evaluate_derivatives(const Model&, Data<double>&, const FunctionName&,
-                                   const std::vector<Vector<double>>&, std::vector<Vector<double>>&);
+                                   const std::vector<Vector<double>>&,
+                                   std::vector<Vector<double>>&);
 }  // namespace casadyn

@@ -152,12 +152,14 @@ FunctionName FunctionNames::parse(const std::string& text) const {
                           spellings);
 }
 
-std::vector<FunctionName> FunctionNames::frame_functions(const std::vector<std::string>& links) const {
+std::vector<FunctionName> FunctionNames::frame_functions(
+    const std::vector<std::string>& links) const {
   std::vector<FunctionName> functions;
   for (const std::string& link : links) {
     const int index = frame(link);
     for (const FunctionSpec& s : catalogue())
-      if (s.per_frame && s.in_default_set) functions.push_back({s.kind, index, DerivativeForm::none});
+      if (s.per_frame && s.in_default_set)
+        functions.push_back({s.kind, index, DerivativeForm::none});
   }
   return functions;
 }

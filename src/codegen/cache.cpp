@@ -56,11 +56,10 @@ std::optional<GenerateResult> cached(const fs::path& dir, const std::string& key
     if (all) {
       const ojson manifest = ojson::parse(read_file(dir / "manifest.json"));
       for (const ojson& f : manifest.at("functions"))
-        result.functions.push_back({f.at("name").get<std::string>(),
-                                    f.at("symbol").get<std::string>(),
-                                    f.value("cflags", std::string()),
-                                    f.at("n_nodes").get<long long>(),
-                                    f.at("n_instructions").get<long long>()});
+        result.functions.push_back(
+            {f.at("name").get<std::string>(), f.at("symbol").get<std::string>(),
+             f.value("cflags", std::string()), f.at("n_nodes").get<long long>(),
+             f.at("n_instructions").get<long long>()});
       for (const ojson& m : manifest.value("left_out", ojson::array()))
         result.left_out.push_back(m.get<std::string>());
       return result;
@@ -71,7 +70,8 @@ std::optional<GenerateResult> cached(const fs::path& dir, const std::string& key
   return std::nullopt;
 }
 
-void save_cache(const fs::path& dir, const std::string& key, const std::vector<std::string>& files) {
+void save_cache(const fs::path& dir, const std::string& key,
+                const std::vector<std::string>& files) {
   write_atomically(dir, kCacheFile, ojson{{"key", key}, {"files", files}}.dump(2) + "\n");
 }
 

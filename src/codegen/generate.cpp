@@ -21,8 +21,8 @@ namespace casadyn {
 
 namespace {
 
-using codegen::fs::path;
 using codegen::shell_quote;
+using codegen::fs::path;
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) {
@@ -51,8 +51,8 @@ void check(const casadi::Function& compiled, const casadi::Function& symbolic, s
     double scale = 0, error = 0;
     for (std::size_t k = 0; k < w.size(); ++k) {
       scale = std::max(scale, std::abs(w[k]));
-      error = std::isnan(g[k]) != std::isnan(w[k]) ? INFINITY
-                                                    : std::max(error, std::abs(g[k] - w[k]));
+      error =
+          std::isnan(g[k]) != std::isnan(w[k]) ? INFINITY : std::max(error, std::abs(g[k] - w[k]));
     }
     if (!(error <= tolerance * (1 + scale)))
       throw CodegenError("the compiled " + symbolic.name() + " differs from the symbolic one in " +
@@ -73,8 +73,12 @@ struct Built {
 class Generator {
  public:
   Generator(const Model& model, const GenerateOptions& options, const GenerateProgress& progress)
-      : model_(model), options_(options), progress_(progress), names_(model),
-        robot_(robot_identifier(model.name)), library_("lib" + robot_ + ".so") {}
+      : model_(model),
+        options_(options),
+        progress_(progress),
+        names_(model),
+        robot_(robot_identifier(model.name)),
+        library_("lib" + robot_ + ".so") {}
 
   GenerateResult run() {
     if (options_.out_dir.empty()) throw std::invalid_argument("no output directory");
@@ -88,7 +92,8 @@ class Generator {
     compiler_ = options_.compile ? codegen::compiler_version(options_.compiler, scratch_.path) : "";
     std::vector<std::string> plain_names;
     for (const FunctionName& f : functions_) plain_names.push_back(names_.plain(f));
-    const std::string key = codegen::cache_key(model_, options_, plain_names, urdf_sha256_, compiler_);
+    const std::string key =
+        codegen::cache_key(model_, options_, plain_names, urdf_sha256_, compiler_);
     if (std::optional<GenerateResult> cached = codegen::cached(dir, key)) return *cached;
 
     const Clock::time_point t_all = Clock::now();
@@ -317,9 +322,11 @@ class Generator {
   const FunctionNames names_;
   const std::string robot_, library_;
   codegen::ScratchDir scratch_;
-  codegen::CompilePool pool_{options_.compile ? (options_.jobs > 0 ? options_.jobs
-                                                                    : int(std::max(1u, std::thread::hardware_concurrency())))
-                                              : 0};
+  codegen::CompilePool pool_{options_.compile
+                                 ? (options_.jobs > 0
+                                        ? options_.jobs
+                                        : int(std::max(1u, std::thread::hardware_concurrency())))
+                                 : 0};
   std::vector<FunctionName> functions_;
   std::vector<double> estimates_;
   std::string urdf_sha256_, compiler_;

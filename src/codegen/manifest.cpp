@@ -84,10 +84,14 @@ Json model_manifest(const Model& model) {
   for (const urdf::Diagnostic& warning : model.warnings)
     warnings.push_back(warning.format("warning"));
 
-  return {{"robot", model.name},        {"floating_base", model.floating_base},
-          {"gravity", vec3(model.gravity)}, {"nq", model.nq},
-          {"nv", model.nv},             {"joints", std::move(joints)},
-          {"bodies", std::move(bodies)}, {"frames", std::move(frames)},
+  return {{"robot", model.name},
+          {"floating_base", model.floating_base},
+          {"gravity", vec3(model.gravity)},
+          {"nq", model.nq},
+          {"nv", model.nv},
+          {"joints", std::move(joints)},
+          {"bodies", std::move(bodies)},
+          {"frames", std::move(frames)},
           {"warnings", std::move(warnings)}};
 }
 

@@ -71,8 +71,7 @@ int Model::body_of_joint(const std::string& joint_name) const {
 }
 
 void Model::require_forward_dynamics() const {
-  if (!singular_.empty())
-    throw ModelError("forward dynamics is singular: " + singular_.front());
+  if (!singular_.empty()) throw ModelError("forward dynamics is singular: " + singular_.front());
 }
 
 // Builds a Model from a URDF description: one depth-first pass (iterative, so a chain of
@@ -90,7 +89,8 @@ class ModelBuilder {
     model_.warnings = robot_.warnings;
     index_links();
     model_.frames.resize(robot_.links.size());
-    for (std::size_t i = 0; i < robot_.links.size(); ++i) model_.frames[i].name = robot_.links[i].name;
+    for (std::size_t i = 0; i < robot_.links.size(); ++i)
+      model_.frames[i].name = robot_.links[i].name;
 
     const int root = link_index_.at(robot_.root);
     if (options_.floating_base) {
@@ -128,7 +128,8 @@ class ModelBuilder {
 
  private:
   void index_links() {
-    for (std::size_t i = 0; i < robot_.links.size(); ++i) link_index_[robot_.links[i].name] = int(i);
+    for (std::size_t i = 0; i < robot_.links.size(); ++i)
+      link_index_[robot_.links[i].name] = int(i);
     children_.resize(robot_.links.size());
     for (std::size_t j = 0; j < robot_.joints.size(); ++j)
       children_[link_index_.at(robot_.joints[j].parent)].push_back(int(j));
@@ -191,23 +192,24 @@ class ModelBuilder {
     for (int i = 0; i < nb; ++i) {
       const Body& b = model_.bodies[i];
       const Inertia<double>& Y = b.inertia;
-      const double scale = std::abs(Y.mass) + std::abs(Y.I.xx) + std::abs(Y.I.yy) + std::abs(Y.I.zz);
+      const double scale =
+          std::abs(Y.mass) + std::abs(Y.I.xx) + std::abs(Y.I.yy) + std::abs(Y.I.zz);
       if (scale == 0.0) {
         warn(i, "body '" + b.name + "' of joint '" + b.joint.name + "' has no mass and no inertia");
       }
       const std::string why = singular_reason(b, composite[i], leaf[i]);
-      if (!why.empty())
-        model_.singular_.push_back("joint '" + b.joint.name + "': " + why);
+      if (!why.empty()) model_.singular_.push_back("joint '" + b.joint.name + "': " + why);
     }
   }
 
   // Why d = S^T IA S vanishes at every configuration, or "".
   static std::string singular_reason(const Body& b, const Inertia<double>& Yc, bool leaf) {
     const ArticulatedInertia<double> I = ArticulatedInertia<double>::from(Yc);
-    const double scale = 1.0 + std::abs(Yc.mass) + std::abs(Yc.I.xx) + std::abs(Yc.I.yy) +
-                         std::abs(Yc.I.zz);
+    const double scale =
+        1.0 + std::abs(Yc.mass) + std::abs(Yc.I.xx) + std::abs(Yc.I.yy) + std::abs(Yc.I.zz);
     const double tol = 1e-12 * scale;
-    if (std::abs(Yc.mass) <= tol && std::abs(Yc.I.xx) + std::abs(Yc.I.yy) + std::abs(Yc.I.zz) <= tol)
+    if (std::abs(Yc.mass) <= tol &&
+        std::abs(Yc.I.xx) + std::abs(Yc.I.yy) + std::abs(Yc.I.zz) <= tol)
       return "its subtree has no mass and no inertia";
     if (!leaf) return "";
     // A leaf is one rigid body: its d is S^T I S, the same at every configuration.
@@ -215,8 +217,10 @@ class ModelBuilder {
       const double d = dot(b.joint.S[k], I * b.joint.S[k]);
       if (d <= tol) {
         return b.joint.kind == JointKind::revolute
-                   ? "body '" + b.name + "' has no inertia about the joint axis (a point mass on the axis)"
-                   : "body '" + b.name + "' has no inertia along joint direction " + std::to_string(k);
+                   ? "body '" + b.name +
+                         "' has no inertia about the joint axis (a point mass on the axis)"
+                   : "body '" + b.name + "' has no inertia along joint direction " +
+                         std::to_string(k);
       }
     }
     return "";

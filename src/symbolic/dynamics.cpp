@@ -132,7 +132,8 @@ SymbolicDynamics::Expressions SymbolicDynamics::forward_dynamics_derivatives_by_
 // A configuration input's columns times Q = d (q (+) dv) / d dv at 0 (nq x nv), a configuration
 // output's rows by P, the tangent variation of a raw one at the output (nv x nq); both block
 // diagonal by joint (model/jcalc.hxx).
-SymbolicDynamics::Expressions SymbolicDynamics::analytical_derivatives(const FunctionName& f) const {
+SymbolicDynamics::Expressions SymbolicDynamics::analytical_derivatives(
+    const FunctionName& f) const {
   const Model& m = model_;
   Expressions d;
   std::vector<std::vector<SX>> in;
@@ -192,8 +193,8 @@ std::string SymbolicDynamics::method(const FunctionName& f) const {
 bool SymbolicDynamics::analytical(const FunctionName& f) const {
   bool additive = true;
   for (const Body& body : model_.bodies)
-    additive = additive && (body.joint.kind == JointKind::revolute ||
-                            body.joint.kind == JointKind::prismatic);
+    additive = additive &&
+               (body.joint.kind == JointKind::revolute || body.joint.kind == JointKind::prismatic);
   return options_.derivatives == DerivativesMethod::analytical &&
          has_analytical_derivatives(f.kind) &&
          (f.derivative == DerivativeForm::tangent || additive);
@@ -203,8 +204,8 @@ void SymbolicDynamics::to_tangent(const FunctionName& f, Expressions& d) const {
   const Model& m = model_;
   bool additive = true;
   for (const Body& body : m.bodies)
-    additive = additive && (body.joint.kind == JointKind::revolute ||
-                            body.joint.kind == JointKind::prismatic);
+    additive = additive &&
+               (body.joint.kind == JointKind::revolute || body.joint.kind == JointKind::prismatic);
   if (additive) return;  // the raw entries are the tangent ones
   auto blocks = [&](const SX& q, bool inverse) {
     const std::vector<SX> qe = elements(q);

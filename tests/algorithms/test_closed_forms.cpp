@@ -21,13 +21,16 @@ struct Pendulum {
     std::ostringstream s;
     s.precision(17);
     s << "<robot name='pendulum'><link name='base'/>"
-      << "<joint name='j1' type='continuous'><parent link='base'/><child link='l1'/><axis xyz='0 0 1'/></joint>"
+      << "<joint name='j1' type='continuous'><parent link='base'/><child link='l1'/><axis xyz='0 0 "
+         "1'/></joint>"
       << "<link name='l1'><inertial><origin xyz='" << lc1 << " 0 0'/><mass value='" << m1
-      << "'/><inertia ixx='0.01' ixy='0' ixz='0' iyy='0.01' iyz='0' izz='" << I1 << "'/></inertial></link>"
-      << "<joint name='j2' type='continuous'><parent link='l1'/><child link='l2'/><origin xyz='" << l1
-      << " 0 0'/><axis xyz='0 0 1'/></joint>"
+      << "'/><inertia ixx='0.01' ixy='0' ixz='0' iyy='0.01' iyz='0' izz='" << I1
+      << "'/></inertial></link>"
+      << "<joint name='j2' type='continuous'><parent link='l1'/><child link='l2'/><origin xyz='"
+      << l1 << " 0 0'/><axis xyz='0 0 1'/></joint>"
       << "<link name='l2'><inertial><origin xyz='" << lc2 << " 0 0'/><mass value='" << m2
-      << "'/><inertia ixx='0.01' ixy='0' ixz='0' iyy='0.01' iyz='0' izz='" << I2 << "'/></inertial></link>"
+      << "'/><inertia ixx='0.01' ixy='0' ixz='0' iyy='0.01' iyz='0' izz='" << I2
+      << "'/></inertial></link>"
       << "</robot>";
     return s.str();
   }
@@ -44,9 +47,9 @@ TEST(ClosedForm, DoublePendulumMassCoriolisGravity) {
   const Model model = pendulum_model(p);
   Data<double> data(model);
   const double g = 9.81;
-  for (const auto& [q1, q2, v1, v2] : {std::array<double, 4>{0.3, -0.7, 1.1, -0.4},
-                                       std::array<double, 4>{-2.0, 1.4, -0.3, 2.2},
-                                       std::array<double, 4>{0.0, 0.0, 0.0, 0.0}}) {
+  for (const auto& [q1, q2, v1, v2] :
+       {std::array<double, 4>{0.3, -0.7, 1.1, -0.4}, std::array<double, 4>{-2.0, 1.4, -0.3, 2.2},
+        std::array<double, 4>{0.0, 0.0, 0.0, 0.0}}) {
     const std::vector<double> q{q1, q2}, v{v1, v2};
     const double c2 = std::cos(q2);
     const double M11 = p.I1 + p.I2 + p.m1 * p.lc1 * p.lc1 +
@@ -68,7 +71,8 @@ TEST(ClosedForm, DoublePendulumMassCoriolisGravity) {
     EXPECT_NEAR(cv[0], C[0][0] * v1 + C[0][1] * v2, kTol);
     EXPECT_NEAR(cv[1], C[1][0] * v1 + C[1][1] * v2, kTol);
 
-    const double g1 = (p.m1 * p.lc1 + p.m2 * p.l1) * g * std::cos(q1) + p.m2 * p.lc2 * g * std::cos(q1 + q2);
+    const double g1 =
+        (p.m1 * p.lc1 + p.m2 * p.l1) * g * std::cos(q1) + p.m2 * p.lc2 * g * std::cos(q1 + q2);
     const double g2 = p.m2 * p.lc2 * g * std::cos(q1 + q2);
     const std::vector<double>& gv = gravity(model, data, q);
     EXPECT_NEAR(gv[0], g1, kTol);
@@ -111,7 +115,8 @@ TEST(ClosedForm, SingleLinkAndChainsAtRest) {
 TEST(ClosedForm, FreeBodyFallsWithGravity) {
   const std::string urdf =
       "<robot name='brick'><link name='b'><inertial><origin xyz='0.1 0.2 0.3' rpy='0.3 0.2 0.1'/>"
-      "<mass value='2'/><inertia ixx='0.1' ixy='0.01' ixz='0' iyy='0.2' iyz='0' izz='0.3'/></inertial></link></robot>";
+      "<mass value='2'/><inertia ixx='0.1' ixy='0.01' ixz='0' iyy='0.2' iyz='0' "
+      "izz='0.3'/></inertial></link></robot>";
   ModelOptions options;
   options.floating_base = true;
   const Model model = Model::from_urdf(urdf::read_string(urdf), options);

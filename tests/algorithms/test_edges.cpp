@@ -48,8 +48,9 @@ double relative_diff(const std::vector<double>& x, const std::vector<double>& y)
 // The forward-dynamics identities at (q, v, tau), with the forward error allowed to be
 // `forward_tol` relative to |a| and the backward error (the residual of RNEA) `backward_tol`
 // relative to the size of the terms of tau = M a + b.
-void expect_identities(const Model& model, const std::vector<double>& q, const std::vector<double>& v,
-                       const std::vector<double>& tau, double forward_tol, double backward_tol) {
+void expect_identities(const Model& model, const std::vector<double>& q,
+                       const std::vector<double>& v, const std::vector<double>& tau,
+                       double forward_tol, double backward_tol) {
   Data<double> data(model);
   const std::vector<double> a = aba(model, data, q, v, tau);
   const std::vector<double> M = crba(model, data, q);
@@ -73,9 +74,8 @@ void expect_identities(const Model& model, const std::vector<double>& q, const s
 
 // q at the lower limits, at the upper limits, and alternating; identities hold at all three.
 TEST(Edges, ConfigurationsAtJointLimits) {
-  for (const std::string& path :
-       {ur5_path(), test::robot_data("panda_description/urdf/panda.urdf"),
-        test::source_path("tests/models/mixed_joints.urdf")}) {
+  for (const std::string& path : {ur5_path(), test::robot_data("panda_description/urdf/panda.urdf"),
+                                  test::source_path("tests/models/mixed_joints.urdf")}) {
     const Model model = Model::from_file(path);
     test::Sampler s(model, 3);
     const std::vector<double> v = s.v(), tau = s.tau();
@@ -129,9 +129,11 @@ TEST(Edges, StretchedUr5IsKinematicallySingularButDynamicsAreRegular) {
   const std::vector<double> q(6, 0.0);
   const int tool = model.frame_index("tool0");
   ASSERT_GE(tool, 0);
-  const double det_singular = determinant6(frame_jacobian(model, data, q, tool, JacobianFrame::world));
+  const double det_singular =
+      determinant6(frame_jacobian(model, data, q, tool, JacobianFrame::world));
   const std::vector<double> q_generic{0.3, -1.2, 1.5, -0.8, 1.1, 0.4};
-  const double det_generic = determinant6(frame_jacobian(model, data, q_generic, tool, JacobianFrame::world));
+  const double det_generic =
+      determinant6(frame_jacobian(model, data, q_generic, tool, JacobianFrame::world));
   EXPECT_LT(std::abs(det_singular), 1e-12 * std::abs(det_generic));
   test::Sampler s(model, 5);
   const std::vector<double> v = s.v(), tau = s.tau(), tau_at_rest = s.tau();
@@ -150,15 +152,16 @@ std::string wide_mass_chain(bool heavy_first) {
     const double m = std::pow(10.0, heavy_first ? 4 - i : i - 6);
     const std::string ms = std::to_string(m), n = std::to_string(i);
     char inertia[200];
-    std::snprintf(inertia, sizeof inertia, "ixx='%.17g' ixy='0' ixz='0' iyy='%.17g' iyz='0' izz='%.17g'",
-                  0.01 * m, 0.02 * m, 0.015 * m);
+    std::snprintf(inertia, sizeof inertia,
+                  "ixx='%.17g' ixy='0' ixz='0' iyy='%.17g' iyz='0' izz='%.17g'", 0.01 * m, 0.02 * m,
+                  0.015 * m);
     char mass[64];
     std::snprintf(mass, sizeof mass, "%.17g", m);
     text += "<link name='l" + n + "'><inertial><origin xyz='0.05 0.02 0.1'/><mass value='" + mass +
             "'/><inertia " + inertia + "/></inertial></link>";
-    text += "<joint name='j" + n + "' type='continuous'><parent link='" + (i ? "l" + std::to_string(i - 1) : "base") +
-            "'/><child link='l" + n + "'/><origin xyz='0 0.1 0.3' rpy='0.2 0.1 0'/><axis xyz='" + axes[i % 4] +
-            "'/></joint>";
+    text += "<joint name='j" + n + "' type='continuous'><parent link='" +
+            (i ? "l" + std::to_string(i - 1) : "base") + "'/><child link='l" + n +
+            "'/><origin xyz='0 0.1 0.3' rpy='0.2 0.1 0'/><axis xyz='" + axes[i % 4] + "'/></joint>";
   }
   return text + "</robot>";
 }
@@ -189,7 +192,8 @@ TEST(Edges, MassesFromMicrogramsToTonnesInOneChain) {
       const double cond = max_diag / min_pivot;
       // the test is about a badly conditioned M (light first: ~1e6, heavy first: ~1e10)
       EXPECT_GT(cond, heavy_first ? 1e9 : 1e5);
-      SCOPED_TRACE("heavy_first " + std::to_string(heavy_first) + " cond ~ " + std::to_string(cond));
+      SCOPED_TRACE("heavy_first " + std::to_string(heavy_first) + " cond ~ " +
+                   std::to_string(cond));
       expect_identities(model, q, v, tau, std::max(1e-10, cond * 1e-14), 1e-12);
     }
   }
@@ -229,7 +233,8 @@ TEST(Edges, ZeroVelocities) {
 TEST(Edges, FloatingBaseQuaternionIsUsedAsGiven) {
   ModelOptions options;
   options.floating_base = true;
-  const Model model = Model::from_file(test::source_path("tests/models/mixed_joints.urdf"), options);
+  const Model model =
+      Model::from_file(test::source_path("tests/models/mixed_joints.urdf"), options);
   ASSERT_EQ(model.bodies[0].joint.kind, JointKind::floating);
   test::Sampler s(model, 17);
   const std::vector<double> q_unit = s.q(), v = s.v(), a = s.a();
@@ -302,7 +307,8 @@ TEST(Edges, NanInputsToTheNumericPath) {
   EXPECT_TRUE(any_nan(coriolis(model, data, q, v_nan)));
   EXPECT_TRUE(any_nan(gravity(model, data, q_nan)));
   EXPECT_TRUE(std::isnan(kinetic_energy(model, data, q, v_nan)));
-  EXPECT_TRUE(any_nan(frame_jacobian(model, data, q_nan, model.frame_index("tool0"), JacobianFrame::world)));
+  EXPECT_TRUE(any_nan(
+      frame_jacobian(model, data, q_nan, model.frame_index("tool0"), JacobianFrame::world)));
   // NaN in v or tau: the pivots depend on q only; the result is NaN.
   EXPECT_TRUE(any_nan(aba(model, data, q, v_nan, a)));
   EXPECT_TRUE(any_nan(aba(model, data, q, v, a_nan)));
@@ -330,7 +336,8 @@ TEST(Edges, NanInputsToTheSymbolicFunctions) {
     for (casadi_int nan_input = 0; nan_input < f.n_in(); ++nan_input) {
       std::vector<casadi::DM> args;
       for (casadi_int i = 0; i < f.n_in(); ++i) {
-        const bool configuration = f.name_in(i) == "q" || f.name_in(i) == "q0" || f.name_in(i) == "q1";
+        const bool configuration =
+            f.name_in(i) == "q" || f.name_in(i) == "q0" || f.name_in(i) == "q1";
         std::vector<double> x = configuration ? s.q() : s.vector(f.nnz_in(i));
         if (i == nan_input) x.assign(x.size(), kNaN);
         args.push_back(casadi::DM::reshape(casadi::DM(x), f.size1_in(i), f.size2_in(i)));

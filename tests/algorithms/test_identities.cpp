@@ -141,7 +141,8 @@ TEST_P(Identities, GravityIsTheGradientOfPotentialEnergy) {
     const std::vector<double> w = s.v();
     const std::vector<double> qd = test::q_rate(model, q, w);
     const double dU = (potential_energy(model, data, test::axpy(q, h, qd)) -
-                       potential_energy(model, data, test::axpy(q, -h, qd))) / (2 * h);
+                       potential_energy(model, data, test::axpy(q, -h, qd))) /
+                      (2 * h);
     double wg = 0;
     for (int i = 0; i < model.nv; ++i) wg += w[i] * g[i];
     EXPECT_NEAR(dU, wg, 1e-6 * (1 + std::abs(wg)));
@@ -167,7 +168,8 @@ TEST_P(Identities, JacobiansGiveFrameVelocities) {
       const Transform<double> X = frame_pose(model, data, int(f));
       std::vector<double> twist(6, 0.0), expected(6, 0.0), local(6, 0.0);
       for (int c = 0; c < model.nv; ++c)
-        for (int r = 0; r < 6; ++r) twist[r] += J[6 * c + r] * v[c], local[r] += Jl[6 * c + r] * v[c];
+        for (int r = 0; r < 6; ++r)
+          twist[r] += J[6 * c + r] * v[c], local[r] += Jl[6 * c + r] * v[c];
       // linear: dp/dt; angular: the axial vector of dR/dt R^T
       const Mat3<double> dR = (1.0 / (2 * h)) * (Xp.R - Xm.R);
       const Mat3<double> W = dR * X.R.transpose();
@@ -182,7 +184,9 @@ TEST_P(Identities, JacobiansGiveFrameVelocities) {
   }
 }
 
-std::string case_name(const ::testing::TestParamInfo<test::RobotCase>& info) { return info.param.label; }
+std::string case_name(const ::testing::TestParamInfo<test::RobotCase>& info) {
+  return info.param.label;
+}
 
 INSTANTIATE_TEST_SUITE_P(Robots, Identities, ::testing::ValuesIn(test::robot_cases()), case_name);
 

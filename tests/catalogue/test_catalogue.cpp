@@ -27,7 +27,8 @@ TEST(FunctionNames, AmbiguousPlainNameListsEveryReading) {
     EXPECT_EQ(readings, (std::vector<std::string>{"jacobian:local_foo", "jacobian_local:foo"}));
     EXPECT_NE(std::string(e.what()).find("jacobian_local:foo"), std::string::npos);
   }
-  EXPECT_THROW(names.parse("pose_tool_derivatives"), FunctionNameError);  // pose:tool_derivatives too
+  EXPECT_THROW(names.parse("pose_tool_derivatives"),
+               FunctionNameError);  // pose:tool_derivatives too
 }
 
 TEST(FunctionNames, SpellingsReadOneWay) {
@@ -55,8 +56,10 @@ TEST(FunctionNames, EveryFunctionRoundTrips) {
   const FunctionNames names(model);
   int ambiguous = 0;
   for (const FunctionSpec& s : catalogue())
-    for (int frame = s.per_frame ? 0 : -1; frame < (s.per_frame ? int(model.frames.size()) : 0); ++frame)
-      for (DerivativeForm form : {DerivativeForm::none, DerivativeForm::tangent, DerivativeForm::raw}) {
+    for (int frame = s.per_frame ? 0 : -1; frame < (s.per_frame ? int(model.frames.size()) : 0);
+         ++frame)
+      for (DerivativeForm form :
+           {DerivativeForm::none, DerivativeForm::tangent, DerivativeForm::raw}) {
         const FunctionName f{s.kind, frame, form};
         EXPECT_EQ(names.parse(names.spelled(f)), f) << names.spelled(f);
         try {
@@ -161,9 +164,12 @@ TEST_P(CatalogueOnRobots, CoriolisMatrixBetweenFactorAndSolveChangesNothing) {
   EXPECT_EQ(alone, interleaved);
 }
 
-std::string label(const ::testing::TestParamInfo<test::RobotCase>& info) { return info.param.label; }
+std::string label(const ::testing::TestParamInfo<test::RobotCase>& info) {
+  return info.param.label;
+}
 
-INSTANTIATE_TEST_SUITE_P(Robots, CatalogueOnRobots, ::testing::ValuesIn(test::robot_cases()), label);
+INSTANTIATE_TEST_SUITE_P(Robots, CatalogueOnRobots, ::testing::ValuesIn(test::robot_cases()),
+                         label);
 
 }  // namespace
 }  // namespace casadyn

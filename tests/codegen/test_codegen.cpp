@@ -45,14 +45,16 @@ std::string run(const std::string& command, int* status = nullptr) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("casadyn-test-codegen-" + std::to_string(::getpid())) / name;
+  const fs::path dir =
+      fs::temp_directory_path() / ("casadyn-test-codegen-" + std::to_string(::getpid())) / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
 }
 
 // The numeric path of a catalogue function: its outputs, column-major.
-std::vector<double> numeric(const Model& m, const std::string& name, const std::vector<std::vector<double>>& in) {
+std::vector<double> numeric(const Model& m, const std::string& name,
+                            const std::vector<std::vector<double>>& in) {
   Data<double> d(m);
   const std::vector<double>& q = in.at(0);
   auto frame_of = [&](const std::string&) { return FunctionNames(m).parse(name).frame; };
@@ -86,13 +88,15 @@ std::vector<double> numeric(const Model& m, const std::string& name, const std::
   }
   if (name.rfind("jacobian_local_", 0) == 0)
     return frame_jacobian(m, d, q, frame_of("jacobian_local_"), JacobianFrame::local);
-  if (name.rfind("jacobian_", 0) == 0) return frame_jacobian(m, d, q, frame_of("jacobian_"), JacobianFrame::world);
+  if (name.rfind("jacobian_", 0) == 0)
+    return frame_jacobian(m, d, q, frame_of("jacobian_"), JacobianFrame::world);
   throw std::invalid_argument(name);
 }
 
 std::vector<double> dense(const casadi::DM& x) { return casadi::DM::densify(x).nonzeros(); }
 
-void expect_close(const std::vector<double>& got, const std::vector<double>& want, double tol, const std::string& what) {
+void expect_close(const std::vector<double>& got, const std::vector<double>& want, double tol,
+                  const std::string& what) {
   ASSERT_EQ(got.size(), want.size()) << what;
   double scale = 0, error = 0;
   for (std::size_t k = 0; k < want.size(); ++k) {
@@ -110,7 +114,8 @@ struct Generated {
   double seconds = 0;
 };
 
-Generated generate_into(const std::string& urdf_rel, bool floating, const fs::path& dir, GenerateOptions options) {
+Generated generate_into(const std::string& urdf_rel, bool floating, const fs::path& dir,
+                        GenerateOptions options) {
   ModelOptions mo;
   mo.floating_base = floating;
   Generated g{Model::from_file(test::source_path(urdf_rel), mo), dir, {}, {}};
@@ -141,11 +146,14 @@ const Generated& mixed() {
     const Model m = Model::from_file(test::source_path("tests/models/mixed_joints.urdf"));
     GenerateOptions o;
     const FunctionNames names(m);
-    for (const FunctionName& f : default_dynamics_functions()) o.functions.push_back(names.plain(f));
+    for (const FunctionName& f : default_dynamics_functions())
+      o.functions.push_back(names.plain(f));
     std::vector<std::string> frames;
-    for (const FunctionName& f : names.frame_functions(m.leaf_links())) frames.push_back(names.plain(f));
+    for (const FunctionName& f : names.frame_functions(m.leaf_links()))
+      frames.push_back(names.plain(f));
     o.functions.insert(o.functions.end(), frames.begin(), frames.end());
-    for (const char* f : {"inverse_dynamics_fext", "forward_dynamics", "mass_matrix", "kinetic_energy"})
+    for (const char* f :
+         {"inverse_dynamics_fext", "forward_dynamics", "mass_matrix", "kinetic_energy"})
       o.functions.push_back(std::string(f) + "_derivatives");
     o.functions.push_back(frames.at(1) + "_derivatives");  // jacobian_<first leaf>
     o.policy = CompilePolicy::exactly("-O1");
@@ -181,11 +189,13 @@ void check_against_numeric(const Generated& g, unsigned seed) {
         expect_close(dense(out.at(0)), numeric(g.model, name, in), 1e-10, name);
         continue;
       }
-      const casadi::Function saved = casadi::Function::load((g.dir / (symbol + ".casadi")).string());
+      const casadi::Function saved =
+          casadi::Function::load((g.dir / (symbol + ".casadi")).string());
       const std::vector<casadi::DM> want = saved(args);
       const std::string base = name.substr(0, name.size() - 12);
       for (std::size_t i = 0; i < in.size(); ++i) {
-        expect_close(dense(out[i]), dense(want[i]), 1e-10, name + " vs its .casadi, output " + std::to_string(i));
+        expect_close(dense(out[i]), dense(want[i]), 1e-10,
+                     name + " vs its .casadi, output " + std::to_string(i));
         // central differences of the numeric path, column by column; in the tangent space
         // for configurations (a step along integrate; q_next's rows by difference)
         const std::vector<double> d = dense(out[i]);
@@ -205,7 +215,8 @@ void check_against_numeric(const Generated& g, unsigned seed) {
             plus[i][c] += h, minus[i][c] -= h;
           }
           std::vector<double> fp = numeric(g.model, base, plus), fm = numeric(g.model, base, minus);
-          if (base == "integrate") fp = difference(g.model, data, y0, fp), fm = difference(g.model, data, y0, fm);
+          if (base == "integrate")
+            fp = difference(g.model, data, y0, fp), fm = difference(g.model, data, y0, fm);
           for (std::size_t r = 0; r < rows; ++r) fd[r + rows * c] = (fp[r] - fm[r]) / (2 * h);
         }
         expect_close(d, fd, 1e-5, name + " vs central differences, output " + std::to_string(i));
@@ -242,9 +253,10 @@ TEST(Codegen, PlainCProgramCallsTheGeneratedApi) {
   const Generated& g = ur5();
   const fs::path exe = g.dir.parent_path() / "plain_c";
   int status = 0;
-  const std::string build = "cc -std=c99 -Wall -Wextra -Werror -DROBOT_HEADER='\"ur5.h\"' -I" + g.dir.string() + " " +
-                            test::source_path("tests/codegen/plain_c_main.c") + " -L" + g.dir.string() +
-                            " -lur5 -Wl,-rpath," + g.dir.string() + " -lm -o " + exe.string();
+  const std::string build =
+      "cc -std=c99 -Wall -Wextra -Werror -DROBOT_HEADER='\"ur5.h\"' -I" + g.dir.string() + " " +
+      test::source_path("tests/codegen/plain_c_main.c") + " -L" + g.dir.string() +
+      " -lur5 -Wl,-rpath," + g.dir.string() + " -lm -o " + exe.string();
   const std::string build_out = run(build, &status);
   ASSERT_EQ(status, 0) << build << "\n" << build_out;
   test::Sampler s(g.model, 9);
@@ -343,8 +355,10 @@ TEST(Codegen, PrefixNamesEveryExportedSymbol) {
   EXPECT_NE(symbols.find(" pt_pose_tilt_link\n"), std::string::npos);
   EXPECT_EQ(g.manifest.at("functions").at(0).at("name"), "inverse_dynamics");
   EXPECT_EQ(g.manifest.at("functions").at(0).at("symbol"), "pt_inverse_dynamics");
-  EXPECT_NE(read(dir / "pan_tilt.h").find("int pt_inverse_dynamics(const casadi_real** arg"), std::string::npos);
-  const casadi::Function f = casadi::external("pt_inverse_dynamics", (dir / "libpan_tilt.so").string());
+  EXPECT_NE(read(dir / "pan_tilt.h").find("int pt_inverse_dynamics(const casadi_real** arg"),
+            std::string::npos);
+  const casadi::Function f =
+      casadi::external("pt_inverse_dynamics", (dir / "libpan_tilt.so").string());
   EXPECT_EQ(f.n_in(), 3);
 }
 

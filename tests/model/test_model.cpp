@@ -34,7 +34,9 @@ std::atomic<long> g_allocations{0};
 namespace casadyn {
 namespace {
 
-const char* kLink = "<link name='%s'><inertial><mass value='1'/><inertia ixx='0.1' ixy='0' ixz='0' iyy='0.1' iyz='0' izz='0.1'/></inertial></link>";
+const char* kLink =
+    "<link name='%s'><inertial><mass value='1'/><inertia ixx='0.1' ixy='0' ixz='0' iyy='0.1' "
+    "iyz='0' izz='0.1'/></inertial></link>";
 
 std::string link(const std::string& name) {
   std::string s = kLink;
@@ -42,15 +44,16 @@ std::string link(const std::string& name) {
 }
 std::string joint(const std::string& name, const std::string& type, const std::string& parent,
                   const std::string& child, const std::string& extra = "") {
-  return "<joint name='" + name + "' type='" + type + "'><parent link='" + parent + "'/><child link='" + child +
-         "'/>" + extra + "</joint>";
+  return "<joint name='" + name + "' type='" + type + "'><parent link='" + parent +
+         "'/><child link='" + child + "'/>" + extra + "</joint>";
 }
 
 TEST(Model, DepthFirstOrderMergedFramesAndLayout) {
-  const std::string urdf = "<robot name='tree'>" + link("base") + link("a") + link("b") + link("a_tip") + link("c") +
-                           joint("ja", "continuous", "base", "a") + joint("jb", "continuous", "base", "b") +
-                           joint("jtip", "fixed", "a", "a_tip", "<origin xyz='0 0 0.5'/>") +
-                           joint("jc", "prismatic", "a_tip", "c", "<limit effort='1' velocity='1'/>") + "</robot>";
+  const std::string urdf =
+      "<robot name='tree'>" + link("base") + link("a") + link("b") + link("a_tip") + link("c") +
+      joint("ja", "continuous", "base", "a") + joint("jb", "continuous", "base", "b") +
+      joint("jtip", "fixed", "a", "a_tip", "<origin xyz='0 0 0.5'/>") +
+      joint("jc", "prismatic", "a_tip", "c", "<limit effort='1' velocity='1'/>") + "</robot>";
   const Model model = Model::from_urdf(urdf::read_string(urdf));
   ASSERT_EQ(model.nb(), 3);
   // depth first: a, then c below a (through the merged a_tip), then b
@@ -89,27 +92,32 @@ TEST(Model, SingularForwardDynamicsNamesTheJoint) {
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("joint 'j'"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(Model::from_urdf(urdf::read_string(massless), ModelOptions{false, {0, 0, -9.81}, true}), urdf::ParseError);
+  EXPECT_THROW(
+      Model::from_urdf(urdf::read_string(massless), ModelOptions{false, {0, 0, -9.81}, true}),
+      urdf::ParseError);
   // a point mass on a revolute axis
-  const std::string point = "<robot name='r'>" + link("base") +
-                            "<link name='p'><inertial><origin xyz='0 0 0.3'/><mass value='1'/><inertia ixx='0' "
-                            "ixy='0' ixz='0' iyy='0' iyz='0' izz='0'/></inertial></link>" +
-                            joint("jz", "continuous", "base", "p", "<axis xyz='0 0 1'/>") + "</robot>";
+  const std::string point =
+      "<robot name='r'>" + link("base") +
+      "<link name='p'><inertial><origin xyz='0 0 0.3'/><mass value='1'/><inertia ixx='0' "
+      "ixy='0' ixz='0' iyy='0' iyz='0' izz='0'/></inertial></link>" +
+      joint("jz", "continuous", "base", "p", "<axis xyz='0 0 1'/>") + "</robot>";
   const Model m2 = Model::from_urdf(urdf::read_string(point));
   ASSERT_EQ(m2.singular_joints().size(), 1u);
   EXPECT_NE(m2.singular_joints()[0].find("point mass"), std::string::npos);
   // the same point mass off the axis is fine
-  const std::string off = point.substr(0, point.find("<axis")) + "<axis xyz='1 0 0'/></joint></robot>";
+  const std::string off =
+      point.substr(0, point.find("<axis")) + "<axis xyz='1 0 0'/></joint></robot>";
   EXPECT_TRUE(Model::from_urdf(urdf::read_string(off)).singular_joints().empty());
 }
 
 TEST(Model, NumericAbaReportsANonPositivePivot) {
   // an unphysical (negative) inertia is only a warning when read, and makes d < 0
-  const std::string urdf = "<robot name='r'>" + link("base") +
-                           "<link name='n'><inertial><mass value='1'/><inertia ixx='-1' ixy='0' ixz='0' iyy='-1' "
-                           "iyz='0' izz='-1'/></inertial></link>" +
-                           joint("jn", "continuous", "base", "n", "<axis xyz='0 0 1'/>") + link("c") +
-                           joint("jc", "continuous", "n", "c") + "</robot>";
+  const std::string urdf =
+      "<robot name='r'>" + link("base") +
+      "<link name='n'><inertial><mass value='1'/><inertia ixx='-1' ixy='0' ixz='0' iyy='-1' "
+      "iyz='0' izz='-1'/></inertial></link>" +
+      joint("jn", "continuous", "base", "n", "<axis xyz='0 0 1'/>") + link("c") +
+      joint("jc", "continuous", "n", "c") + "</robot>";
   const Model model = Model::from_urdf(urdf::read_string(urdf));
   EXPECT_FALSE(model.warnings.empty());
   EXPECT_TRUE(model.singular_joints().empty());  // not structural: it depends on the numbers
@@ -122,7 +130,8 @@ TEST(Model, NumericAbaReportsANonPositivePivot) {
 TEST(Model, NumericPathAllocatesNothingPerCall) {
   ModelOptions options;
   options.floating_base = true;
-  const Model model = Model::from_file(test::source_path("tests/models/mixed_joints.urdf"), options);
+  const Model model =
+      Model::from_file(test::source_path("tests/models/mixed_joints.urdf"), options);
   Data<double> data(model);
   test::Sampler s(model, 42);
   const std::vector<double> q = s.q(), v = s.v(), a = s.a(), f = s.vector(6 * model.nb());

@@ -57,7 +57,9 @@ struct Case {
   std::string tip;  // empty: compared as a tree
 };
 
-std::string data_robot(const std::string& rel) { return std::string(CASADYN_ROBOT_DATA) + "/" + rel; }
+std::string data_robot(const std::string& rel) {
+  return std::string(CASADYN_ROBOT_DATA) + "/" + rel;
+}
 std::string source(const std::string& rel) { return std::string(CASADYN_SOURCE_DIR) + "/" + rel; }
 
 int env_int(const char* name, int fallback) {
@@ -71,7 +73,8 @@ std::vector<Case> cases() {
       {"ur5_mod", source("models/paper/ur5_mod.urdf"), "tool0"},
       {"snake_robot", source("models/paper/snake_robot.urdf"), "link16"},
       {"ur5", data_robot("ur_description/urdf/ur5_robot.urdf"), "tool0"},
-      {"double_pendulum", data_robot("double_pendulum_description/urdf/double_pendulum.urdf"), "link2"},
+      {"double_pendulum", data_robot("double_pendulum_description/urdf/double_pendulum.urdf"),
+       "link2"},
       {"panda", data_robot("panda_description/urdf/panda.urdf"), ""},
       {"talos", data_robot("talos_data/robots/talos_reduced.urdf"), ""},
       {"baxter", data_robot("baxter_description/urdf/baxter.urdf"), ""},
@@ -192,9 +195,7 @@ Vec restrict_back(const Mapping& map, const KDL::JntArray& x, int nv) {
   for (std::size_t i = 0; i < map.kdl_to_v.size(); ++i) out[map.kdl_to_v[i]] = x(i);
   return out;
 }
-Vec from_kdl_vec(const KDL::JntArray& x) {
-  return Vec(x.data.data(), x.data.data() + x.rows());
-}
+Vec from_kdl_vec(const KDL::JntArray& x) { return Vec(x.data.data(), x.data.data() + x.rows()); }
 // casadyn's nv-vector restricted to the KDL joints, in KDL order.
 Vec restrict(const Mapping& map, const Vec& x) {
   Vec out;
@@ -249,9 +250,8 @@ Mapping map_joints(const casadyn::Model& model, const std::map<std::string, int>
 
 // Wrenches in [-5, 5] from the shared sampler on every body but those of the joints KDL
 // holds, as casadyn's f_ext (6 x nb) and KDL's map by segment.
-std::map<std::string, KDL::Wrench> random_wrenches(const casadyn::Model& model,
-                                                   const Mapping& map, Vec& f_ext,
-                                                   casadyn::test::Sampler& sampler) {
+std::map<std::string, KDL::Wrench> random_wrenches(const casadyn::Model& model, const Mapping& map,
+                                                   Vec& f_ext, casadyn::test::Sampler& sampler) {
   f_ext = sampler.vector(6 * model.nb(), 5);
   std::map<std::string, KDL::Wrench> out;
   for (int b = 0; b < model.nb(); ++b) {
@@ -325,7 +325,7 @@ TEST_P(KdlCrossCheck, MatchesCasadyn) {
       KDL::JntArray back(n);
       ASSERT_GE(id.CartToJnt(kq, kv, to_kdl(map, ours_a), kzero, back), 0);
       report["forward_dynamics residual ID(FD(tau))-tau"].add(from_kdl_vec(back),
-                                                               from_kdl_vec(tau));
+                                                              from_kdl_vec(tau));
       KDL::JntSpaceInertiaMatrix M(n);
       ASSERT_GE(dyn.JntToMass(kq, M), 0);
       Vec kM;
@@ -333,19 +333,17 @@ TEST_P(KdlCrossCheck, MatchesCasadyn) {
         for (unsigned j = 0; j < n; ++j) kM.push_back(M(i, j));
       report["mass_matrix"].add(restrict(map, casadyn::crba(model, data, q), nv), kM);
       ASSERT_GE(dyn.JntToCoriolis(kq, kv, cv), 0);
-      report["coriolis"].add(restrict(map, casadyn::coriolis(model, data, q, v)),
-                             from_kdl_vec(cv));
+      report["coriolis"].add(restrict(map, casadyn::coriolis(model, data, q, v)), from_kdl_vec(cv));
       ASSERT_GE(dyn.JntToGravity(kq, gq), 0);
       report["gravity"].add(restrict(map, casadyn::gravity(model, data, q)), from_kdl_vec(gq));
       KDL::Frame F;
       ASSERT_GE(fk.JntToCart(kq, F), 0);
       casadyn::forward_kinematics(model, data, q);
-      report["pose_" + c.tip].add(pose_of(casadyn::frame_pose(model, data, tip_frame)),
-                                  pose_of(F));
+      report["pose_" + c.tip].add(pose_of(casadyn::frame_pose(model, data, tip_frame)), pose_of(F));
       KDL::Jacobian J(n);
       ASSERT_GE(jac.JntToJac(kq, J), 0);
-      const Vec& ours_J = casadyn::frame_jacobian(model, data, q, tip_frame,
-                                                  casadyn::JacobianFrame::world);
+      const Vec& ours_J =
+          casadyn::frame_jacobian(model, data, q, tip_frame, casadyn::JacobianFrame::world);
       Vec oJ, kJ;
       for (int r = 0; r < 6; ++r)
         for (unsigned i = 0; i < n; ++i) {
@@ -376,18 +374,16 @@ TEST_P(KdlCrossCheck, MatchesCasadyn) {
               a = random_v(model, map, 3, sampler);
     Vec f_ext;
     const KDL::WrenchMap wrenches = random_wrenches(model, map, f_ext, sampler);
-    const KDL::JntArray kq = q_to_kdl(map, q), kv = to_kdl(map, v), ka = to_kdl(map, a),
-                        zero(n);
+    const KDL::JntArray kq = q_to_kdl(map, q), kv = to_kdl(map, v), ka = to_kdl(map, a), zero(n);
     KDL::JntArray tau(n), tau_f(n), cv(n), gq(n);
     ASSERT_GE(id.CartToJnt(kq, kv, ka, none, tau), 0);
     report["inverse_dynamics"].add(restrict(map, casadyn::rnea(model, data, q, v, a)),
                                    from_kdl_vec(tau));
     ASSERT_GE(id.CartToJnt(kq, kv, ka, wrenches, tau_f), 0);
-    report["inverse_dynamics_fext"].add(
-        restrict(map, casadyn::rnea(model, data, q, v, a, &f_ext)), from_kdl_vec(tau_f));
+    report["inverse_dynamics_fext"].add(restrict(map, casadyn::rnea(model, data, q, v, a, &f_ext)),
+                                        from_kdl_vec(tau_f));
     ASSERT_GE(id0.CartToJnt(kq, kv, zero, none, cv), 0);
-    report["coriolis"].add(restrict(map, casadyn::coriolis(model, data, q, v)),
-                           from_kdl_vec(cv));
+    report["coriolis"].add(restrict(map, casadyn::coriolis(model, data, q, v)), from_kdl_vec(cv));
     ASSERT_GE(id.CartToJnt(kq, zero, zero, none, gq), 0);
     report["gravity"].add(restrict(map, casadyn::gravity(model, data, q)), from_kdl_vec(gq));
     if (s < std::max(1, n_samples / 10)) {  // M column by column: n solves per sample
@@ -418,6 +414,8 @@ TEST_P(KdlCrossCheck, MatchesCasadyn) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, KdlCrossCheck, ::testing::ValuesIn(cases()),
-                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return info.param.name;
+                         });
 
 }  // namespace

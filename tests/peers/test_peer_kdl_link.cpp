@@ -34,7 +34,8 @@ TEST(PeerKdlLink, PendulumIdSolverAndCasadynEqualTheClosedForm) {
   ASSERT_EQ(chain.getNrOfJoints(), 1u);
   KDL::ChainIdSolver_RNE solver(chain, KDL::Vector(0, 0, -Pendulum::g));
 
-  const casadyn::Model model = casadyn::Model::from_urdf(casadyn::urdf::read_string(Pendulum::urdf()));
+  const casadyn::Model model =
+      casadyn::Model::from_urdf(casadyn::urdf::read_string(Pendulum::urdf()));
   ASSERT_EQ(model.nv, 1);
   casadyn::Data<double> data(model);
   for (const auto& s : casadyn::test::kPendulumStates) {
@@ -81,7 +82,8 @@ TEST(PeerKdlLink, Ur5ChainIdSolverRneEqualsCasadyn) {
     v_of_kdl.push_back(model.bodies[body].joint.idx_v);
   }
   ASSERT_EQ(v_of_kdl.size(), 6u);
-  for (int i = 0; i < 6; ++i) cq[v_of_kdl[i]] = q(i), cv[v_of_kdl[i]] = v(i), ca[v_of_kdl[i]] = a(i);
+  for (int i = 0; i < 6; ++i)
+    cq[v_of_kdl[i]] = q(i), cv[v_of_kdl[i]] = v(i), ca[v_of_kdl[i]] = a(i);
   casadyn::Data<double> data(model);
   const std::vector<double> ours = casadyn::rnea(model, data, cq, cv, ca);
   double scale = 0;

@@ -34,8 +34,9 @@ TEST(PeerPinocchioLink, PendulumRneaEqualsTheClosedFormAndCasadisValue) {
 
   const casadi::SX q = casadi::SX::sym("q"), a = casadi::SX::sym("a");
   const casadi::Function closed_form(
-      "tau", {q, a}, {(Pendulum::Iyy + Pendulum::m * Pendulum::l * Pendulum::l) * a +
-                      Pendulum::m * Pendulum::g * Pendulum::l * sin(q)});
+      "tau", {q, a},
+      {(Pendulum::Iyy + Pendulum::m * Pendulum::l * Pendulum::l) * a +
+       Pendulum::m * Pendulum::g * Pendulum::l * sin(q)});
   for (const auto& s : casadyn::test::kPendulumStates) {
     Eigen::VectorXd qv(1), vv(1), av(1);
     qv << s.q;
@@ -43,8 +44,8 @@ TEST(PeerPinocchioLink, PendulumRneaEqualsTheClosedFormAndCasadisValue) {
     av << s.a;
     const double tau = pinocchio::rnea(model, data, qv, vv, av)[0];
     EXPECT_NEAR(tau, Pendulum::tau(s.q, s.a), 1e-12) << "q = " << s.q;
-    const double by_casadi =
-        static_cast<double>(closed_form(std::vector<casadi::DM>{casadi::DM(s.q), casadi::DM(s.a)})[0]);
+    const double by_casadi = static_cast<double>(
+        closed_form(std::vector<casadi::DM>{casadi::DM(s.q), casadi::DM(s.a)})[0]);
     EXPECT_NEAR(tau, by_casadi, 1e-12) << "q = " << s.q;
   }
 }

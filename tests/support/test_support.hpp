@@ -13,13 +13,19 @@
 
 namespace casadyn::test {
 
-inline std::string source_path(const std::string& rel) { return std::string(CASADYN_SOURCE_DIR) + "/" + rel; }
+inline std::string source_path(const std::string& rel) {
+  return std::string(CASADYN_SOURCE_DIR) + "/" + rel;
+}
 
-inline std::string binary_path(const std::string& rel) { return std::string(CASADYN_BINARY_DIR) + "/" + rel; }
+inline std::string binary_path(const std::string& rel) {
+  return std::string(CASADYN_BINARY_DIR) + "/" + rel;
+}
 
 // example-robot-data's robots/ folder (installed by setup.sh in the project's Python
 // environment): CMake's CASADYN_ROBOT_DATA, cmake/CasadynPeers.cmake.
-inline std::string robot_data(const std::string& rel) { return std::string(CASADYN_ROBOT_DATA) + "/" + rel; }
+inline std::string robot_data(const std::string& rel) {
+  return std::string(CASADYN_ROBOT_DATA) + "/" + rel;
+}
 
 struct RobotCase {
   std::string label, path;
@@ -47,7 +53,8 @@ inline std::vector<RobotCase> robot_cases() {
 }
 
 // dq/dt for velocity v (v is not qdot for floating and planar joints).
-inline std::vector<double> q_rate(const Model& model, const std::vector<double>& q, const std::vector<double>& v) {
+inline std::vector<double> q_rate(const Model& model, const std::vector<double>& q,
+                                  const std::vector<double>& v) {
   std::vector<double> qd(model.nq);
   for (const Body& b : model.bodies) {
     const JointModel& j = b.joint;
@@ -75,7 +82,8 @@ inline std::vector<double> q_rate(const Model& model, const std::vector<double>&
   return qd;
 }
 
-inline std::vector<double> axpy(const std::vector<double>& x, double h, const std::vector<double>& d) {
+inline std::vector<double> axpy(const std::vector<double>& x, double h,
+                                const std::vector<double>& d) {
   std::vector<double> r(x);
   for (std::size_t i = 0; i < r.size(); ++i) r[i] += h * d[i];
   return r;

@@ -51,9 +51,11 @@ TEST(CasadiSmoke, FunctionJacobianAndMX) {
   casadi::Function g("g", {x}, {2 * fx[0]});
   const double x0 = -0.4, x1 = 2.5;
   casadi::DM xv = casadi::DM(std::vector<double>{x0, x1});
-  EXPECT_NEAR(static_cast<double>(g(std::vector<casadi::DM>{xv})[0]), 2 * std::sin(x0) * x1 * x1, 1e-14);
+  EXPECT_NEAR(static_cast<double>(g(std::vector<casadi::DM>{xv})[0]), 2 * std::sin(x0) * x1 * x1,
+              1e-14);
 
-  std::vector<casadi::DM> jout = jf(std::vector<casadi::DM>{xv, casadi::DM(0), casadi::DM::zeros(1, 2)});
+  std::vector<casadi::DM> jout =
+      jf(std::vector<casadi::DM>{xv, casadi::DM(0), casadi::DM::zeros(1, 2)});
   std::vector<double> jac = jout[0].get_elements();  // jac_f_x
   ASSERT_EQ(jac.size(), 2u);
   EXPECT_NEAR(jac[0], std::cos(x0) * x1 * x1, 1e-14);

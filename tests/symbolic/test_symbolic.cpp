@@ -17,7 +17,9 @@ struct Case {
   bool floating;
 };
 
-std::vector<double> to_vector(const DM& x) { return std::vector<double>(casadi::DM::densify(x).nonzeros()); }
+std::vector<double> to_vector(const DM& x) {
+  return std::vector<double>(casadi::DM::densify(x).nonzeros());
+}
 
 // An input as the function expects it (f_ext is 6 x nb).
 DM argument(const casadi::Function& f, casadi_int i, const std::vector<double>& x) {
@@ -25,22 +27,33 @@ DM argument(const casadi::Function& f, casadi_int i, const std::vector<double>& 
 }
 
 // The numeric path of a catalogue function: inputs by name, output flattened column-major.
-std::vector<double> numeric(const Model& model, const std::string& name, const std::map<std::string, std::vector<double>>& in) {
+std::vector<double> numeric(const Model& model, const std::string& name,
+                            const std::map<std::string, std::vector<double>>& in) {
   Data<double> d(model);
   const auto& q = in.at("q");
   auto get = [&](const char* k) { return in.at(k); };
   if (name == "inverse_dynamics") return rnea(model, d, q, get("v"), get("a"));
-  if (name == "inverse_dynamics_fext") { auto f = get("f_ext"); return rnea(model, d, q, get("v"), get("a"), &f); }
+  if (name == "inverse_dynamics_fext") {
+    auto f = get("f_ext");
+    return rnea(model, d, q, get("v"), get("a"), &f);
+  }
   if (name == "forward_dynamics") return aba(model, d, q, get("v"), get("tau"));
-  if (name == "forward_dynamics_fext") { auto f = get("f_ext"); return aba(model, d, q, get("v"), get("tau"), &f); }
-  if (name == "forward_dynamics_crba") return forward_dynamics_crba(model, d, q, get("v"), get("tau"));
+  if (name == "forward_dynamics_fext") {
+    auto f = get("f_ext");
+    return aba(model, d, q, get("v"), get("tau"), &f);
+  }
+  if (name == "forward_dynamics_crba")
+    return forward_dynamics_crba(model, d, q, get("v"), get("tau"));
   if (name == "mass_matrix") return crba(model, d, q);
   if (name == "coriolis") return coriolis(model, d, q, get("v"));
   if (name == "gravity") return gravity(model, d, q);
   if (name == "coriolis_matrix") return coriolis_matrix(model, d, q, get("v"));
   if (name == "kinetic_energy") return {kinetic_energy(model, d, q, get("v"))};
   if (name == "potential_energy") return {potential_energy(model, d, q)};
-  if (name == "center_of_mass") { const Vec3<double> c = center_of_mass(model, d, q); return {c[0], c[1], c[2]}; }
+  if (name == "center_of_mass") {
+    const Vec3<double> c = center_of_mass(model, d, q);
+    return {c[0], c[1], c[2]};
+  }
   if (name == "integrate") return integrate(model, d, q, get("dv"));
   if (name == "difference") return difference(model, d, get("q0"), get("q1"));
   throw std::invalid_argument(name);
@@ -49,7 +62,8 @@ std::vector<double> numeric(const Model& model, const std::string& name, const s
 // The frame-less functions of the default set, by their plain names.
 std::vector<std::string> dynamics_names(const SymbolicDynamics& dynamics) {
   std::vector<std::string> names;
-  for (const FunctionName& f : default_dynamics_functions()) names.push_back(dynamics.names().plain(f));
+  for (const FunctionName& f : default_dynamics_functions())
+    names.push_back(dynamics.names().plain(f));
   return names;
 }
 
@@ -62,8 +76,8 @@ class Symbolic : public ::testing::TestWithParam<Case> {
     dynamics_ = std::make_unique<SymbolicDynamics>(*model_);
   }
   std::map<std::string, std::vector<double>> sample(test::Sampler& s) const {
-    return {{"q", s.q()},     {"v", s.v()},      {"a", s.a()},   {"tau", s.tau()},
-            {"dv", s.v()},    {"q0", s.q()},     {"q1", s.q()},  {"f_ext", s.vector(6 * model_->nb())}};
+    return {{"q", s.q()},  {"v", s.v()},  {"a", s.a()},  {"tau", s.tau()},
+            {"dv", s.v()}, {"q0", s.q()}, {"q1", s.q()}, {"f_ext", s.vector(6 * model_->nb())}};
   }
   std::unique_ptr<Model> model_;
   std::unique_ptr<SymbolicDynamics> dynamics_;
@@ -90,7 +104,8 @@ TEST_P(Symbolic, DerivativesEqualFiniteDifferences) {
   const double h = 1e-6;
   // raw q: the entries as they are, differenced one by one (the tangent space: test_tangent)
   for (const std::string& name : dynamics_names(*dynamics_)) {
-    if (name == "coriolis_matrix" && model_->nv > 20) continue;  // the largest; covered on the small models
+    if (name == "coriolis_matrix" && model_->nv > 20)
+      continue;  // the largest; covered on the small models
     const casadi::Function d = dynamics_->function(name + "_derivatives_raw");
     const auto in = sample(s);
     std::vector<DM> args;
@@ -104,12 +119,14 @@ TEST_P(Symbolic, DerivativesEqualFiniteDifferences) {
       for (std::size_t c = 0; c < x.size(); ++c) {
         auto plus = in, minus = in;
         plus[input][c] += h, minus[input][c] -= h;
-        const std::vector<double> fp = numeric(*model_, name, plus), fm = numeric(*model_, name, minus);
+        const std::vector<double> fp = numeric(*model_, name, plus),
+                                  fm = numeric(*model_, name, minus);
         double scale = 1;
         for (std::size_t r = 0; r < fp.size(); ++r) scale = std::max(scale, std::abs(fp[r]));
         for (std::size_t r = 0; r < fp.size(); ++r) {
           const double fd = (fp[r] - fm[r]) / (2 * h);
-          EXPECT_NEAR(double(J(r, c)), fd, 1e-5 * (scale + std::abs(fd))) << d.name_out(i) << " (" << r << ", " << c << ")";
+          EXPECT_NEAR(double(J(r, c)), fd, 1e-5 * (scale + std::abs(fd)))
+              << d.name_out(i) << " (" << r << ", " << c << ")";
         }
       }
     }
@@ -141,7 +158,8 @@ TEST_P(Symbolic, FrameFunctionsEqualTheNumericPath) {
   forward_kinematics(*model_, d, q);
   for (const std::string& link : model_->leaf_links()) {
     const int frame = model_->frame_index(link);
-    const std::vector<std::string> names = {"pose:" + link, "jacobian:" + link, "jacobian_local:" + link};
+    const std::vector<std::string> names = {"pose:" + link, "jacobian:" + link,
+                                            "jacobian_local:" + link};
     const DM T = dynamics_->function(names[0])(std::vector<DM>{DM(q)}).at(0);
     forward_kinematics(*model_, d, q);
     const Transform<double> X = frame_pose(*model_, d, frame);
@@ -151,8 +169,8 @@ TEST_P(Symbolic, FrameFunctionsEqualTheNumericPath) {
     }
     for (int k = 1; k <= 2; ++k) {
       const DM J = dynamics_->function(names[k])(std::vector<DM>{DM(q)}).at(0);
-      const std::vector<double> expected =
-          frame_jacobian(*model_, d, q, frame, k == 1 ? JacobianFrame::world : JacobianFrame::local);
+      const std::vector<double> expected = frame_jacobian(
+          *model_, d, q, frame, k == 1 ? JacobianFrame::world : JacobianFrame::local);
       EXPECT_LE(test::max_diff(to_vector(casadi::DM::densify(J)), expected), 1e-12) << names[k];
     }
   }
@@ -162,10 +180,11 @@ std::string case_name(const ::testing::TestParamInfo<Case>& info) { return info.
 
 INSTANTIATE_TEST_SUITE_P(
     Robots, Symbolic,
-    ::testing::Values(Case{"ur5_mod", test::source_path("models/paper/ur5_mod.urdf"), false},
-                      Case{"mixed_joints_floating", test::source_path("tests/models/mixed_joints.urdf"), true},
-                      Case{"panda", test::robot_data("panda_description/urdf/panda.urdf"), false},
-                      Case{"solo12", test::robot_data("solo_description/robots/solo12.urdf"), true}),
+    ::testing::Values(
+        Case{"ur5_mod", test::source_path("models/paper/ur5_mod.urdf"), false},
+        Case{"mixed_joints_floating", test::source_path("tests/models/mixed_joints.urdf"), true},
+        Case{"panda", test::robot_data("panda_description/urdf/panda.urdf"), false},
+        Case{"solo12", test::robot_data("solo_description/robots/solo12.urdf"), true}),
     case_name);
 
 }  // namespace

@@ -16,7 +16,8 @@ std::vector<casadi::SX> elements(const casadi::SX& x) {
 TEST(SymbolicRnea, EqualsTheDoublePathOnFloatingMixedJoints) {
   ModelOptions options;
   options.floating_base = true;
-  const Model model = Model::from_file(test::source_path("tests/models/mixed_joints.urdf"), options);
+  const Model model =
+      Model::from_file(test::source_path("tests/models/mixed_joints.urdf"), options);
   const casadi::SX q = casadi::SX::sym("q", model.nq), v = casadi::SX::sym("v", model.nv),
                    a = casadi::SX::sym("a", model.nv), f = casadi::SX::sym("f_ext", 6 * model.nb());
   Data<casadi::SX> sym(model);
@@ -31,7 +32,8 @@ TEST(SymbolicRnea, EqualsTheDoublePathOnFloatingMixedJoints) {
   const std::vector<casadi::DM> out = id(std::vector<casadi::DM>{qn, vn, an, fn});
   const std::vector<double> got = out.at(0).nonzeros();
   ASSERT_EQ(got.size(), expected.size());
-  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], expected[i], 1e-12 * (1 + std::abs(expected[i])));
+  for (std::size_t i = 0; i < got.size(); ++i)
+    EXPECT_NEAR(got[i], expected[i], 1e-12 * (1 + std::abs(expected[i])));
 }
 
 }  // namespace

@@ -99,7 +99,8 @@ TEST_P(Tangent, RawDerivativesAreCasadisJacobian) {
       args.push_back(DM(arg.configuration ? sampler.q() : sampler.vector(arg.numel(), 0.5)));
     const std::vector<DM> ours = raw(args);
     std::vector<DM> jac_args = args;
-    for (casadi_int k = 0; k < base.n_out(); ++k) jac_args.push_back(DM::zeros(base.sparsity_out(k)));
+    for (casadi_int k = 0; k < base.n_out(); ++k)
+      jac_args.push_back(DM::zeros(base.sparsity_out(k)));
     const std::vector<DM> theirs = base.jacobian()(jac_args);
     ASSERT_EQ(ours.size(), theirs.size()) << name;
     for (std::size_t k = 0; k < ours.size(); ++k) {
@@ -114,8 +115,9 @@ TEST_P(Tangent, ConfigurationDerivativesAreFiniteAtTheIdentity) {
   const Model& m = *model_;
   test::Sampler sampler(m, 43);
   const std::vector<double> q = sampler.q(), zero(std::size_t(m.nv), 0.0);
-  for (const auto& [name, second] : {std::pair<std::string, std::vector<double>>{"integrate_derivatives", zero},
-                                     {"difference_derivatives", q}}) {
+  for (const auto& [name, second] :
+       {std::pair<std::string, std::vector<double>>{"integrate_derivatives", zero},
+        {"difference_derivatives", q}}) {
     for (const DM& d : dynamics_->function(name)(std::vector<DM>{DM(q), DM(second)}))
       for (double x : values(d)) EXPECT_TRUE(std::isfinite(x)) << name;
   }
@@ -127,7 +129,9 @@ std::vector<test::RobotCase> robots() {
           {"ur5_mod", test::source_path("models/paper/ur5_mod.urdf")}};
 }
 
-std::string label(const ::testing::TestParamInfo<test::RobotCase>& info) { return info.param.label; }
+std::string label(const ::testing::TestParamInfo<test::RobotCase>& info) {
+  return info.param.label;
+}
 
 INSTANTIATE_TEST_SUITE_P(Robots, Tangent, ::testing::ValuesIn(robots()), label);
 

@@ -15,7 +15,8 @@ namespace detail {
 // X = (v x*) I is symmetric and the second part is skew, so a subtree's sum of B is kept as a
 // symmetric 6x6 (column-major; add_inertia_rate fills both triangles) and a momentum.
 template <class Scalar>
-void add_inertia_rate(const Inertia<Scalar>& I, const Motion<Scalar>& v, std::array<Scalar, 36>& dI) {
+void add_inertia_rate(const Inertia<Scalar>& I, const Motion<Scalar>& v,
+                      std::array<Scalar, 36>& dI) {
   Force<Scalar> X[6];  // columns of (v x*) I
   for (int k = 0; k < 6; ++k) {
     Motion<Scalar> e;

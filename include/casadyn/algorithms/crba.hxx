@@ -3,8 +3,8 @@
 
 #include "casadyn/algorithms/algorithms.hpp"
 #include "casadyn/algorithms/checks.hpp"
-#include "casadyn/model/jcalc.hxx"
 #include "casadyn/algorithms/rnea.hxx"
+#include "casadyn/model/jcalc.hxx"
 
 namespace casadyn {
 
@@ -57,8 +57,9 @@ void ltdl_factor(const Model& model, Data<Scalar>& data) {
   data.ltdl = data.M;
   auto h = [&](int r, int c) -> Scalar& { return data.ltdl[std::size_t(c) * n + r]; };
   for (int k = n - 1; k >= 0; --k) {
-    ScalarTraits<Scalar>::check_positive(
-        h(k, k), [k] { return "mass matrix is not positive definite at dof " + std::to_string(k); });
+    ScalarTraits<Scalar>::check_positive(h(k, k), [k] {
+      return "mass matrix is not positive definite at dof " + std::to_string(k);
+    });
     const Scalar inv_d = Scalar(1.0) / h(k, k);
     for (int i = lambda[k]; i >= 0; i = lambda[i]) {
       const Scalar l = h(k, i) * inv_d;
@@ -77,7 +78,7 @@ void ltdl_solve(const Model& model, const Data<Scalar>& data, Scalar* x) {
   for (int i = n - 1; i >= 0; --i)  // L^-T
     for (int j = lambda[i]; j >= 0; j = lambda[j]) x[j] = x[j] - h(i, j) * x[i];
   for (int i = 0; i < n; ++i) x[i] = x[i] / h(i, i);  // D^-1
-  for (int i = 0; i < n; ++i)  // L^-1
+  for (int i = 0; i < n; ++i)                         // L^-1
     for (int j = lambda[i]; j >= 0; j = lambda[j]) x[i] = x[i] - h(i, j) * x[j];
 }
 

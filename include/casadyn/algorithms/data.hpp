@@ -17,9 +17,9 @@ struct Data {
 
   // The model's constants in the algorithms' scalar (built once).
   std::vector<Transform<Scalar>> X_parent_joint;
-  std::vector<Inertia<Scalar>> I;                      // body inertias, body frame
-  std::vector<std::array<Motion<Scalar>, 6>> S;        // motion subspace columns, body frame
-  std::vector<Transform<Scalar>> X_body_frame;         // frame placements
+  std::vector<Inertia<Scalar>> I;                // body inertias, body frame
+  std::vector<std::array<Motion<Scalar>, 6>> S;  // motion subspace columns, body frame
+  std::vector<Transform<Scalar>> X_body_frame;   // frame placements
   std::vector<int> parent_dof;  // lambda(i): the dof before i on the path to the root, or -1
   Motion<Scalar> a_gravity;     // the world's fictitious acceleration, -g
 
@@ -30,17 +30,17 @@ struct Data {
   std::vector<Force<Scalar>> f;                  // f_i: body forces (RNEA), body frame
 
   // Articulated-body algorithm (RBDA table 7.1)
-  std::vector<ArticulatedInertia<Scalar>> IA;  // I^A_i: articulated-body inertia
-  std::vector<Force<Scalar>> pA;               // p^A_i: articulated bias force
-  std::vector<Motion<Scalar>> c;               // c_i = v_i x vJ_i: velocity-product acceleration
+  std::vector<ArticulatedInertia<Scalar>> IA;   // I^A_i: articulated-body inertia
+  std::vector<Force<Scalar>> pA;                // p^A_i: articulated bias force
+  std::vector<Motion<Scalar>> c;                // c_i = v_i x vJ_i: velocity-product acceleration
   std::vector<std::array<Force<Scalar>, 6>> U;  // U_i = I^A_i S_i, one force per dof
   std::vector<std::array<Scalar, 36>> Dinv;     // D_i^-1 = (S_i^T U_i)^-1, nv x nv, column-major
   std::vector<std::array<Scalar, 6>> u;         // u_i = tau_i - S_i^T p^A_i
 
   // Composite rigid-body algorithm (RBDA table 6.2) and the Coriolis matrix
-  std::vector<Inertia<Scalar>> Ic;          // I^c_i: composite inertia of the subtree at i
-  std::vector<std::array<Scalar, 36>> Bc;   // coriolis_matrix: world-frame 6x6 per body
-  std::vector<Motion<Scalar>> Jw, dJw;      // coriolis_matrix: world joint axes and their rates
+  std::vector<Inertia<Scalar>> Ic;         // I^c_i: composite inertia of the subtree at i
+  std::vector<std::array<Scalar, 36>> Bc;  // coriolis_matrix: world-frame 6x6 per body
+  std::vector<Motion<Scalar>> Jw, dJw;     // coriolis_matrix: world joint axes and their rates
 
   // RNEA derivatives (Carpentier & Mansard 2018), world frame: per body the velocity ov,
   // acceleration oa (gravity included), subtree force oF, composite inertia oYcrb and its
@@ -53,13 +53,13 @@ struct Data {
   std::vector<Motion<Scalar>> oJ, dVdq, dAdq, dAdv;
 
   // Outputs, one meaning each: vectors of size nv, matrices nv x nv column-major.
-  std::vector<Scalar> tau;   // rnea, coriolis, gravity
-  std::vector<Scalar> ddq;   // aba, forward_dynamics_crba
-  std::vector<Scalar> bias;  // forward_dynamics_crba: C(q, v) v + g(q)
-  std::vector<Scalar> M;     // crba: H, the joint-space inertia matrix
-  std::vector<Scalar> ltdl;  // ltdl_factor: M = L^T D L (RBDA table 6.3), read by ltdl_solve
-  std::vector<Scalar> C;     // coriolis_matrix
-  std::vector<Scalar> J;     // frame_jacobian: 6 x nv
+  std::vector<Scalar> tau;     // rnea, coriolis, gravity
+  std::vector<Scalar> ddq;     // aba, forward_dynamics_crba
+  std::vector<Scalar> bias;    // forward_dynamics_crba: C(q, v) v + g(q)
+  std::vector<Scalar> M;       // crba: H, the joint-space inertia matrix
+  std::vector<Scalar> ltdl;    // ltdl_factor: M = L^T D L (RBDA table 6.3), read by ltdl_solve
+  std::vector<Scalar> C;       // coriolis_matrix
+  std::vector<Scalar> J;       // frame_jacobian: 6 x nv
   std::vector<Scalar> q_next;  // integrate: nq
   std::vector<Scalar> dv;      // difference: nv
   std::vector<Scalar> dtau_dq, dtau_dv;  // rnea_derivatives: nv x nv (tangent space)

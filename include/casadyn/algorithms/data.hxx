@@ -21,7 +21,8 @@ Data<Scalar>::Data(const Model& model) {
                                               model.bodies[body.parent].joint.nv - 1;
     for (int k = 1; k < body.joint.nv; ++k) parent_dof[first + k] = first + k - 1;
   }
-  for (const Frame& frame : model.frames) X_body_frame.push_back(Transform<Scalar>::cast(frame.X_body_frame));
+  for (const Frame& frame : model.frames)
+    X_body_frame.push_back(Transform<Scalar>::cast(frame.X_body_frame));
   a_gravity.lin = Scalar(-1.0) * Vec3<Scalar>::cast(model.gravity);
 
   X_parent_body.resize(nb), X_world_body.resize(nb);

@@ -2,41 +2,40 @@
 // include the .hxx definitions (see algorithms_impl.hpp) and instantiate them where used.
 #pragma once
 
-#define CASADYN_ALGORITHMS(EXTERN, Scalar)                                                      \
-  EXTERN template struct Data<Scalar>;                                                          \
-  EXTERN template void forward_kinematics(const Model&, Data<Scalar>&, const Vector<Scalar>&);  \
-  EXTERN template const Vector<Scalar>& rnea(const Model&, Data<Scalar>&, const Vector<Scalar>&, \
-                                             const Vector<Scalar>&, const Vector<Scalar>&,     \
-                                             const Vector<Scalar>*);                           \
-  EXTERN template const Vector<Scalar>& coriolis(const Model&, Data<Scalar>&,                  \
-                                                 const Vector<Scalar>&, const Vector<Scalar>&); \
-  EXTERN template const Vector<Scalar>& gravity(const Model&, Data<Scalar>&,                   \
-                                                const Vector<Scalar>&);                        \
-  EXTERN template const Vector<Scalar>& crba(const Model&, Data<Scalar>&, const Vector<Scalar>&); \
-  EXTERN template const Vector<Scalar>& aba(const Model&, Data<Scalar>&, const Vector<Scalar>&, \
-                                            const Vector<Scalar>&, const Vector<Scalar>&,      \
-                                            const Vector<Scalar>*);                            \
-  EXTERN template const Vector<Scalar>& forward_dynamics_crba(                                 \
-      const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&,               \
-      const Vector<Scalar>&);                                                                  \
-  EXTERN template void ltdl_factor(const Model&, Data<Scalar>&);                              \
-  EXTERN template void ltdl_solve(const Model&, const Data<Scalar>&, Scalar*);                \
-  EXTERN template const Vector<Scalar>& coriolis_matrix(                                       \
-      const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&);              \
-  EXTERN template Scalar kinetic_energy(const Model&, Data<Scalar>&, const Vector<Scalar>&,    \
-                                        const Vector<Scalar>&);                                \
-  EXTERN template Scalar potential_energy(const Model&, Data<Scalar>&, const Vector<Scalar>&); \
-  EXTERN template Vec3<Scalar> center_of_mass(const Model&, Data<Scalar>&,                     \
-                                              const Vector<Scalar>&);                          \
-  EXTERN template void rnea_derivatives(const Model&, Data<Scalar>&, const Vector<Scalar>&,    \
-                                        const Vector<Scalar>&, const Vector<Scalar>&,           \
-                                        const Vector<Scalar>*);                                 \
-  EXTERN template const Vector<Scalar>& integrate(const Model&, Data<Scalar>&,                 \
-                                                  const Vector<Scalar>&, const Vector<Scalar>&); \
-  EXTERN template const Vector<Scalar>& difference(const Model&, Data<Scalar>&,                \
-                                                   const Vector<Scalar>&, const Vector<Scalar>&); \
-  EXTERN template Transform<Scalar> frame_pose(const Model&, const Data<Scalar>&, int);        \
-  EXTERN template const Vector<Scalar>& frame_jacobian(const Model&, Data<Scalar>&,            \
+#define CASADYN_ALGORITHMS(EXTERN, Scalar)                                                         \
+  EXTERN template struct Data<Scalar>;                                                             \
+  EXTERN template void forward_kinematics(const Model&, Data<Scalar>&, const Vector<Scalar>&);     \
+  EXTERN template const Vector<Scalar>& rnea(const Model&, Data<Scalar>&, const Vector<Scalar>&,   \
+                                             const Vector<Scalar>&, const Vector<Scalar>&,         \
+                                             const Vector<Scalar>*);                               \
+  EXTERN template const Vector<Scalar>& coriolis(const Model&, Data<Scalar>&,                      \
+                                                 const Vector<Scalar>&, const Vector<Scalar>&);    \
+  EXTERN template const Vector<Scalar>& gravity(const Model&, Data<Scalar>&,                       \
+                                                const Vector<Scalar>&);                            \
+  EXTERN template const Vector<Scalar>& crba(const Model&, Data<Scalar>&, const Vector<Scalar>&);  \
+  EXTERN template const Vector<Scalar>& aba(const Model&, Data<Scalar>&, const Vector<Scalar>&,    \
+                                            const Vector<Scalar>&, const Vector<Scalar>&,          \
+                                            const Vector<Scalar>*);                                \
+  EXTERN template const Vector<Scalar>& forward_dynamics_crba(                                     \
+      const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&,                   \
+      const Vector<Scalar>&);                                                                      \
+  EXTERN template void ltdl_factor(const Model&, Data<Scalar>&);                                   \
+  EXTERN template void ltdl_solve(const Model&, const Data<Scalar>&, Scalar*);                     \
+  EXTERN template const Vector<Scalar>& coriolis_matrix(                                           \
+      const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&);                  \
+  EXTERN template Scalar kinetic_energy(const Model&, Data<Scalar>&, const Vector<Scalar>&,        \
+                                        const Vector<Scalar>&);                                    \
+  EXTERN template Scalar potential_energy(const Model&, Data<Scalar>&, const Vector<Scalar>&);     \
+  EXTERN template Vec3<Scalar> center_of_mass(const Model&, Data<Scalar>&, const Vector<Scalar>&); \
+  EXTERN template void rnea_derivatives(const Model&, Data<Scalar>&, const Vector<Scalar>&,        \
+                                        const Vector<Scalar>&, const Vector<Scalar>&,              \
+                                        const Vector<Scalar>*);                                    \
+  EXTERN template const Vector<Scalar>& integrate(const Model&, Data<Scalar>&,                     \
+                                                  const Vector<Scalar>&, const Vector<Scalar>&);   \
+  EXTERN template const Vector<Scalar>& difference(const Model&, Data<Scalar>&,                    \
+                                                   const Vector<Scalar>&, const Vector<Scalar>&);  \
+  EXTERN template Transform<Scalar> frame_pose(const Model&, const Data<Scalar>&, int);            \
+  EXTERN template const Vector<Scalar>& frame_jacobian(const Model&, Data<Scalar>&,                \
                                                        const Vector<Scalar>&, int, JacobianFrame);
 
 namespace casadyn {

@@ -22,11 +22,11 @@ const Vector<Scalar>& rnea(const Model& model, Data<Scalar>& data, const Vector<
   for (int i = 0; i < model.nb(); ++i) {
     const JointModel& joint = model.bodies[i].joint;
     const int parent = model.bodies[i].parent;
-    const Transform<Scalar>& X = data.X_parent_body[i] =
-        data.X_parent_joint[i] * jcalc(joint, q);
+    const Transform<Scalar>& X = data.X_parent_body[i] = data.X_parent_joint[i] * jcalc(joint, q);
     // v_i = X^-1 v_parent + S qd
     const Motion<Scalar> v_parent = parent < 0 ? Motion<Scalar>() : X.act_inv(data.v[parent]);
-    const Motion<Scalar> vJ = v ? joint_motion(joint, data.S[i], v->data() + joint.idx_v) : Motion<Scalar>();
+    const Motion<Scalar> vJ =
+        v ? joint_motion(joint, data.S[i], v->data() + joint.idx_v) : Motion<Scalar>();
     data.v[i] = v_parent + vJ;
     // a_i = X^-1 a_parent + S qdd + v_i x vJ
     data.a[i] = X.act_inv(parent < 0 ? a_base : data.a[parent]);

@@ -42,8 +42,8 @@ namespace detail {
 // With a given base acceleration (-g, or 0 to drop gravity: the Coriolis vector's).
 template <class Scalar>
 void rnea_derivatives(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
-                      const Vector<Scalar>& v, const Vector<Scalar>& a,
-                      const Vector<Scalar>* f_ext, const Motion<Scalar>& a_base) {
+                      const Vector<Scalar>& v, const Vector<Scalar>& a, const Vector<Scalar>* f_ext,
+                      const Motion<Scalar>& a_base) {
   detail::check_size("q", q.size(), model.nq);
   detail::check_size("v", v.size(), model.nv);
   detail::check_size("a", a.size(), model.nv);
@@ -100,7 +100,8 @@ void rnea_derivatives(const Model& model, Data<Scalar>& data, const Vector<Scala
       const Motion<Scalar>& J = data.oJ[c];
       data.tau[c] = dot(J, F);
       // dF/dq_c and dF/dv_c of this subtree (and of every ancestor's: F adds up unchanged)
-      const Force<Scalar> dFdq = Y * data.dAdq[c] + detail::apply(dY, data.dVdq[c]) + cross_force(J, F);
+      const Force<Scalar> dFdq =
+          Y * data.dAdq[c] + detail::apply(dY, data.dVdq[c]) + cross_force(J, F);
       const Force<Scalar> dFdv = Y * data.dAdv[c] + detail::apply(dY, J);
       // rows above this body: their axes do not move with q_c
       for (int r = data.parent_dof[first]; r >= 0; r = data.parent_dof[r]) {

@@ -70,7 +70,7 @@ struct FunctionSpec {
   bool per_frame;    // takes a frame: the plain name is name + "_" + the frame's identifier
   std::vector<ArgumentSpec> inputs, outputs;
   bool needs_forward_dynamics;  // refused (ModelError) where the model is structurally singular
-  bool in_default_set;  // generate's default set (frame kinds: for each frame of --frames)
+  bool in_default_set;          // generate's default set (frame kinds: for each frame of --frames)
 };
 
 // The whole catalogue, in the order of docs/design.md.

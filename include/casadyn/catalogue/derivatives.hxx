@@ -26,7 +26,8 @@ void torque_by_wrench(const Model& model, const Data<Scalar>& data, Vector<Scala
       e[k] = Scalar(-1.0);
       const Force<Scalar> f = data.X_world_body[j].act(e);
       Scalar* column = out.data() + std::size_t(6 * j + k) * nv;
-      for (int r = joint.idx_v + joint.nv - 1; r >= 0; r = data.parent_dof[r]) column[r] = dot(data.oJ[r], f);
+      for (int r = joint.idx_v + joint.nv - 1; r >= 0; r = data.parent_dof[r])
+        column[r] = dot(data.oJ[r], f);
     }
   }
 }

@@ -81,7 +81,8 @@ void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
       break;
     case K::jacobian:
     case K::jacobian_local: {
-      const JacobianFrame axes = f.kind == K::jacobian ? JacobianFrame::world : JacobianFrame::local;
+      const JacobianFrame axes =
+          f.kind == K::jacobian ? JacobianFrame::world : JacobianFrame::local;
       y = frame_jacobian(model, data, in[0], f.frame, axes);
       break;
     }

@@ -37,7 +37,7 @@ struct GenerateOptions {
   bool cse = true;           // CasADi's common subexpression elimination on every function
   // analytical derivatives where a function has them (manifest functions[].method)
   DerivativesMethod derivatives_method = DerivativesMethod::analytical;
-  CompilePolicy policy;      // the flags of each function (codegen/compile_policy.hpp)
+  CompilePolicy policy;  // the flags of each function (codegen/compile_policy.hpp)
   // In the default set (`functions` empty), derivatives of matrix outputs (mass_matrix,
   // coriolis_matrix) bigger than this many instructions are left out, with a message.
   long default_matrix_derivative_limit = 400000;
@@ -65,8 +65,8 @@ struct GeneratedFunction {
 struct GenerateResult {
   bool cached = false;  // the cache key matched: nothing was regenerated
   std::vector<GeneratedFunction> functions;
-  std::vector<std::string> files;      // written into out_dir (file names)
-  std::vector<std::string> left_out;   // messages on functions left out of the default set
+  std::vector<std::string> files;     // written into out_dir (file names)
+  std::vector<std::string> left_out;  // messages on functions left out of the default set
 };
 
 // A rough estimate of a function's n_instructions (with CSE) from the model's size alone (nv,
@@ -93,9 +93,9 @@ class InstructionLimitError : public CodegenError {
 
 // Writes into options.out_dir (created if missing) manifest.json, <robot>.c, <robot>.h,
 // lib<robot>.so (compile) and <function>.casadi, each atomically, and last the cache key file
-// .casadyn-cache. Touches no other file. Throws FunctionNameError (an invalid_argument) for an unknown function
-// or link name, ModelError for a forward-dynamics function asked of a singular model,
-// CodegenError where compiling or the check fails, InstructionLimitError over
+// .casadyn-cache. Touches no other file. Throws FunctionNameError (an invalid_argument) for an
+// unknown function or link name, ModelError for a forward-dynamics function asked of a singular
+// model, CodegenError where compiling or the check fails, InstructionLimitError over
 // options.max_instructions (before building anything where the estimate is over).
 GenerateResult generate(const Model& model, const GenerateOptions& options,
                         const GenerateProgress& progress = {});

@@ -46,9 +46,12 @@ Mat3<Scalar> rotation_of_quaternion(const Scalar& x, const Scalar& y, const Scal
                                     const Scalar& w) {
   const Scalar two(2.0), one(1.0);
   Mat3<Scalar> R;
-  R(0, 0) = one - two * (y * y + z * z), R(0, 1) = two * (x * y - z * w), R(0, 2) = two * (x * z + y * w);
-  R(1, 0) = two * (x * y + z * w), R(1, 1) = one - two * (x * x + z * z), R(1, 2) = two * (y * z - x * w);
-  R(2, 0) = two * (x * z - y * w), R(2, 1) = two * (y * z + x * w), R(2, 2) = one - two * (x * x + y * y);
+  R(0, 0) = one - two * (y * y + z * z), R(0, 1) = two * (x * y - z * w),
+       R(0, 2) = two * (x * z + y * w);
+  R(1, 0) = two * (x * y + z * w), R(1, 1) = one - two * (x * x + z * z),
+       R(1, 2) = two * (y * z - x * w);
+  R(2, 0) = two * (x * z - y * w), R(2, 1) = two * (y * z + x * w),
+       R(2, 2) = one - two * (x * x + y * y);
   return R;
 }
 
@@ -82,8 +85,8 @@ Transform<Scalar> jcalc(const JointModel& joint, const std::vector<Scalar>& q) {
 
 // d integrate(q, dv) / d dv at dv = 0 for one joint: its nq x nv block, column-major into
 // `block` (docs/design.md "Configuration space"): the identity for additive joints; for a
-// floating joint dp/dv_lin = R(quat) and dquat/domega = 1/2 (w E + [xyz]x; -xyz^T) (quat (x) [omega/2; 1]
-// to first order); for a planar joint d[x y]/d[vx vy] = R2(theta).
+// floating joint dp/dv_lin = R(quat) and dquat/domega = 1/2 (w E + [xyz]x; -xyz^T) (quat (x)
+// [omega/2; 1] to first order); for a planar joint d[x y]/d[vx vy] = R2(theta).
 template <class Scalar>
 void tangent_map(const JointModel& joint, const std::vector<Scalar>& q, Scalar* block) {
   const int nq = joint.nq;
@@ -175,7 +178,8 @@ void joint_difference(const JointModel& joint, const std::vector<Scalar>& q0,
       const Quaternion<Scalar> quat0{{a[3], a[4], a[5]}, a[6]}, quat1{{b[3], b[4], b[5]}, b[6]};
       const Vec3<Scalar> omega = lie::log3(quat0.conjugate() * quat1);
       const Mat3<Scalar> R0 = detail::rotation_of_quaternion(a[3], a[4], a[5], a[6]);
-      const Vec3<Scalar> p = R0.transpose_times(Vec3<Scalar>{b[0] - a[0], b[1] - a[1], b[2] - a[2]});
+      const Vec3<Scalar> p =
+          R0.transpose_times(Vec3<Scalar>{b[0] - a[0], b[1] - a[1], b[2] - a[2]});
       const Vec3<Scalar> u = lie::log_translation(omega, p);
       for (int k = 0; k < 3; ++k) out[k] = u[k], out[3 + k] = omega[k];
       break;

@@ -57,8 +57,8 @@ class Model {
   Vec3<double> gravity;
   int nq = 0, nv = 0;
   std::vector<Body> bodies;
-  std::vector<Frame> frames;   // one per URDF link, in file order
-  Inertia<double> world_inertia;  // links fixed to the world (no effect on the dynamics)
+  std::vector<Frame> frames;               // one per URDF link, in file order
+  Inertia<double> world_inertia;           // links fixed to the world (no effect on the dynamics)
   std::vector<urdf::Diagnostic> warnings;  // the reader's and the model's
 
   int nb() const { return static_cast<int>(bodies.size()); }

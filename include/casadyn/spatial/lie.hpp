@@ -66,7 +66,9 @@ Vec3<Scalar> log3(const Quaternion<Scalar>& q) {
   // theta / n = 2 atan2(n, w) / n, and 2 / w (1 - n^2 / (3 w^2)) near n = 0
   const Scalar k = guarded(
       n2, 1e-8, [&w](const Scalar& n) { return Scalar(2.0) * T<Scalar>::atan2(n, w) / n; },
-      [&w](const Scalar& x) { return Scalar(2.0) / w * (Scalar(1.0) - x / (Scalar(3.0) * w * w)); });
+      [&w](const Scalar& x) {
+        return Scalar(2.0) / w * (Scalar(1.0) - x / (Scalar(3.0) * w * w));
+      });
   return k * v;
 }
 
@@ -80,7 +82,9 @@ Vec3<Scalar> exp_translation(const Vec3<Scalar>& omega, const Vec3<Scalar>& u) {
       [](const Scalar& x) { return Scalar(0.5) - x / Scalar(24.0) + x * x / Scalar(720.0); });
   const Scalar B = guarded(
       t2, 1e-6, [](const Scalar& t) { return (t - T<Scalar>::sin(t)) / (t * t * t); },
-      [](const Scalar& x) { return Scalar(1.0 / 6.0) - x / Scalar(120.0) + x * x / Scalar(5040.0); });
+      [](const Scalar& x) {
+        return Scalar(1.0 / 6.0) - x / Scalar(120.0) + x * x / Scalar(5040.0);
+      });
   const Vec3<Scalar> wu = cross(omega, u);
   return u + A * wu + B * cross(omega, wu);
 }
@@ -97,7 +101,9 @@ Vec3<Scalar> log_translation(const Vec3<Scalar>& omega, const Vec3<Scalar>& p) {
         const Scalar half = Scalar(0.5) * t;
         return (Scalar(1.0) - half * T<Scalar>::cos(half) / T<Scalar>::sin(half)) / (t * t);
       },
-      [](const Scalar& x) { return Scalar(1.0 / 12.0) + x / Scalar(720.0) + x * x / Scalar(30240.0); });
+      [](const Scalar& x) {
+        return Scalar(1.0 / 12.0) + x / Scalar(720.0) + x * x / Scalar(30240.0);
+      });
   const Vec3<Scalar> wp = cross(omega, p);
   return p - Scalar(0.5) * wp + C * cross(omega, wp);
 }
@@ -111,10 +117,10 @@ void se2_coefficients(const Scalar& omega, Scalar& a, Scalar& b) {
       t2, 1e-6, [](const Scalar& t) { return T<Scalar>::sin(t) / t; },
       [](const Scalar& x) { return Scalar(1.0) - x / Scalar(6.0) + x * x / Scalar(120.0); });
   // b / omega is even in omega: b = omega (1/2 - omega^2 / 24 + ...)
-  b = omega * guarded(
-                  t2, 1e-6,
-                  [](const Scalar& t) { return one_minus_cos(t) / (t * t); },
-                  [](const Scalar& x) { return Scalar(0.5) - x / Scalar(24.0) + x * x / Scalar(720.0); });
+  b = omega *
+      guarded(
+          t2, 1e-6, [](const Scalar& t) { return one_minus_cos(t) / (t * t); },
+          [](const Scalar& x) { return Scalar(0.5) - x / Scalar(24.0) + x * x / Scalar(720.0); });
 }
 
 }  // namespace lie

@@ -15,8 +15,12 @@ struct Motion {
   static Motion cast(const Motion<Other>& o) {
     return {Vec3<Scalar>::cast(o.lin), Vec3<Scalar>::cast(o.ang)};
   }
-  friend Motion operator+(const Motion& a, const Motion& b) { return {a.lin + b.lin, a.ang + b.ang}; }
-  friend Motion operator-(const Motion& a, const Motion& b) { return {a.lin - b.lin, a.ang - b.ang}; }
+  friend Motion operator+(const Motion& a, const Motion& b) {
+    return {a.lin + b.lin, a.ang + b.ang};
+  }
+  friend Motion operator-(const Motion& a, const Motion& b) {
+    return {a.lin - b.lin, a.ang - b.ang};
+  }
   friend Motion operator*(const Scalar& s, const Motion& a) { return {s * a.lin, s * a.ang}; }
   Motion& operator+=(const Motion& b) { return *this = *this + b; }
   Scalar& operator[](int i) { return i < 3 ? lin[i] : ang[i - 3]; }

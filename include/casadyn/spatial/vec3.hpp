@@ -166,8 +166,11 @@ struct Sym3 {
 // With h = m c it is (|h|^2 E - h h^T) / m; we keep m and c apart to avoid that division.
 template <class Scalar>
 Sym3<Scalar> parallel_axis(const Scalar& m, const Vec3<Scalar>& c) {
-  return {m * (c[1] * c[1] + c[2] * c[2]), m * (c[0] * c[0] + c[2] * c[2]),
-          m * (c[0] * c[0] + c[1] * c[1]), -m * c[0] * c[1], -m * c[0] * c[2],
+  return {m * (c[1] * c[1] + c[2] * c[2]),
+          m * (c[0] * c[0] + c[2] * c[2]),
+          m * (c[0] * c[0] + c[1] * c[1]),
+          -m * c[0] * c[1],
+          -m * c[0] * c[2],
           -m * c[1] * c[2]};
 }
 
