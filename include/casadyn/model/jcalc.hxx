@@ -202,41 +202,19 @@ void joint_difference(const JointModel& joint, const std::vector<Scalar>& q0,
 
 // The tangent variation of a raw variation dq of q along the manifold, for one joint: the
 // nv x nq block P with dv = P dq (column-major into `block`), the left inverse of
-// tangent_map: R^T for a floating joint's position, 2 vec(conj(quat) dquat) for its unit
-// quaternion, R2(theta)^T for a planar joint's [x, y].
+// tangent_map: R^T for a floating joint's position, 2 vec(conj(quat) dquat) = 4 Q^T dquat
+// for its unit quaternion (Q its 4 x 3 block of tangent_map), R2(theta)^T for a planar
+// joint's [x, y]: tangent_map's block transposed, the quaternion's scaled by 4.
 template <class Scalar>
 void tangent_map_inverse(const JointModel& joint, const std::vector<Scalar>& q, Scalar* block) {
-  const int nv = joint.nv;
-  for (int k = 0; k < joint.nq * joint.nv; ++k) block[k] = Scalar(0.0);
-  auto at = [&](int r, int c) -> Scalar& { return block[c * nv + r]; };
-  const Scalar* qj = q.data() + joint.idx_q;
-  switch (joint.kind) {
-    case JointKind::revolute:
-    case JointKind::prismatic:
-      at(0, 0) = Scalar(1.0);
-      break;
-    case JointKind::floating: {
-      const Mat3<Scalar> R = detail::rotation_of_quaternion(qj[3], qj[4], qj[5], qj[6]);
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) at(r, c) = R(c, r);
-      // omega = 2 (w dxyz - dw xyz - xyz x dxyz)
-      const Scalar two(2.0), x = qj[3], y = qj[4], z = qj[5], w = qj[6];
-      const Scalar xyz[3] = {x, y, z};
-      for (int r = 0; r < 3; ++r) {
-        at(3 + r, 3 + r) = two * w;
-        at(3 + r, 6) = Scalar(-1.0) * two * xyz[r];
-      }
-      at(3, 4) = two * z, at(3, 5) = Scalar(-1.0) * two * y;  // -xyz x dxyz
-      at(4, 3) = Scalar(-1.0) * two * z, at(4, 5) = two * x;
-      at(5, 3) = two * y, at(5, 4) = Scalar(-1.0) * two * x;
-      break;
+  Scalar Q[7 * 6];
+  tangent_map(joint, q, Q);
+  const int nq = joint.nq, nv = joint.nv;
+  for (int r = 0; r < nv; ++r)
+    for (int c = 0; c < nq; ++c) {
+      const bool quaternion = joint.kind == JointKind::floating && c >= 3;
+      block[c * nv + r] = quaternion ? Scalar(4.0) * Q[r * nq + c] : Q[r * nq + c];
     }
-    case JointKind::planar: {
-      const Scalar c = ScalarTraits<Scalar>::cos(qj[2]), s = ScalarTraits<Scalar>::sin(qj[2]);
-      at(0, 0) = c, at(0, 1) = s, at(1, 0) = Scalar(-1.0) * s, at(1, 1) = c, at(2, 2) = Scalar(1.0);
-      break;
-    }
-  }
 }
 
 // S qd: the joint's velocity (or S qdd, its acceleration) in the child frame.
