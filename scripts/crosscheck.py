@@ -249,6 +249,7 @@ class Result:
     max_abs: float
     max_rel: float
     note: str = ""
+    worst_sample: int = -1  # the index of the sample with max_rel (compare)
 
     def tolerance(self) -> float:
         if (self.peer == "pybullet" and self.robot in PYBULLET_INERTIA_LIMITED
@@ -260,15 +261,17 @@ class Result:
         return self.max_rel <= (self.tolerance() if tol is None else tol)
 
     def __str__(self):
+        worst = f" (worst: sample {self.worst_sample})" if self.worst_sample >= 0 else ""
         return (f"{self.robot} {self.function} vs {self.peer}: max |diff| {self.max_abs:.3e}, "
-                f"max rel {self.max_rel:.3e} over {self.n} samples {self.note}")
+                f"max rel {self.max_rel:.3e} over {self.n} samples{worst} {self.note}")
 
 
 def compare(robot: str, function: str, peer: str, ours: list, theirs: list,
             note: str = "") -> Result:
     assert len(ours) == len(theirs) and ours, "nothing compared"
     worst_abs = worst_rel = 0.0
-    for o, t in zip(ours, theirs):
+    worst_sample = 0
+    for k, (o, t) in enumerate(zip(ours, theirs)):
         o, t = np.asarray(o, float), np.asarray(t, float)
         if o.shape != t.shape:
             raise AssertionError(f"{robot} {function}: shape {o.shape} vs {peer}'s {t.shape}")
@@ -276,8 +279,10 @@ def compare(robot: str, function: str, peer: str, ours: list, theirs: list,
         if not math.isfinite(err):
             err = math.inf
         scale = 1.0 + (float(np.max(np.abs(t))) if t.size else 0.0)
+        if err / scale > worst_rel:
+            worst_sample = k
         worst_abs, worst_rel = max(worst_abs, err), max(worst_rel, err / scale)
-    return Result(robot, function, peer, len(ours), worst_abs, worst_rel, note)
+    return Result(robot, function, peer, len(ours), worst_abs, worst_rel, note, worst_sample)
 
 
 # ----------------------------------------------------------------------------- Pinocchio
@@ -437,6 +442,69 @@ class PinocchioRobot:
         """A plausible torque for forward dynamics: Pinocchio's ID at the sample's a."""
         return self.evaluate("inverse_dynamics", s)
 
+    # --- derivatives, Pinocchio's way, in casadyn's layout (q in the tangent space)
+    def wrench_jacobian(self, q_cd: np.ndarray) -> np.ndarray:
+        """W (nv x 6 nb): the generalized force of casadyn's f_ext is W vec(f_ext), column
+        6 b + k for entry k of body b's wrench (in the link frame, about its origin), i.e.
+        W = [J_0^T D_0, J_1^T D_1, ...] with J_b Pinocchio's LOCAL Jacobian of body b's joint
+        and D_b the change of frame of fext() (the identity but for planar joints)."""
+        pin, m, d = self.pin, self.model, self.data
+        pin.computeJointJacobians(m, d, self.q(q_cd))
+        blocks = []
+        for jid in self.body_joint:
+            J = self.cols(pin.getJointJacobian(m, d, jid, pin.LOCAL))
+            D = (self.link_in_joint[jid].toDualActionMatrix() if jid in self.link_in_joint
+                 else np.eye(6))
+            blocks.append(J.T @ D)
+        return np.hstack(blocks)
+
+    def derivatives(self, function: str, s: dict) -> dict:
+        """Pinocchio's analytical derivatives of a catalogue function at sample s, named as
+        casadyn's `<function>_derivatives` outputs, nv x nv (nv x 6 nb for f_ext) in casadyn's
+        order: computeRNEADerivatives (with fext for _fext, with a = 0 and gravity zero for
+        coriolis), computeABADerivatives (with fext for _fext), the upper triangles of M and
+        Minv mirrored, computeGeneralizedGravityDerivatives; d/df_ext from wrench_jacobian;
+        dIntegrate and dDifference (ARG0, ARG1)."""
+        pin, m, d = self.pin, self.model, self.data
+        sym = lambda X: self.mat(np.triu(X) + np.triu(X, 1).T)  # noqa: E731
+        if function in ("integrate", "difference"):
+            if function == "integrate":
+                q, dv = self.q(s["q"]), self.v(s["dv"])
+                return {"dq_next_dq": self.mat(pin.dIntegrate(m, q, dv, pin.ARG0)),
+                        "dq_next_ddv": self.mat(pin.dIntegrate(m, q, dv, pin.ARG1))}
+            q0, q1 = self.q(s["q0"]), self.q(s["q1"])
+            return {"ddv_dq0": self.mat(pin.dDifference(m, q0, q1, pin.ARG0)),
+                    "ddv_dq1": self.mat(pin.dDifference(m, q0, q1, pin.ARG1))}
+        q = self.q(s["q"])
+        if function == "gravity":
+            return {"dg_dq": self.mat(pin.computeGeneralizedGravityDerivatives(m, d, q))}
+        v = self.v(s["v"])
+        fext = function.endswith("_fext")
+        extra = [self.fext(s["f_ext"])] if fext else []
+        if function == "coriolis":
+            gravity = m.gravity.copy()
+            m.gravity = pin.Motion.Zero()
+            try:
+                pin.computeRNEADerivatives(m, d, q, v, np.zeros(m.nv))
+            finally:
+                m.gravity = gravity
+            return {"dc_dq": self.mat(d.dtau_dq), "dc_dv": self.mat(d.dtau_dv)}
+        if function in ("inverse_dynamics", "inverse_dynamics_fext"):
+            pin.computeRNEADerivatives(m, d, q, v, self.v(s["a"]), *extra)
+            out = {"dtau_dq": self.mat(d.dtau_dq), "dtau_dv": self.mat(d.dtau_dv),
+                   "dtau_da": sym(d.M)}
+            if fext:
+                out["dtau_df_ext"] = -self.wrench_jacobian(s["q"])
+            return out
+        if function in ("forward_dynamics", "forward_dynamics_crba", "forward_dynamics_fext"):
+            pin.computeABADerivatives(m, d, q, v, self.v(s["tau"]), *extra)
+            out = {"da_dq": self.mat(d.ddq_dq), "da_dv": self.mat(d.ddq_dv),
+                   "da_dtau": sym(d.Minv)}
+            if fext:
+                out["da_df_ext"] = out["da_dtau"] @ self.wrench_jacobian(s["q"])
+            return out
+        raise KeyError(function)
+
 
 def frames_to_check(model_info: dict, everything: bool) -> list[str]:
     """Every link (all frames, or a small model), or else the leaves, the root and the links of the first and last bodies."""
@@ -505,6 +573,47 @@ def pinocchio_gravity_results(robot: Robot, n: int, gravity, seed: int = 2) -> l
         theirs = [pr.evaluate(fn, s) for s in samples]
         results.append(compare(robot.name, f"{fn} g={list(gravity)}", "pinocchio",
                                [o[OUTPUT[fn]] for o in ours], theirs))
+    return results
+
+
+# The catalogue functions whose `<name>_derivatives` casadyn's numeric path (eval) answers,
+# analytical on double; PinocchioRobot.derivatives has a reference for each, and for
+# integrate and difference (generated only).
+DERIVATIVE_FUNCTIONS = ["inverse_dynamics", "inverse_dynamics_fext", "forward_dynamics",
+                        "forward_dynamics_fext", "forward_dynamics_crba", "coriolis", "gravity"]
+
+
+def derivative_inputs(function: str, sample: dict) -> dict:
+    """The inputs of `<function>_derivatives` (those of function) taken from a sample."""
+    if function == "integrate":
+        return {"q": sample["q"], "dv": sample["dv"]}
+    if function == "difference":
+        return {"q0": sample["q0"], "q1": sample["q1"]}
+    return inputs_of(function, sample)
+
+
+def pinocchio_derivative_results(robot: Robot, n: int, seed: int = 5, functions=None,
+                                 ours=None, samples=None) -> list[Result]:
+    """casadyn's `<fn>_derivatives` against PinocchioRobot.derivatives on n samples
+    (make_samples, tau in [-5, 5]), one Result per output (function "<fn>_derivatives.<out>").
+    ours(fn, inputs) -> one dict of outputs per input dict: by default casadyn eval on
+    "<fn>_derivatives" (the numeric path); the tests pass the generated functions instead."""
+    pr = PinocchioRobot(robot)
+    if samples is None:
+        samples = make_samples(pr.info, n, seed, tau=True)
+    if ours is None:
+        def ours(fn, inputs):
+            return evaluate(robot.path, f"{fn}_derivatives", inputs, robot.floating)
+    results = []
+    for fn in functions or DERIVATIVE_FUNCTIONS:
+        mine = ours(fn, [derivative_inputs(fn, s) for s in samples])
+        theirs = [pr.derivatives(fn, s) for s in samples]
+        if set(mine[0]) != set(theirs[0]):
+            raise AssertionError(f"{robot.name} {fn}_derivatives: outputs {sorted(mine[0])}, "
+                                 f"Pinocchio's {sorted(theirs[0])}")
+        for out in theirs[0]:
+            results.append(compare(robot.name, f"{fn}_derivatives.{out}", "pinocchio",
+                                   [o[out] for o in mine], [t[out] for t in theirs]))
     return results
 
 

@@ -28,7 +28,34 @@ int floating_joints(const Model& model) {
 }
 
 // Coefficients fitted on UR5, Panda, a 60-DOF chain and Talos (docs/generate.md).
-double estimate(const Model& model, const TreeSize& t, const FunctionName& name) {
+// The analytical derivatives (catalogue/derivatives.hxx), fitted on the 30- and 60-DOF chains
+// (within 1.1x of the real counts; the _fext forward dynamics 1.3x over): RNEA's derivatives
+// cost about 1120 nv + 59 mass_entries, forward dynamics' add its -M^-1 solves, 4 sum_depth
+// per column, on the columns of q, v, tau (and f_ext).
+double analytical_estimate(const TreeSize& t, const FunctionName& name, double f) {
+  using K = FunctionKind;
+  const double rnea = 1120 * t.nv + 59 * t.mass_entries, wrenches = 72 * t.sum_depth;
+  const double solve = 4 * t.sum_depth;
+  switch (name.kind) {
+    case K::inverse_dynamics:
+      return rnea;
+    case K::inverse_dynamics_fext:
+      return rnea + wrenches;
+    case K::coriolis:
+      return 0.75 * rnea;
+    case K::gravity:
+      return 0.12 * rnea;
+    case K::forward_dynamics:
+    case K::forward_dynamics_crba:
+      return f + rnea + solve * 3 * t.nv;
+    case K::forward_dynamics_fext:
+      return f + rnea + wrenches + solve * (3 * t.nv + 6 * t.nb);
+    default:
+      return 0;
+  }
+}
+
+double estimate(const Model& model, const TreeSize& t, const FunctionName& name, bool analytical) {
   // Instructions of the function itself, and the input entries its derivative effectively
   // depends on, as vectors of nv (a tree's coupling: each output entry depends on its body's
   // ancestors and descendants, mass_entries / nv of them on average).
@@ -89,7 +116,15 @@ double estimate(const Model& model, const TreeSize& t, const FunctionName& name)
       break;
     }
   }
-  return name.derivative != DerivativeForm::none ? f + ratio * f * inputs : f;
+  if (name.derivative == DerivativeForm::none) return f;
+  bool additive = true;
+  for (const Body& body : model.bodies)
+    additive = additive && (body.joint.kind == JointKind::revolute ||
+                            body.joint.kind == JointKind::prismatic);
+  if (analytical && has_analytical_derivatives(name.kind) &&
+      (name.derivative == DerivativeForm::tangent || additive))
+    return analytical_estimate(t, name, f);
+  return f + ratio * f * inputs;  // CasADi's AD, fitted on UR5, Panda, a 30-DOF chain, Talos
 }
 
 std::string limit_message(const std::string& amount, long long limit) {
@@ -108,8 +143,8 @@ std::string about(double instructions) {
 
 }  // namespace codegen
 
-double estimate_instructions(const Model& model, const FunctionName& f) {
-  return codegen::estimate(model, codegen::TreeSize(model), f);
+double estimate_instructions(const Model& model, const FunctionName& f, bool analytical) {
+  return codegen::estimate(model, codegen::TreeSize(model), f, analytical);
 }
 
 }  // namespace casadyn

@@ -20,7 +20,8 @@ struct TreeSize {
   std::vector<double> depth;
 };
 
-double estimate(const Model& model, const TreeSize& tree, const FunctionName& f);
+// analytical: the derivatives method is (DerivativesMethod::analytical)
+double estimate(const Model& model, const TreeSize& tree, const FunctionName& f, bool analytical);
 
 // "the functions asked for would be <amount> instructions (limit N): ..."; `amount`: "about
 // 1960000" (the estimate) or "at least 1318" (the functions built so far).

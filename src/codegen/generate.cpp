@@ -122,7 +122,8 @@ class Generator {
     const codegen::TreeSize tree(model_);
     double total = 0;
     for (const FunctionName& f : functions_) {
-      estimates_.push_back(codegen::estimate(model_, tree, f));
+      estimates_.push_back(codegen::estimate(
+          model_, tree, f, options_.derivatives_method == DerivativesMethod::analytical));
       // Left out of the default set anyway where this big (decided on the real count below).
       if (options_.functions.empty() && is_matrix_derivative(f) &&
           estimates_.back() > double(options_.default_matrix_derivative_limit))

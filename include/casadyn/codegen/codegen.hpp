@@ -72,7 +72,7 @@ struct GenerateResult {
 // A rough estimate of a function's n_instructions (with CSE) from the model's size alone (nv,
 // nb, the depth of each body in the tree), without building anything: coefficients fitted on
 // UR5, Panda, a 60-DOF chain and Talos (docs/generate.md "Resource limits").
-double estimate_instructions(const Model& model, const FunctionName& f);
+double estimate_instructions(const Model& model, const FunctionName& f, bool analytical = true);
 
 // One step done ("compiling libur5.so", seconds). Steps: building each function, code
 // generation, compiling, checking, saving.
