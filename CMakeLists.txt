@@ -32,7 +32,7 @@ casadyn_system_dependencies(casadi::casadi tinyxml2::tinyxml2 nlohmann_json::nlo
 configure_file(include/casadyn/version.hpp.in
   ${PROJECT_BINARY_DIR}/include/casadyn/version.hpp @ONLY)
 
-# Layers 1-4: the URDF reader, spatial algebra, model and algorithms on double. No CasADi.
+# Layers 1-5: the URDF reader, spatial algebra, model, algorithms and catalogue on double. No CasADi.
 # Source lists are explicit (no file(GLOB)): a new file is added to its target's list. The
 # core's is in cmake/CasadynSources.cmake, shared with the fuzz build (fuzz/CMakeLists.txt).
 include(cmake/CasadynSources.cmake)
@@ -47,7 +47,7 @@ target_include_directories(casadyn_core PUBLIC
 target_link_libraries(casadyn_core PRIVATE tinyxml2::tinyxml2)
 casadyn_strict_warnings(casadyn_core)
 
-# Layers 5-6: the symbolic functions and code generation, on CasADi.
+# Layers 6-7: the symbolic functions and code generation, on CasADi.
 add_library(casadyn
   src/codegen/cache.cpp
   src/codegen/compile_policy.cpp
@@ -66,7 +66,7 @@ target_link_libraries(casadyn PUBLIC casadyn_core casadi::casadi)
 target_link_libraries(casadyn PUBLIC $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 casadyn_strict_warnings(casadyn)
 
-# Layer 7: the command-line tool.
+# Layer 8: the command-line tool.
 add_executable(casadyn_cli
   cli/eval.cpp
   cli/generate.cpp

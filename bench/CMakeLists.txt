@@ -1,4 +1,4 @@
-# The benchmark tool and its workers, outside the product (DESIGN.md "Layers"):
+# The benchmark tool and its workers, outside the product (docs/design.md "Layers"):
 #   casadyn-bench             links casadyn (generated code through dlopen, numeric, CasADi VM)
 #                             and runs the workers below and scripts/bench_*.py
 #   casadyn-bench-pinocchio   links Pinocchio only (its tinyxml2 v11 never meets casadyn_core's v9)

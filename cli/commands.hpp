@@ -1,6 +1,6 @@
 // The subcommands of the `casadyn` program. Each one adds itself to the application and
 // returns itself with the function that runs it once the command line has been parsed; the
-// run function returns the exit status (DESIGN.md "Command line": 0 success, 1 bad input,
+// run function returns the exit status (docs/design.md "Command line": 0 success, 1 bad input,
 // 2 bad usage). A later subcommand (generate) adds one declaration here and one line in
 // main.cpp.
 #pragma once

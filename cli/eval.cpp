@@ -227,7 +227,8 @@ Command add_eval(CLI::App& app) {
   CLI::App* eval =
       app.add_subcommand("eval", "Evaluate a catalogue function on JSON lines from stdin");
   eval->add_option("urdf", options->urdf, "URDF file")->required();
-  eval->add_option("--function", options->function, "Function name (DESIGN.md catalogue)")
+  eval->add_option("--function", options->function,
+                   "Function name or KIND:FRAME[:derivatives] (docs/design.md catalogue)")
       ->required();
   eval->add_flag("--floating", options->floating, "Add a floating base (joint root_joint)");
   eval->add_option("--gravity", options->gravity, "Gravity in the world frame (default 0 0 -9.81)")

@@ -1,7 +1,7 @@
 // `casadyn generate URDF --out DIR [--floating] [--functions LIST] [--frames LIST]
 // [--derivatives] [--no-compile] [--cflags FLAGS] [--prefix P]
 // [--max-instructions N]`: manifest.json, <robot>.c,
-// <robot>.h, lib<robot>.so and <function>.casadi in DIR (DESIGN.md "Command line").
+// <robot>.h, lib<robot>.so and <function>.casadi in DIR (docs/design.md "Command line").
 #include <algorithm>
 #include <cctype>
 #include <chrono>

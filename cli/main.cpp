@@ -1,4 +1,4 @@
-// casadyn: the command-line tool (DESIGN.md "Command line").
+// casadyn: the command-line tool (docs/design.md "Command line").
 #include <exception>
 #include <iostream>
 #include <vector>

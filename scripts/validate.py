@@ -193,9 +193,9 @@ NOTES = """## What each peer can represent, and what was compared instead
   both cover the moving bodies only (checked on the UR5: data.mass[0] = 16.9939 kg, without
   base_link's 4 kg).
 - **Planar joints** (mixed_joints): Pinocchio's URDF reader ignores the planar axis (its plane
-  is always the joint frame's x-y plane). The Pinocchio model is re-expressed in DESIGN.md's
+  is always the joint frame's x-y plane). The Pinocchio model is re-expressed in docs/design.md's
   plane basis R0 = [e1 e2 n] (joint placement · R0, everything the joint carries · R0ᵀ, f_ext
-  · R0ᵀ); with that, casadyn and Pinocchio agree to ~1e-13, which confirms DESIGN.md's planar
+  · R0ᵀ); with that, casadyn and Pinocchio agree to ~1e-13, which confirms docs/design.md's planar
   convention (q = [x, y, θ] with the translation along e1, e2, v in the child frame). For an
   axis equal to z the two conventions are identical without any change.
 - **PyBullet** (`calculateInverseDynamics`, `calculateMassMatrix`; gravity = ID at v = a = 0):

@@ -119,8 +119,8 @@ double estimate(const Model& model, const TreeSize& t, const FunctionName& name,
   if (name.derivative == DerivativeForm::none) return f;
   bool additive = true;
   for (const Body& body : model.bodies)
-    additive = additive && (body.joint.kind == JointKind::revolute ||
-                            body.joint.kind == JointKind::prismatic);
+    additive = additive &&
+               (body.joint.kind == JointKind::revolute || body.joint.kind == JointKind::prismatic);
   if (analytical && has_analytical_derivatives(name.kind) &&
       (name.derivative == DerivativeForm::tangent || additive))
     return analytical_estimate(t, name, f);

@@ -226,7 +226,7 @@ TEST(Edges, ZeroVelocities) {
 
 // --- a floating base with a non-unit quaternion ----------------------------------------------
 
-// The quaternion (x, y, z, w) of q is used as given, without normalisation (DESIGN.md's q
+// The quaternion (x, y, z, w) of q is used as given, without normalisation (docs/design.md's q
 // layout; README "Reliability"). Its rotation matrix is the unit formula evaluated as is:
 // for u a unit quaternion, R(s u) = (1 - s^2) I + s^2 R(u), orthonormal only at s = +-1. The
 // zero quaternion gives R = I. The dynamics are then those of that (distorted) pose.

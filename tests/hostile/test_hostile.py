@@ -224,7 +224,7 @@ BAD_SAMPLES = [
 
 @pytest.mark.parametrize("bad,message", BAD_SAMPLES)
 def test_bad_sample_after_good_ones(bad, message, run, ur5):
-    # DESIGN.md: the bad sample's line number; the samples before it are answered.
+    # docs/design.md: the bad sample's line number; the samples before it are answered.
     stdin = samples(good_sample(), "", good_sample(), bad, good_sample()) \
         if "\x00" not in bad else samples(good_sample(), "", good_sample()) + bad.encode("latin-1") + b"\n"
     r = run("eval", ur5, "--function", "inverse_dynamics", stdin=stdin)

@@ -13,8 +13,8 @@
 // - floating base (KDL has none): talos, solo12 and anymal are compared with a fixed base;
 // - planar and floating joints: kdl_parser turns them into fixed joints. mixed_joints is
 //   compared with those joints held at q = 0 (identity quaternion), v = a = 0 in casadyn,
-//   which is the same mechanism (DESIGN.md/URDF-AND-TESTS.md: a fixed joint is a moving one
-//   held at 0 with its rows and columns removed);
+//   which is the same mechanism (the design (docs/design.md) and URDF-AND-TESTS.md: a fixed joint
+//   is a moving one held at 0 with its rows and columns removed);
 // - KDL drops the root link's inertia: irrelevant with a fixed base.
 //
 // Environment (scripts/validate.py): CASADYN_KDL_SAMPLES (default 20), CASADYN_KDL_ALL_CHAINS

@@ -1,15 +1,15 @@
-// Layer 6: C code from the symbolic functions, compiled into a shared library, loaded back and
-// checked, with manifest.json (DESIGN.md "Command line", generate, and "manifest.json").
+// Layer 7: C code from the symbolic functions, compiled into a shared library, loaded back and
+// checked, with manifest.json (docs/design.md "Command line", generate, and "manifest.json").
 //
 //   casadyn::Model model = casadyn::Model::from_file("ur5.urdf");
 //   casadyn::GenerateOptions options;
 //   options.out_dir = "out";
 //   casadyn::generate(model, options);  // out/ur5.c, ur5.h, libur5.so, *.casadi, manifest.json
 //
-// Differences from DESIGN.md (docs/generate.md): lib<robot>.so is compiled from one translation
-// unit per function, holding the same CasADi code as <robot>.c, so that the functions compile
-// in parallel and each with its own flags; large functions get a lower optimisation level by
-// default (functions[].cflags in the manifest says which).
+// Differences from docs/design.md (docs/generate.md): lib<robot>.so is compiled from one
+// translation unit per function, holding the same CasADi code as <robot>.c, so that the functions
+// compile in parallel and each with its own flags; large functions get a lower optimisation level
+// by default (functions[].cflags in the manifest says which).
 #pragma once
 
 #include <functional>

@@ -1,4 +1,4 @@
-// Layer 5: the function catalogue as casadi::Functions, built by running the catalogue's
+// Layer 6: the function catalogue as casadi::Functions, built by running the catalogue's
 // templated evaluation on casadi::SX, and their derivatives by CasADi's sparse AD.
 //
 //   casadyn::Model model = casadyn::Model::from_file("ur5.urdf");
