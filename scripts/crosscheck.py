@@ -1,7 +1,8 @@
 """The cross-check code shared by scripts/validate.py (the long validation) and the tests
 (tests/conftest.py puts scripts/ on sys.path; tests/peers/ are the CI versions of the checks):
 where the robots and the built casadyn are, the shared random sampler, casadyn's command line
-from Python, the comparison, and the Pinocchio and PyBullet models of a robot.
+from Python, the comparison, and the Pinocchio and PyBullet models of a robot (for Pinocchio
+also its analytical derivatives, q in the tangent space: PinocchioRobot.derivatives).
 
 casadyn is called through its command line (`casadyn info --json`, `casadyn eval`), one
 subprocess per (robot, function) with every sample on stdin. The peers are called in-process.

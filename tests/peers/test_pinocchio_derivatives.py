@@ -21,8 +21,8 @@ analytical on double) on every robot of crosscheck.ROBOTS and the CI chains.
 
 Pass: |ours - Pinocchio| <= 1e-9 (1 + max |Pinocchio|) per output and sample, 10 samples per
 robot and path (fixed seeds; make_samples: v in [-2, 2], a in [-3, 3], tau and f_ext in
-[-5, 5]). Measured worst: ~2e-12 (forward dynamics' da_dq on chain_60dof; M^-1 amplifies),
-~1e-15 for inverse dynamics, coriolis and gravity.
+[-5, 5]). Measured worst: forward dynamics 4.5e-12 (da_dq, chain_60dof, numeric; 1.1e-12
+generated, solo12), inverse dynamics, coriolis and gravity 5e-15.
 """
 import casadi as ca
 import numpy as np
