@@ -36,7 +36,7 @@ function(casadyn_add_test name)
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} casadyn_test_support GTest::gtest_main)
-  target_compile_options(${name} PRIVATE -Wall -Wextra -Werror)
+  casadyn_strict_warnings(${name})  # -Wall -Wextra, warnings as errors (cmake/CasadynWarnings.cmake)
   set_target_properties(${name} PROPERTIES NO_SYSTEM_FROM_IMPORTED OFF
     RUNTIME_OUTPUT_DIRECTORY ${ARG_OUTPUT_DIRECTORY} BUILD_RPATH "${ARG_RPATH}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
