@@ -118,8 +118,13 @@ int run_info(const InfoOptions& options) {
   model_options.floating_base = options.floating;
   model_options.strict = options.strict;
   const Model model = load_model(options.urdf, model_options);
-  if (options.json) std::cout << model_manifest(model).dump(2) << '\n';
-  else print_info(model, std::cout);
+  if (options.json) {
+    Json info = model_manifest(model);
+    info["catalogue"] = catalogue_manifest(model);
+    std::cout << info.dump(2) << '\n';
+  } else {
+    print_info(model, std::cout);
+  }
   return 0;
 }
 

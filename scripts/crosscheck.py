@@ -74,11 +74,16 @@ CI_CHAINS = [1, 7, 30, 60]
 ALL_CHAINS = list(range(1, 61))
 
 # The catalogue functions that take no frame.
-FUNCTIONS = ["inverse_dynamics", "inverse_dynamics_fext", "forward_dynamics",
-             "forward_dynamics_fext", "forward_dynamics_crba", "mass_matrix", "coriolis",
-             "gravity", "coriolis_matrix", "kinetic_energy", "potential_energy",
-             "center_of_mass"]
-FRAME_FUNCTIONS = ["pose", "jacobian", "jacobian_local"]
+# What pinocchio_results compares, from casadyn's catalogue: every frame-less function but
+# integrate and difference (tests/peers/test_pinocchio_configuration.py compares those), and
+# every frame kind.
+def pinocchio_functions() -> list[str]:
+    return [k for k, e in catalogue().items()
+            if not e["per_frame"] and k not in ("integrate", "difference")]
+
+
+def frame_kinds() -> list[str]:
+    return [k for k, e in catalogue().items() if e["per_frame"]]
 FORWARD = {"forward_dynamics", "forward_dynamics_fext", "forward_dynamics_crba"}
 
 
@@ -218,25 +223,32 @@ def make_samples(model_info: dict, n: int, seed: int, tau: bool = False) -> list
     return samples
 
 
+@functools.lru_cache(maxsize=None)
+def catalogue() -> dict:
+    """casadyn's function catalogue by kind (`casadyn info --json`'s "catalogue": inputs and
+    outputs by name), so that no list of functions is kept here."""
+    r = subprocess.run([str(CLI), "info", str(ROOT / "models" / "paper" / "pantilt.urdf"), "--json"],
+                       capture_output=True, text=True, check=True)
+    return {entry["kind"]: entry for entry in json.loads(r.stdout)["catalogue"]}
+
+
+def kind_of(function: str) -> str:
+    """The kind of a plain name or KIND:FRAME spelling ("pose:tool0" -> "pose")."""
+    return function.split(":")[0]
+
+
 def inputs_of(function: str, sample: dict) -> dict:
-    names = {"inverse_dynamics": "qva", "inverse_dynamics_fext": "qvaf",
-             "forward_dynamics": "qvt", "forward_dynamics_fext": "qvtf",
-             "forward_dynamics_crba": "qvt", "mass_matrix": "q", "coriolis": "qv",
-             "gravity": "q", "coriolis_matrix": "qv", "kinetic_energy": "qv",
-             "potential_energy": "q", "center_of_mass": "q"}.get(function, "q")
-    key = {"q": "q", "v": "v", "a": "a", "t": "tau", "f": "f_ext"}
-    return {key[c]: sample[key[c]] for c in names}
+    return {i["name"]: sample[i["name"]] for i in catalogue()[kind_of(function)]["inputs"]}
 
 
-OUTPUT = {"inverse_dynamics": "tau", "inverse_dynamics_fext": "tau", "forward_dynamics": "a",
-          "forward_dynamics_fext": "a", "forward_dynamics_crba": "a", "mass_matrix": "M",
-          "coriolis": "c", "gravity": "g", "coriolis_matrix": "C", "kinetic_energy": "T",
-          "potential_energy": "U", "center_of_mass": "com", "pose": "T", "jacobian": "J",
-          "jacobian_local": "J"}
+def output_of(function: str) -> str:
+    """The name of the function's (first) output."""
+    return catalogue()[kind_of(function)]["outputs"][0]["name"]
 
 
 def frame_function(kind: str, frame: str) -> str:
-    return f"{kind}_{''.join(c if c.isalnum() or c == '_' else '_' for c in frame)}"
+    """The function of `kind` at link `frame`, in the spelling that reads one way only."""
+    return f"{kind}:{frame}"
 
 
 # ----------------------------------------------------------------------------- comparison
@@ -538,9 +550,9 @@ def pinocchio_results(robot: Robot, n: int, seed: int = 1, all_frames: bool = Fa
     for s in samples:
         s["tau"] = pr.tau(s)
     results = []
-    for fn in functions or FUNCTIONS:
+    for fn in functions or pinocchio_functions():
         ours = evaluate(robot.path, fn, [inputs_of(fn, s) for s in samples], robot.floating)
-        mine = [o[OUTPUT[fn]] for o in ours]
+        mine = [o[output_of(fn)] for o in ours]
         theirs = [pr.evaluate(fn, s) for s in samples]
         note = ""
         if fn == "forward_dynamics_crba":
@@ -554,12 +566,12 @@ def pinocchio_results(robot: Robot, n: int, seed: int = 1, all_frames: bool = Fa
             results.append(compare(robot.name, f"{fn} residual ID(FD(tau))-tau", "pinocchio",
                                    back, [s["tau"] for s in samples]))
     for frame in frames_to_check(pr.info, all_frames):
-        for kind in FRAME_FUNCTIONS:
+        for kind in frame_kinds():
             fn = frame_function(kind, frame)
             ours = evaluate(robot.path, fn, [{"q": s["q"]} for s in samples], robot.floating)
             theirs = [pr.evaluate(kind, s, frame) for s in samples]
             results.append(compare(robot.name, fn, "pinocchio",
-                                   [o[OUTPUT[kind]] for o in ours], theirs))
+                                   [o[output_of(kind)] for o in ours], theirs))
     return results
 
 
@@ -573,7 +585,7 @@ def pinocchio_gravity_results(robot: Robot, n: int, gravity, seed: int = 2) -> l
                         gravity=gravity)
         theirs = [pr.evaluate(fn, s) for s in samples]
         results.append(compare(robot.name, f"{fn} g={list(gravity)}", "pinocchio",
-                               [o[OUTPUT[fn]] for o in ours], theirs))
+                               [o[output_of(fn)] for o in ours], theirs))
     return results
 
 
@@ -586,10 +598,6 @@ DERIVATIVE_FUNCTIONS = ["inverse_dynamics", "inverse_dynamics_fext", "forward_dy
 
 def derivative_inputs(function: str, sample: dict) -> dict:
     """The inputs of `<function>_derivatives` (those of function) taken from a sample."""
-    if function == "integrate":
-        return {"q": sample["q"], "dv": sample["dv"]}
-    if function == "difference":
-        return {"q0": sample["q0"], "q1": sample["q1"]}
     return inputs_of(function, sample)
 
 
@@ -748,7 +756,7 @@ def bullet_results(robot: Robot, n: int, seed: int = 3, principal: bool = False)
         for fn, theirs_of in (("inverse_dynamics", br.inverse_dynamics),
                               ("mass_matrix", br.mass_matrix), ("gravity", br.gravity)):
             ours = evaluate(robot.path, fn, [inputs_of(fn, s) for s in samples])
-            results.append(compare(robot.name, fn, "pybullet", [o[OUTPUT[fn]] for o in ours],
+            results.append(compare(robot.name, fn, "pybullet", [o[output_of(fn)] for o in ours],
                                    [theirs_of(s) for s in samples]))
         return results
     finally:

@@ -75,8 +75,8 @@ def versions() -> dict:
 
 
 def kind_of(function: str) -> str:
-    """Frame functions grouped by kind (pose_*, jacobian_*, jacobian_local_*)."""
-    for kind in ("jacobian_local_", "jacobian_", "pose_"):
+    """Frame functions grouped by kind (pose:*, jacobian:*, jacobian_local:*)."""
+    for kind in ("jacobian_local:", "jacobian:", "pose:"):
         if function.startswith(kind):
             return kind + "*"
     return function

@@ -47,6 +47,28 @@ Json io_json(const casadi::Function& f, bool inputs) {
 
 }  // namespace
 
+Json catalogue_manifest(const Model& model) {
+  Json list = Json::array();
+  for (const FunctionSpec& spec : catalogue()) {
+    const FunctionName f{spec.kind, spec.per_frame && !model.frames.empty() ? 0 : -1,
+                         DerivativeForm::none};
+    auto arguments = [](const std::vector<Argument>& args) {
+      Json out = Json::array();
+      for (const Argument& a : args)
+        out.push_back({{"name", a.name}, {"rows", a.rows}, {"cols", a.cols}});
+      return out;
+    };
+    list.push_back({{"kind", spec.name},
+                    {"per_frame", spec.per_frame},
+                    {"inputs", arguments(inputs(model, f))},
+                    {"outputs", arguments(outputs(model, f))},
+                    {"needs_forward_dynamics", spec.needs_forward_dynamics},
+                    {"default", spec.in_default_set},
+                    {"analytical_derivatives", has_analytical_derivatives(spec.kind)}});
+  }
+  return list;
+}
+
 Json function_manifest(const std::string& name, const casadi::Function& f) {
   return {{"name", name},
           {"symbol", f.name()},

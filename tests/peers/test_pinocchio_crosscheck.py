@@ -30,8 +30,8 @@ def test_every_function_matches_pinocchio(robot):
     results = peers.pinocchio_results(robot, N_SAMPLES, seed=1)
     compared = {r.function for r in results}
     # every catalogue function was compared, and frames too
-    assert set(peers.FUNCTIONS) <= compared
-    assert any(f.startswith("jacobian_local_") for f in compared)
+    assert set(peers.pinocchio_functions()) <= compared
+    assert any(f.startswith("jacobian_local:") for f in compared)
     bad = _failures(results)
     assert not bad, "\n".join(bad)
 

@@ -18,6 +18,11 @@ using Json = nlohmann::ordered_json;
 // (catalogue/names.hpp), warnings as "FILE:LINE: warning: message".
 Json model_manifest(const Model& model);
 
+// The catalogue for this model (`info --json`'s "catalogue"): per kind its name, whether it
+// takes a frame, its inputs and outputs with their shapes, whether it needs forward dynamics,
+// is in generate's default set and has analytical derivatives.
+Json catalogue_manifest(const Model& model);
+
 // The functions[] entry of a generated function: name (the catalogue's plain name), symbol,
 // inputs and outputs with their shapes, n_instructions and n_nodes.
 Json function_manifest(const std::string& name, const casadi::Function& f);
