@@ -36,12 +36,7 @@ SymbolicDynamics::Expressions SymbolicDynamics::build(const FunctionName& f,
                                                       bool for_derivatives) const {
   const Model& m = model_;
   Expressions e;
-  std::vector<std::vector<SX>> in;
-  for (const Argument& arg : inputs(m, f)) {
-    e.in_names.push_back(arg.name);
-    e.in.push_back(SX::sym(arg.name, arg.rows, arg.cols));
-    in.push_back(elements(e.in.back()));
-  }
+  const std::vector<std::vector<SX>> in = add_inputs(m, f, e);
   Data<SX> data(m);
   std::vector<std::vector<SX>> out;
   evaluate(m, data, f.base(), in, out);
@@ -58,11 +53,7 @@ SymbolicDynamics::Expressions SymbolicDynamics::build(const FunctionName& f,
     };
     if (size(by_rnea[0]) < size(out[0])) out[0] = by_rnea[0];
   }
-  const std::vector<Argument> outs = outputs(m, f.base());
-  for (std::size_t k = 0; k < outs.size(); ++k) {
-    e.out_names.push_back(outs[k].name);
-    e.out.push_back(matrix(out[k], outs[k].rows, outs[k].cols));
-  }
+  add_outputs(outputs(m, f.base()), out, e);
   return e;
 }
 
@@ -129,27 +120,36 @@ SymbolicDynamics::Expressions SymbolicDynamics::forward_dynamics_derivatives_by_
   return d;
 }
 
-// A configuration input's columns times Q = d (q (+) dv) / d dv at 0 (nq x nv), a configuration
-// output's rows by P, the tangent variation of a raw one at the output (nv x nq); both block
-// diagonal by joint (model/jcalc.hxx).
+// The symbols of f's inputs, into e as matrices and returned entry by entry (column-major).
+std::vector<std::vector<SX>> SymbolicDynamics::add_inputs(const Model& m, const FunctionName& f,
+                                                          Expressions& e) {
+  std::vector<std::vector<SX>> in;
+  for (const Argument& arg : inputs(m, f)) {
+    e.in_names.push_back(arg.name);
+    e.in.push_back(SX::sym(arg.name, arg.rows, arg.cols));
+    in.push_back(elements(e.in.back()));
+  }
+  return in;
+}
+
+// The outputs' entries (column-major) into e as matrices of their shapes.
+void SymbolicDynamics::add_outputs(const std::vector<Argument>& outs,
+                                   const std::vector<std::vector<SX>>& out, Expressions& e) {
+  for (std::size_t k = 0; k < outs.size(); ++k) {
+    e.out_names.push_back(outs[k].name);
+    e.out.push_back(matrix(out[k], outs[k].rows, outs[k].cols));
+  }
+}
+
 SymbolicDynamics::Expressions SymbolicDynamics::analytical_derivatives(
     const FunctionName& f) const {
   const Model& m = model_;
   Expressions d;
-  std::vector<std::vector<SX>> in;
-  for (const Argument& arg : inputs(m, f)) {
-    d.in_names.push_back(arg.name);
-    d.in.push_back(SX::sym(arg.name, arg.rows, arg.cols));
-    in.push_back(elements(d.in.back()));
-  }
+  const std::vector<std::vector<SX>> in = add_inputs(m, f, d);
   Data<SX> data(m);
   std::vector<std::vector<SX>> out;
   evaluate_derivatives(m, data, f, in, out);
-  const std::vector<Argument> outs = outputs(m, f);
-  for (std::size_t k = 0; k < outs.size(); ++k) {
-    d.out_names.push_back(outs[k].name);
-    d.out.push_back(matrix(out[k], outs[k].rows, outs[k].cols));
-  }
+  add_outputs(outputs(m, f), out, d);
   return d;
 }
 
@@ -200,6 +200,9 @@ bool SymbolicDynamics::analytical(const FunctionName& f) const {
          (f.derivative == DerivativeForm::tangent || additive);
 }
 
+// A configuration input's columns times Q = d (q (+) dv) / d dv at 0 (nq x nv), a configuration
+// output's rows by P, the tangent variation of a raw one at the output (nv x nq); both block
+// diagonal by joint (model/jcalc.hxx).
 void SymbolicDynamics::to_tangent(const FunctionName& f, Expressions& d) const {
   const Model& m = model_;
   bool additive = true;

@@ -55,6 +55,10 @@ class SymbolicDynamics {
 
  private:
   struct Expressions;
+  static std::vector<std::vector<casadi::SX>> add_inputs(const Model& m, const FunctionName& f,
+                                                         Expressions& e);
+  static void add_outputs(const std::vector<Argument>& outs,
+                          const std::vector<std::vector<casadi::SX>>& out, Expressions& e);
   // for_derivatives: where there is a choice of expression, pick the one whose Jacobian is smaller
   Expressions build(const FunctionName& f, bool for_derivatives = false) const;
   Expressions derivatives(const FunctionName& f) const;
