@@ -57,6 +57,8 @@ struct Case {
   std::string tip;  // empty: compared as a tree
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 std::string data_robot(const std::string& rel) {
   return std::string(CASADYN_ROBOT_DATA) + "/" + rel;
 }

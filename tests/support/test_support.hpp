@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,9 @@ struct RobotCase {
   std::string label, path;
   bool floating = false;
 };
+
+// How GoogleTest (and so ctest's test list) shows a robot parameter: by its label.
+inline void PrintTo(const RobotCase& robot, std::ostream* os) { *os << robot.label; }
 
 // The robots the issue names (plus casadyn's own mixed-joint tree and generated chains).
 inline std::vector<RobotCase> robot_cases() {

@@ -17,6 +17,8 @@ struct Case {
   bool floating;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.label; }
+
 std::vector<double> to_vector(const DM& x) {
   return std::vector<double>(casadi::DM::densify(x).nonzeros());
 }
