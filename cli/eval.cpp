@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "casadyn/catalogue/names.hpp"
+#include "casadyn/symbolic/dynamics.hpp"
 #include "commands.hpp"
 
 namespace casadyn::cli {
@@ -155,6 +156,18 @@ std::string function_list(const FunctionNames& names, const Model& model) {
   return list;
 }
 
+// A casadi::Function on the inputs (column-major each), its outputs dense, column-major.
+std::vector<std::vector<double>> call(const casadi::Function& f,
+                                      const std::vector<std::vector<double>>& in) {
+  std::vector<casadi::DM> args;
+  for (std::size_t i = 0; i < in.size(); ++i)
+    args.push_back(casadi::DM::reshape(casadi::DM(in[i]), f.size1_in(casadi_int(i)),
+                                       f.size2_in(casadi_int(i))));
+  std::vector<std::vector<double>> out;
+  for (const casadi::DM& y : f(args)) out.push_back(casadi::DM::densify(y).nonzeros());
+  return out;
+}
+
 bool blank(const std::string& line) {
   return line.find_first_not_of(" \t\r\n") == std::string::npos;
 }
@@ -174,20 +187,17 @@ int run_eval(const EvalOptions& options) {
     if (!e.readings().empty()) throw UsageError(e.what());
     throw UsageError(std::string(e.what()) + "; the functions are:" + function_list(names, model));
   }
-  // Derivatives on the numeric path: the analytical ones, in the tangent space (also the raw
-  // ones where every joint is additive, so that the two are the same).
+  // Derivatives: the analytical ones on the numeric path, in the tangent space (also the raw
+  // ones where every joint is additive, so that the two are the same); the others (mass
+  // matrix, frames, energies, ...) by the symbolic function on CasADi's virtual machine.
   bool additive = true;
   for (const Body& body : model.bodies)
     additive = additive &&
                (body.joint.kind == JointKind::revolute || body.joint.kind == JointKind::prismatic);
   const bool derivative = function.derivative != DerivativeForm::none;
-  if (derivative && (!has_analytical_derivatives(function.kind) ||
-                     (function.derivative == DerivativeForm::raw && !additive)))
-    throw UsageError("'" + options.function +
-                     "': the numeric path has the analytical derivatives of inverse and forward "
-                     "dynamics, coriolis and gravity (tangent space) only; generate this one "
-                     "(casadyn generate --functions " +
-                     names.spelled(function) + ")");
+  const bool numeric =
+      !derivative || (has_analytical_derivatives(function.kind) &&
+                      (function.derivative == DerivativeForm::tangent || additive));
   if (function.spec().needs_forward_dynamics) {
     try {
       model.require_forward_dynamics();
@@ -198,15 +208,18 @@ int run_eval(const EvalOptions& options) {
   }
   const std::vector<Argument> inputs = casadyn::inputs(model, function);
   const std::vector<Argument> outputs = casadyn::outputs(model, function);
+  casadi::Function symbolic;
+  if (!numeric) symbolic = SymbolicDynamics(model).function(function);
 
   std::string line;
   std::vector<std::vector<double>> values;
   for (int line_number = 1; std::getline(std::cin, line); ++line_number) {
     if (blank(line)) continue;
     try {
-      if (derivative)
-        evaluate_derivatives(model, data, function, parse_sample(line, inputs), values);
-      else evaluate(model, data, function, parse_sample(line, inputs), values);
+      const std::vector<std::vector<double>> sample = parse_sample(line, inputs);
+      if (!numeric) values = call(symbolic, sample);
+      else if (derivative) evaluate_derivatives(model, data, function, sample, values);
+      else evaluate(model, data, function, sample, values);
       json answer = json::object();
       for (std::size_t k = 0; k < outputs.size(); ++k)
         answer[outputs[k].name] = output_json(outputs[k], values[k]);

@@ -91,3 +91,24 @@ def test_derivative_spellings(tmp_path):
     names = [f["name"] for f in json.loads((tmp_path / "manifest.json").read_text())["functions"]]
     assert names == ["inverse_dynamics_derivatives", "jacobian_tool_derivatives_raw",
                      "pose_tool_derivatives_raw"]
+
+
+def test_eval_answers_every_derivative():
+    """Analytical derivatives on the numeric path, the others through CasADi: both equal
+    central differences of `eval` itself (fixed base, so raw = tangent)."""
+    h = 1e-6
+    q = np.array(Q)
+    for name, out in (("jacobian:foo:derivatives", "J"), ("mass_matrix_derivatives", "M"),
+                      ("gravity_derivatives", "g")):
+        base, derivative = name.replace(":derivatives", "").replace("_derivatives", ""), name
+        d = json.loads(casadyn("eval", URDF, "--function", derivative,
+                               stdin=json.dumps({"q": Q}) + "\n").stdout)
+        dq = np.array(next(iter(d.values())))
+        columns = []
+        for k in range(len(Q)):
+            e = np.zeros(len(Q))
+            e[k] = h
+            plus, minus = (np.array(json.loads(casadyn("eval", URDF, "--function", base, stdin=json.dumps(
+                {"q": (q + s * e).tolist()}) + "\n").stdout)[out]).flatten(order="F") for s in (1, -1))
+            columns.append((plus - minus) / (2 * h))
+        np.testing.assert_allclose(dq, np.array(columns).T, atol=1e-7, err_msg=name)

@@ -123,6 +123,55 @@ TEST_P(Tangent, ConfigurationDerivativesAreFiniteAtTheIdentity) {
   }
 }
 
+// The analytical derivatives on double (catalogue/derivatives.hxx) equal CasADi's AD through
+// the function, to 1e-10 (1 + |value|), on every test robot up to ANYmal's size.
+class AnalyticalAgainstAd : public ::testing::TestWithParam<test::RobotCase> {};
+
+TEST_P(AnalyticalAgainstAd, AgreeTo1e10) {
+  ModelOptions options;
+  options.floating_base = GetParam().floating;
+  const Model m = Model::from_file(GetParam().path, options);
+  SymbolicOptions ad;
+  ad.derivatives = DerivativesMethod::ad;
+  const SymbolicDynamics dynamics(m, ad);
+  test::Sampler sampler(m, 44);
+  Data<double> data(m);
+  for (const FunctionSpec& spec : catalogue()) {
+    if (!has_analytical_derivatives(spec.kind)) continue;
+    if (spec.needs_forward_dynamics && !m.singular_joints().empty()) continue;
+    const FunctionName f{spec.kind, -1, DerivativeForm::tangent};
+    ASSERT_EQ(dynamics.method(f), "ad");
+    std::vector<std::vector<double>> in;
+    std::vector<DM> args;
+    for (const Argument& arg : inputs(m, f)) {
+      in.push_back(arg.configuration ? sampler.q() : sampler.vector(arg.numel()));
+      args.push_back(DM::reshape(DM(in.back()), arg.rows, arg.cols));
+    }
+    std::vector<std::vector<double>> analytical;
+    evaluate_derivatives(m, data, f, in, analytical);
+    const std::vector<DM> by_ad = dynamics.function(f)(args);
+    ASSERT_EQ(by_ad.size(), analytical.size()) << spec.name;
+    for (std::size_t k = 0; k < by_ad.size(); ++k) {
+      const std::vector<double> b = values(by_ad[k]);
+      EXPECT_LE(test::max_diff(analytical[k], b), 1e-10 * (1 + test::max_abs(b)))
+          << spec.name << " output " << k;
+    }
+  }
+}
+
+std::vector<test::RobotCase> agreement_robots() {
+  std::vector<test::RobotCase> robots;
+  for (const test::RobotCase& r :
+       test::robot_cases())  // Talos, Baxter, the 30-DOF chain: benchmarks
+    if (r.label != "talos" && r.label != "baxter" && r.label != "chain30") robots.push_back(r);
+  return robots;
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, AnalyticalAgainstAd, ::testing::ValuesIn(agreement_robots()),
+                         [](const ::testing::TestParamInfo<test::RobotCase>& info) {
+                           return info.param.label;
+                         });
+
 std::vector<test::RobotCase> robots() {
   return {{"mixed_joints_floating", test::source_path("tests/models/mixed_joints.urdf"), true},
           {"solo12", test::robot_data("solo_description/robots/solo12.urdf"), true},
