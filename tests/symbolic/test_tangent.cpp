@@ -4,6 +4,7 @@
 // function; and integrate/difference derivatives are finite at the identity.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "casadyn/symbolic/dynamics.hpp"
@@ -124,7 +125,7 @@ TEST_P(Tangent, ConfigurationDerivativesAreFiniteAtTheIdentity) {
 }
 
 // The analytical derivatives on double (catalogue/derivatives.hxx) equal CasADi's AD through
-// the function, to 1e-10 (1 + |value|), on every test robot up to ANYmal's size.
+// the function, to 1e-10 (1 + |value|).
 class AnalyticalAgainstAd : public ::testing::TestWithParam<test::RobotCase> {};
 
 TEST_P(AnalyticalAgainstAd, AgreeTo1e10) {
@@ -159,11 +160,15 @@ TEST_P(AnalyticalAgainstAd, AgreeTo1e10) {
   }
 }
 
+// The robots whose AD derivatives build in a second or two (ANYmal, the snake and the chains
+// take 5 to 10 s each: their analytical derivatives are checked against Pinocchio's in
+// tests/peers instead).
 std::vector<test::RobotCase> agreement_robots() {
+  const std::vector<std::string> labels = {
+      "pantilt", "ur5_mod", "ur5", "panda", "double_pendulum", "solo12", "mixed_joints_floating"};
   std::vector<test::RobotCase> robots;
-  for (const test::RobotCase& r :
-       test::robot_cases())  // Talos, Baxter, the 30-DOF chain: benchmarks
-    if (r.label != "talos" && r.label != "baxter" && r.label != "chain30") robots.push_back(r);
+  for (const test::RobotCase& r : test::robot_cases())
+    if (std::find(labels.begin(), labels.end(), r.label) != labels.end()) robots.push_back(r);
   return robots;
 }
 
