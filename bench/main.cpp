@@ -239,8 +239,8 @@ cb::Result time_compiled(const cb::SharedLibrary& lib, const std::string& symbol
   return cb::measure(name, library, options, [&](int i) { return f(in.at(i).data()); });
 }
 
-// The catalogue's evaluation on double (the numeric path of eval and Python), every function
-// but the derivatives.
+// The catalogue's evaluation on double (the numeric path of eval and Python): every function,
+// and the analytical derivatives.
 std::vector<cb::Result> time_numeric(const casadyn::Model& model,
                                      const std::vector<std::string>& names, const Samples& s,
                                      const cb::Options& options) {
@@ -250,7 +250,11 @@ std::vector<cb::Result> time_numeric(const casadyn::Model& model,
   std::vector<std::vector<double>> out;
   for (const std::string& name : names) {
     const casadyn::FunctionName f = function_names.parse(name);
-    if (f.derivative != casadyn::DerivativeForm::none) continue;
+    // derivatives: the analytical ones (tangent space), which the numeric path has
+    const bool derivative = f.derivative != casadyn::DerivativeForm::none;
+    if (derivative && (f.derivative != casadyn::DerivativeForm::tangent ||
+                       !casadyn::has_analytical_derivatives(f.kind)))
+      continue;
     if (f.spec().needs_forward_dynamics && !model.singular_joints().empty()) continue;
     std::vector<std::vector<std::vector<double>>> in(std::size_t(s.n));  // per sample, per input
     for (int i = 0; i < s.n; ++i)
@@ -262,7 +266,8 @@ std::vector<cb::Result> time_numeric(const casadyn::Model& model,
                                          ? s.tau[i]
                                          : std::vector<double>(std::size_t(arg.numel()), 0.1));
     results.push_back(cb::measure(name, "casadyn-numeric", options, [&](int i) {
-      casadyn::evaluate(model, data, f, in[std::size_t(i)], out);
+      if (derivative) casadyn::evaluate_derivatives(model, data, f, in[std::size_t(i)], out);
+      else casadyn::evaluate(model, data, f, in[std::size_t(i)], out);
       return out[0][0];
     }));
   }

@@ -384,7 +384,7 @@ def render(out, command):
               "context only." % (m.get("cpu_model", "?"), m.get("cores", "?"), "; ".join(loads)))
     md.append("- casadyn and the workers: %s, flags `%s`; generated code: `%s`, casadyn "
               "generate's default flags (`-O3`; `-O1` above 10 000 instructions, `-O0` above "
-              "150 000; per function in the JSON's `generated_code_cflags`)." % (
+              "400 000 (150 000 before issue 9); per function in the JSON's `generated_code_cflags`)." % (
                   m.get("compiler", "?"), m.get("cxx_flags", "?").strip(),
                   m.get("generated_code_compiler", "?")))
     versions = dict(m.get("library_versions", {}))

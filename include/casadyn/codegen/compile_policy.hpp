@@ -13,12 +13,14 @@ struct CompilePolicy {
   // Where true (the default flags), a function with more than o1_above instructions is
   // compiled with -O1 instead of the -O level of cflags, and one with more than o0_above with
   // -O0: GCC's optimisers grow faster than linearly on CasADi's long straight-line code.
+  // (-O0 code runs up to 10x slower: Talos floating forward_dynamics_derivatives, 166 556
+  // instructions, 618 us at -O0 and 71 us at -O1, which GCC 12 compiles in 18 s of CPU.)
   bool lower_optimisation_for_large = true;
   // Also -O0 for a function writing more than o0_outputs_above output entries: CasADi guards
   // every output store with its own branch, and GCC's -O1 takes minutes on 50 000 of them
   // (Talos mass_matrix_derivatives: 56 316 entries, over 80 s of CPU at -O1, 8.5 s at -O0;
   // its 32 frame-Jacobian derivatives have 8 892 entries each).
-  long o1_above = 10000, o0_above = 150000, o0_outputs_above = 5000;
+  long o1_above = 10000, o0_above = 400000, o0_outputs_above = 5000;
 
   // Exactly these flags for every function (the CLI's --cflags).
   static CompilePolicy exactly(const std::string& flags) {
