@@ -252,9 +252,7 @@ std::vector<cb::Result> time_numeric(const casadyn::Model& model,
     const casadyn::FunctionName f = function_names.parse(name);
     // derivatives: the analytical ones (tangent space), which the numeric path has
     const bool derivative = f.derivative != casadyn::DerivativeForm::none;
-    if (derivative && (f.derivative != casadyn::DerivativeForm::tangent ||
-                       !casadyn::has_analytical_derivatives(f.kind)))
-      continue;
+    if (derivative && !casadyn::has_analytical_derivatives(model, f)) continue;
     if (f.spec().needs_forward_dynamics && !model.singular_joints().empty()) continue;
     std::vector<std::vector<std::vector<double>>> in(std::size_t(s.n));  // per sample, per input
     for (int i = 0; i < s.n; ++i)

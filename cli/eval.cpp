@@ -190,14 +190,8 @@ int run_eval(const EvalOptions& options) {
   // Derivatives: the analytical ones on the numeric path, in the tangent space (also the raw
   // ones where every joint is additive, so that the two are the same); the others (mass
   // matrix, frames, energies, ...) by the symbolic function on CasADi's virtual machine.
-  bool additive = true;
-  for (const Body& body : model.bodies)
-    additive = additive &&
-               (body.joint.kind == JointKind::revolute || body.joint.kind == JointKind::prismatic);
   const bool derivative = function.derivative != DerivativeForm::none;
-  const bool numeric =
-      !derivative || (has_analytical_derivatives(function.kind) &&
-                      (function.derivative == DerivativeForm::tangent || additive));
+  const bool numeric = !derivative || has_analytical_derivatives(model, function);
   if (function.spec().needs_forward_dynamics) {
     try {
       model.require_forward_dynamics();

@@ -589,16 +589,11 @@ def pinocchio_gravity_results(robot: Robot, n: int, gravity, seed: int = 2) -> l
     return results
 
 
-# The catalogue functions whose `<name>_derivatives` casadyn's numeric path (eval) answers,
-# analytical on double; PinocchioRobot.derivatives has a reference for each, and for
-# integrate and difference (generated only).
-DERIVATIVE_FUNCTIONS = ["inverse_dynamics", "inverse_dynamics_fext", "forward_dynamics",
-                        "forward_dynamics_fext", "forward_dynamics_crba", "coriolis", "gravity"]
-
-
-def derivative_inputs(function: str, sample: dict) -> dict:
-    """The inputs of `<function>_derivatives` (those of function) taken from a sample."""
-    return inputs_of(function, sample)
+def derivative_functions() -> list[str]:
+    """The catalogue functions with analytical derivatives, which casadyn's numeric path (eval)
+    answers on double; PinocchioRobot.derivatives has a reference for each, and for integrate
+    and difference (generated only)."""
+    return [k for k, e in catalogue().items() if e["analytical_derivatives"]]
 
 
 def pinocchio_derivative_results(robot: Robot, n: int, seed: int = 5, functions=None,
@@ -614,8 +609,8 @@ def pinocchio_derivative_results(robot: Robot, n: int, seed: int = 5, functions=
         def ours(fn, inputs):
             return evaluate(robot.path, f"{fn}_derivatives", inputs, robot.floating)
     results = []
-    for fn in functions or DERIVATIVE_FUNCTIONS:
-        mine = ours(fn, [derivative_inputs(fn, s) for s in samples])
+    for fn in functions or derivative_functions():
+        mine = ours(fn, [inputs_of(fn, s) for s in samples])
         theirs = [pr.derivatives(fn, s) for s in samples]
         if set(mine[0]) != set(theirs[0]):
             raise AssertionError(f"{robot.name} {fn}_derivatives: outputs {sorted(mine[0])}, "

@@ -76,10 +76,8 @@ def versions() -> dict:
 
 def kind_of(function: str) -> str:
     """Frame functions grouped by kind (pose:*, jacobian:*, jacobian_local:*)."""
-    for kind in ("jacobian_local:", "jacobian:", "pose:"):
-        if function.startswith(kind):
-            return kind + "*"
-    return function
+    kind = peers.kind_of(function)
+    return kind + ":*" if kind in peers.frame_kinds() else function
 
 
 def fmt(x: float) -> str:

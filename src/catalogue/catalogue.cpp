@@ -78,10 +78,16 @@ const std::vector<FunctionSpec>& catalogue() {
   return table;
 }
 
+// The table is in FunctionKind's order (checked once), so a kind is its index: spec() is on
+// the numeric path of every evaluate.
 const FunctionSpec& spec(FunctionKind kind) {
-  for (const FunctionSpec& s : catalogue())
-    if (s.kind == kind) return s;
-  throw std::logic_error("catalogue: a function kind without an entry");
+  static const bool in_order = [] {
+    for (std::size_t k = 0; k < catalogue().size(); ++k)
+      if (static_cast<std::size_t>(catalogue()[k].kind) != k) return false;
+    return true;
+  }();
+  if (!in_order) throw std::logic_error("catalogue: the table is not in FunctionKind's order");
+  return catalogue().at(static_cast<std::size_t>(kind));
 }
 
 namespace {
@@ -116,6 +122,11 @@ bool has_analytical_derivatives(FunctionKind kind) {
     default:
       return false;
   }
+}
+
+bool has_analytical_derivatives(const Model& model, const FunctionName& f) {
+  return f.derivative != DerivativeForm::none && has_analytical_derivatives(f.kind) &&
+         (f.derivative == DerivativeForm::tangent || model.additive());
 }
 
 std::vector<Argument> inputs(const Model& model, const FunctionName& f) {

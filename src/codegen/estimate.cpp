@@ -21,11 +21,13 @@ TreeSize::TreeSize(const Model& model) {
   }
 }
 
+namespace {
 int floating_joints(const Model& model) {
   int n = 0;
   for (const Body& body : model.bodies) n += body.joint.kind == JointKind::floating;
   return n;
 }
+}  // namespace
 
 // Coefficients fitted on UR5, Panda, a 60-DOF chain and Talos (docs/generate.md).
 // The analytical derivatives (catalogue/derivatives.hxx), fitted on the 30- and 60-DOF chains
@@ -117,13 +119,7 @@ double estimate(const Model& model, const TreeSize& t, const FunctionName& name,
     }
   }
   if (name.derivative == DerivativeForm::none) return f;
-  bool additive = true;
-  for (const Body& body : model.bodies)
-    additive = additive &&
-               (body.joint.kind == JointKind::revolute || body.joint.kind == JointKind::prismatic);
-  if (analytical && has_analytical_derivatives(name.kind) &&
-      (name.derivative == DerivativeForm::tangent || additive))
-    return analytical_estimate(t, name, f);
+  if (analytical && has_analytical_derivatives(model, name)) return analytical_estimate(t, name, f);
   return f + ratio * f * inputs;  // CasADi's AD, fitted on UR5, Panda, a 30-DOF chain, Talos
 }
 

@@ -70,6 +70,13 @@ int Model::body_of_joint(const std::string& joint_name) const {
   return -1;
 }
 
+bool Model::additive() const {
+  for (const Body& body : bodies)
+    if (body.joint.kind != JointKind::revolute && body.joint.kind != JointKind::prismatic)
+      return false;
+  return true;
+}
+
 void Model::require_forward_dynamics() const {
   if (!singular_.empty()) throw ModelError("forward dynamics is singular: " + singular_.front());
 }

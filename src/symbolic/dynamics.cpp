@@ -168,7 +168,8 @@ std::pair<casadi::Function, std::string> SymbolicDynamics::derivative_function(
   const bool tangent = f.derivative == DerivativeForm::tangent;
   casadi::Function best;
   std::string method;
-  if (analytical(f)) {  // tangent already (or raw = tangent: additive joints)
+  if (options_.derivatives == DerivativesMethod::analytical &&
+      has_analytical_derivatives(model_, f)) {  // tangent already (or raw = tangent)
     best = make(analytical_derivatives(f), false), method = "analytical";
     // AD is tried too where that is cheap: on small functions it is sometimes smaller (UR5's
     // gravity: 170 nodes against 409), on large ones never in the robots measured
@@ -185,31 +186,12 @@ std::pair<casadi::Function, std::string> SymbolicDynamics::derivative_function(
   return {best, method};
 }
 
-std::string SymbolicDynamics::method(const FunctionName& f) const {
-  if (f.derivative == DerivativeForm::none) return "";
-  return derivative_function(f, "f").second;
-}
-
-bool SymbolicDynamics::analytical(const FunctionName& f) const {
-  bool additive = true;
-  for (const Body& body : model_.bodies)
-    additive = additive &&
-               (body.joint.kind == JointKind::revolute || body.joint.kind == JointKind::prismatic);
-  return options_.derivatives == DerivativesMethod::analytical &&
-         has_analytical_derivatives(f.kind) &&
-         (f.derivative == DerivativeForm::tangent || additive);
-}
-
 // A configuration input's columns times Q = d (q (+) dv) / d dv at 0 (nq x nv), a configuration
 // output's rows by P, the tangent variation of a raw one at the output (nv x nq); both block
 // diagonal by joint (model/jcalc.hxx).
 void SymbolicDynamics::to_tangent(const FunctionName& f, Expressions& d) const {
   const Model& m = model_;
-  bool additive = true;
-  for (const Body& body : m.bodies)
-    additive = additive &&
-               (body.joint.kind == JointKind::revolute || body.joint.kind == JointKind::prismatic);
-  if (additive) return;  // the raw entries are the tangent ones
+  if (m.additive()) return;  // the raw entries are the tangent ones
   auto blocks = [&](const SX& q, bool inverse) {
     const std::vector<SX> qe = elements(q);
     SX B = inverse ? SX(m.nv, m.nq) : SX(m.nq, m.nv);

@@ -107,9 +107,7 @@ std::vector<Call> every_call(const Model& model, test::Sampler& sampler) {
 class CatalogueOnRobots : public ::testing::TestWithParam<test::RobotCase> {};
 
 TEST_P(CatalogueOnRobots, OutputsHaveTheirShapes) {
-  ModelOptions options;
-  options.floating_base = GetParam().floating;
-  const Model model = Model::from_file(GetParam().path, options);
+  const Model model = test::load(GetParam());
   test::Sampler sampler(model, 11);
   Data<double> data(model);
   std::vector<std::vector<double>> out;
@@ -124,9 +122,7 @@ TEST_P(CatalogueOnRobots, OutputsHaveTheirShapes) {
 // One Data through every function in a shuffled order, twice: each result equals that of a
 // fresh Data (no function reads what another left in a buffer).
 TEST_P(CatalogueOnRobots, InterleavedOnOneDataEqualsFreshData) {
-  ModelOptions options;
-  options.floating_base = GetParam().floating;
-  const Model model = Model::from_file(GetParam().path, options);
+  const Model model = test::load(GetParam());
   test::Sampler sampler(model, 12);
   std::vector<Call> calls = every_call(model, sampler);
   std::mt19937 shuffle(13);
@@ -148,9 +144,7 @@ TEST_P(CatalogueOnRobots, InterleavedOnOneDataEqualsFreshData) {
 // The L^T D L solve after crba and ltdl_factor is the same with coriolis_matrix in between
 // (data.C and data.ltdl are separate buffers).
 TEST_P(CatalogueOnRobots, CoriolisMatrixBetweenFactorAndSolveChangesNothing) {
-  ModelOptions options;
-  options.floating_base = GetParam().floating;
-  const Model model = Model::from_file(GetParam().path, options);
+  const Model model = test::load(GetParam());
   if (!model.singular_joints().empty()) GTEST_SKIP() << "singular forward dynamics";
   test::Sampler sampler(model, 14);
   const std::vector<double> q = sampler.q(), v = sampler.v(), b = sampler.tau();

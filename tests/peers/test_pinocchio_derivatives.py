@@ -33,7 +33,7 @@ import crosscheck as c  # scripts/crosscheck.py, on sys.path by tests/conftest.p
 GENERATED = ["ur5_mod", "snake_robot", "ur5", "panda", "double_pendulum", "chain_7dof",
              "mixed_joints", "solo12_floating", "anymal_floating", "talos_floating"]
 NUMERIC = c.ROBOTS + [c.chain(n) for n in c.CI_CHAINS]
-FUNCTIONS = c.DERIVATIVE_FUNCTIONS
+FUNCTIONS = c.derivative_functions()
 OUTPUTS = {  # what each function's _derivatives has, Pinocchio's reference for every one
     "inverse_dynamics": ["dtau_dq", "dtau_dv", "dtau_da"],
     "inverse_dynamics_fext": ["dtau_dq", "dtau_dv", "dtau_da", "dtau_df_ext"],
@@ -98,7 +98,7 @@ def test_the_derivative_comparison_detects_small_errors():
     samples = c.make_samples(c.info(robot.path, True), 3, seed=25, tau=True)
     fns = ["inverse_dynamics", "inverse_dynamics_fext", "forward_dynamics_fext", "gravity"]
     ours = {fn: c.evaluate(robot.path, f"{fn}_derivatives",
-                           [c.derivative_inputs(fn, s) for s in samples], True) for fn in fns}
+                           [c.inputs_of(fn, s) for s in samples], True) for fn in fns}
 
     def worst(p, fn, out, s_of=lambda s: s):
         return c.compare("", "", "", [o[out] for o in ours[fn]],

@@ -33,6 +33,13 @@ struct RobotCase {
   bool floating = false;
 };
 
+// The model of a test robot, with its floating base where the case has one.
+inline Model load(const RobotCase& robot) {
+  ModelOptions options;
+  options.floating_base = robot.floating;
+  return Model::from_file(robot.path, options);
+}
+
 // How GoogleTest (and so ctest's test list) shows a robot parameter: by its label.
 inline void PrintTo(const RobotCase& robot, std::ostream* os) { *os << robot.label; }
 

@@ -12,12 +12,7 @@ namespace {
 
 using casadi::DM;
 
-struct Case {
-  std::string label, path;
-  bool floating;
-};
-
-void PrintTo(const Case& c, std::ostream* os) { *os << c.label; }
+using Case = test::RobotCase;
 
 std::vector<double> to_vector(const DM& x) {
   return std::vector<double>(casadi::DM::densify(x).nonzeros());
@@ -72,9 +67,7 @@ std::vector<std::string> dynamics_names(const SymbolicDynamics& dynamics) {
 class Symbolic : public ::testing::TestWithParam<Case> {
  protected:
   void SetUp() override {
-    ModelOptions options;
-    options.floating_base = GetParam().floating;
-    model_ = std::make_unique<Model>(Model::from_file(GetParam().path, options));
+    model_ = std::make_unique<Model>(test::load(GetParam()));
     dynamics_ = std::make_unique<SymbolicDynamics>(*model_);
   }
   std::map<std::string, std::vector<double>> sample(test::Sampler& s) const {

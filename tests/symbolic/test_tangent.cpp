@@ -20,9 +20,7 @@ std::vector<double> values(const DM& x) { return DM::densify(x).nonzeros(); }
 class Tangent : public ::testing::TestWithParam<test::RobotCase> {
  protected:
   void SetUp() override {
-    ModelOptions options;
-    options.floating_base = GetParam().floating;
-    model_ = std::make_unique<Model>(Model::from_file(GetParam().path, options));
+    model_ = std::make_unique<Model>(test::load(GetParam()));
     dynamics_ = std::make_unique<SymbolicDynamics>(*model_);
   }
   // The functions checked: dynamics, a frame's pose and Jacobian, and the configuration ones.
@@ -129,9 +127,7 @@ TEST_P(Tangent, ConfigurationDerivativesAreFiniteAtTheIdentity) {
 class AnalyticalAgainstAd : public ::testing::TestWithParam<test::RobotCase> {};
 
 TEST_P(AnalyticalAgainstAd, AgreeTo1e10) {
-  ModelOptions options;
-  options.floating_base = GetParam().floating;
-  const Model m = Model::from_file(GetParam().path, options);
+  const Model m = test::load(GetParam());
   SymbolicOptions ad;
   ad.derivatives = DerivativesMethod::ad;
   const SymbolicDynamics dynamics(m, ad);
@@ -141,7 +137,7 @@ TEST_P(AnalyticalAgainstAd, AgreeTo1e10) {
     if (!has_analytical_derivatives(spec.kind)) continue;
     if (spec.needs_forward_dynamics && !m.singular_joints().empty()) continue;
     const FunctionName f{spec.kind, -1, DerivativeForm::tangent};
-    ASSERT_EQ(dynamics.method(f), "ad");
+
     std::vector<std::vector<double>> in;
     std::vector<DM> args;
     for (const Argument& arg : inputs(m, f)) {
@@ -150,7 +146,9 @@ TEST_P(AnalyticalAgainstAd, AgreeTo1e10) {
     }
     std::vector<std::vector<double>> analytical;
     evaluate_derivatives(m, data, f, in, analytical);
-    const std::vector<DM> by_ad = dynamics.function(f)(args);
+    const auto [function, method] = dynamics.derivative_function(f, "f");
+    ASSERT_EQ(method, "ad");
+    const std::vector<DM> by_ad = function(args);
     ASSERT_EQ(by_ad.size(), analytical.size()) << spec.name;
     for (std::size_t k = 0; k < by_ad.size(); ++k) {
       const std::vector<double> b = values(by_ad[k]);

@@ -120,6 +120,10 @@ extern template void evaluate(const Model&, Data<double>&, const FunctionName&,
 // dynamics (and _fext), coriolis, gravity. Others are differentiated by CasADi's AD.
 bool has_analytical_derivatives(FunctionKind kind);
 
+// Whether the derivative f is one of the analytical ones on this model: its kind has them and
+// it is the tangent form, or the raw one where every joint is additive (the two are one then).
+bool has_analytical_derivatives(const Model& model, const FunctionName& f);
+
 // The tangent-space derivatives of f by the analytical algorithms, as outputs(model, f) with
 // f.derivative = tangent; `in` as evaluate's. Throws std::invalid_argument for a kind
 // without analytical derivatives.

@@ -67,6 +67,9 @@ class Model {
   // Links that are no joint's parent, in file order.
   std::vector<std::string> leaf_links() const;
   int body_of_joint(const std::string& joint_name) const;
+  // Every joint is revolute or prismatic: q is a plain vector, q (+) dv = q + dv, and a raw
+  // derivative in q is the tangent one.
+  bool additive() const;
 
   // Throws ModelError naming the joint where forward dynamics is structurally singular
   // (d = S^T IA S vanishes at every configuration).

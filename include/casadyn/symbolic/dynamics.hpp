@@ -42,8 +42,6 @@ class SymbolicDynamics {
   // The same function under another casadi::Function name (generate: a symbol made unique).
   casadi::Function function_as(const FunctionName& f, const std::string& function_name) const;
 
-  // The method the derivative f is built with ("analytical" or "ad"; "" for no derivative).
-  std::string method(const FunctionName& f) const;
   // The derivative f under that name, and its method: the smallest (n_nodes) of CasADi's AD
   // through the function (for forward dynamics also through -M^-1 dID) and, where the function
   // has them and the method is analytical, the analytical derivatives.
@@ -64,7 +62,6 @@ class SymbolicDynamics {
   Expressions derivatives(const FunctionName& f) const;
   Expressions forward_dynamics_derivatives_by_id(const FunctionName& f) const;
   Expressions analytical_derivatives(const FunctionName& f) const;
-  bool analytical(const FunctionName& f) const;  // f has analytical derivatives to build
   // The raw configuration columns and rows of a derivative mapped into the tangent space.
   void to_tangent(const FunctionName& f, Expressions& d) const;
 
