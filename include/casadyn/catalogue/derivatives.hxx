@@ -43,8 +43,8 @@ void evaluate_derivatives(const Model& model, Data<Scalar>& data, const Function
   detail::check_size("inputs", in.size(), int(s.inputs.size()));
   if (s.needs_forward_dynamics) model.require_forward_dynamics();
   const Vector<Scalar>* f_ext = in.size() > 3 ? &in[3] : nullptr;
-  const Vector<Scalar> zero(std::size_t(model.nv), Scalar(0.0));
   const Vector<Scalar>* none = nullptr;
+  auto zero = [&model] { return Vector<Scalar>(std::size_t(model.nv), Scalar(0.0)); };
   out.clear();
   switch (f.kind) {
     case K::inverse_dynamics:
@@ -54,11 +54,11 @@ void evaluate_derivatives(const Model& model, Data<Scalar>& data, const Function
       if (f_ext) detail::torque_by_wrench(model, data, out.emplace_back());
       return;
     case K::coriolis:
-      detail::rnea_derivatives(model, data, in[0], in[1], zero, none, Motion<Scalar>());
+      detail::rnea_derivatives(model, data, in[0], in[1], zero(), none, Motion<Scalar>());
       out = {data.dtau_dq, data.dtau_dv};
       return;
     case K::gravity:
-      detail::rnea_derivatives(model, data, in[0], zero, zero, none, data.a_gravity);
+      detail::rnea_derivatives(model, data, in[0], zero(), zero(), none, data.a_gravity);
       out = {data.dtau_dq};
       return;
     case K::forward_dynamics:
