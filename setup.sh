@@ -62,6 +62,22 @@ if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
   echo "$want" > "$stamp"
 fi
 
+# adam (the benchmark's adam worker, scripts/bench_adam.py) in its own environment: its
+# urdfdom-py would replace urdf2casadi's urdf_parser_py in .venv. Pinocchio there checks adam's
+# values before they are timed.
+ADAM_PACKAGES=(adam-robotics[casadi]==0.5.0 casadi==3.8.2 pin==4.1.0 numpy)
+if [ ! -x .venv-adam/bin/python ]; then
+  echo "setup: creating .venv-adam" >&2
+  run_logged "$PY" -m venv .venv-adam
+fi
+stamp=.venv-adam/.casadyn-packages
+want="${ADAM_PACKAGES[*]}"
+if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
+  echo "setup: installing .venv-adam packages: $want (log: $log)" >&2
+  run_logged .venv-adam/bin/python -m pip install --disable-pip-version-check -q "${ADAM_PACKAGES[@]}"
+  echo "$want" > "$stamp"
+fi
+
 # Configure once; later builds re-run CMake themselves when a CMakeLists or a globbed folder
 # changes. A configure that failed (cache but no build system) is redone.
 if [ ! -f build/CMakeCache.txt ] || { [ ! -f build/Makefile ] && [ ! -f build/build.ninja ]; }; then

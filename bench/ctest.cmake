@@ -19,3 +19,15 @@ add_test(NAME bench_smoke
     --functions inverse_dynamics,forward_dynamics,forward_dynamics_crba,mass_matrix,gravity,coriolis,coriolis_matrix,kinetic_energy,potential_energy,center_of_mass
     --libraries ${_smoke_libraries})
 set_tests_properties(bench_smoke PROPERTIES TIMEOUT 300)
+
+# adam's worker (scripts/bench_adam.py in .venv-adam) on a floating Solo12, which adam builds:
+# every function adam offers is checked against Pinocchio, compiled and timed.
+set(_solo ${CASADYN_ROBOT_DATA}/solo_description/robots/solo12.urdf)
+add_test(NAME bench_smoke_adam
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench_smoke.py
+    --bench $<TARGET_FILE:casadyn_bench> --urdf ${_solo} --floating
+    --robot solo --out ${CMAKE_CURRENT_BINARY_DIR}/smoke-adam --samples 5 --repeats 2
+    --functions mass_matrix,coriolis,gravity,forward_dynamics,center_of_mass
+    --peer-functions mass_matrix,coriolis,gravity,forward_dynamics,center_of_mass
+    --libraries casadyn-compiled,adam-compiled)
+set_tests_properties(bench_smoke_adam PROPERTIES TIMEOUT 300)

@@ -1,6 +1,6 @@
 // casadyn-bench: times the dynamics functions of one robot in casadyn (compiled generated C,
 // the numeric templates on double, CasADi's virtual machine) beside the peers (Pinocchio and
-// KDL through their worker executables, PyBullet and urdf2casadi through Python scripts), and
+// KDL through their worker executables, PyBullet, urdf2casadi and adam through Python scripts), and
 // prints a table of median ns per call with the speed-up over Pinocchio. How it measures, and
 // the results of a full run: docs/benchmarks/README.md (scripts/run_benchmarks.py).
 //
@@ -8,7 +8,7 @@
 //                 [--functions LIST] [--no-derivatives] [--libraries LIST] [--cache DIR]
 //   casadyn-bench --time-casadi DIR --library NAME [--urdf URDF] [--samples N] ...
 //       compiles every DIR/*.casadi with casadyn's code generator flags and times it (the
-//       urdf2casadi comparison; prints the workers' JSON)
+//       urdf2casadi and adam comparisons; prints the workers' JSON)
 #include <CLI/CLI.hpp>
 #include <casadi/casadi.hpp>
 #include <nlohmann/json.hpp>
@@ -64,8 +64,8 @@ std::vector<std::string> default_functions(bool derivatives) {
 }
 
 const std::vector<std::string> kLibraries = {
-    "casadyn-compiled", "casadyn-numeric",         "casadyn-casadi-vm",   "pinocchio", "kdl",
-    "pybullet",         "casadyn-compiled-python", "urdf2casadi-compiled"};
+    "casadyn-compiled", "casadyn-numeric",         "casadyn-casadi-vm",    "pinocchio",    "kdl",
+    "pybullet",         "casadyn-compiled-python", "urdf2casadi-compiled", "adam-compiled"};
 
 std::vector<std::string> split(const std::string& list) {
   std::vector<std::string> out;
@@ -395,10 +395,13 @@ json results_json(const std::vector<cb::Result>& results) {
 }
 
 int time_casadi_main(const std::string& dir, const std::string& library, const std::string& urdf,
-                     const std::string& cflags_override, const cb::Options& options) {
+                     bool floating, const std::string& cflags_override,
+                     const cb::Options& options) {
   Samples s;
   casadyn::Model model;
-  if (!urdf.empty()) model = casadyn::Model::from_file(urdf);
+  casadyn::ModelOptions model_options;
+  model_options.floating_base = floating;
+  if (!urdf.empty()) model = casadyn::Model::from_file(urdf, model_options);
   json cflags;
   const auto functions = compile_casadi_dir(dir, cflags, cflags_override);
   // Without a URDF every input is drawn in [-1, 1]: an empty q of size 0 never matches.
@@ -451,8 +454,8 @@ int main(int argc, char** argv) {
 
   try {
     if (!time_casadi.empty())
-      return time_casadi_main(time_casadi, library.empty() ? "external" : library, urdf, cflags_opt,
-                              options);
+      return time_casadi_main(time_casadi, library.empty() ? "external" : library, urdf, floating,
+                              cflags_opt, options);
     if (urdf.empty()) {
       std::cerr << "casadyn-bench: a URDF is required\n" << app.help();
       return 2;
@@ -566,6 +569,16 @@ int main(int argc, char** argv) {
                      " --bench " + quote((bin_dir / "casadyn-bench").string()) + " --work " +
                      quote((out_dir / "urdf2casadi").string()),
                  "urdf2casadi-compiled", results, versions, skipped);
+    // adam in its own environment (setup.sh makes .venv-adam: its urdfdom-py clashes with .venv)
+    const std::string adam_python = std::string(CASADYN_SOURCE_DIR) + "/.venv-adam/bin/python";
+    if (uses("adam-compiled")) {
+      if (!fs::exists(adam_python)) skipped["adam-compiled"] = "no .venv-adam (run ./setup.sh)";
+      else
+        run_worker(quote(adam_python) + " " + quote(scripts + "bench_adam.py") + worker_args +
+                       " --bench " + quote((bin_dir / "casadyn-bench").string()) + " --work " +
+                       quote((out_dir / "adam").string()),
+                   "adam-compiled", results, versions, skipped);
+    }
 
     if (!quiet) {
       print_table(model.name, floating, results);

@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
 """Instructions per call (valgrind --tool=callgrind), stable where wall time is noisy: casadyn
-compiled (casadyn-bench) beside Pinocchio (casadyn-bench-pinocchio) on one robot.
+compiled (casadyn-bench) beside Pinocchio (casadyn-bench-pinocchio) on one robot, and with
+--adam adam's functions (scripts/bench_adam.py in .venv-adam, compiled by casadyn-bench
+--time-casadi with casadyn's flags).
 
 Each program runs twice under callgrind with the same samples and 1 and 1 + K timed passes;
 the difference of the two totals over K * samples calls is the per-call count (set-up, URDF
 parsing and sampling cancel out).
 
     .venv/bin/python scripts/bench_callgrind.py URDF [--floating] [--functions LIST]
-        [--generated LIST] [--samples 20] [--extra 5] [--markdown]
+        [--generated LIST] [--samples 20] [--extra 5] [--markdown] [--adam]
 """
 import argparse
 import os
@@ -49,6 +51,7 @@ def main():
     ap.add_argument("--samples", type=int, default=20)
     ap.add_argument("--extra", type=int, default=5)
     ap.add_argument("--markdown", action="store_true")
+    ap.add_argument("--adam", action="store_true", help="adam's compiled functions too")
     args = ap.parse_args()
     fl = ["--floating"] if args.floating else []
     args.urdf = os.path.abspath(args.urdf)  # the path is part of casadyn-bench's cache key
@@ -63,15 +66,32 @@ def main():
                       "--libraries", "casadyn-compiled"] + gen + fl, args.samples, args.extra)
         p = per_call([os.path.join(BUILD, "casadyn-bench-pinocchio"), args.urdf, "--functions", f]
                      + fl, args.samples, args.extra)
-        rows.append((f, c, p))
+        a = adam_per_call(args, f, fl) if args.adam else None
+        rows.append((f, c, p, a))
         if not args.markdown:
-            print("%-32s casadyn-compiled %10.0f  pinocchio %10.0f  ratio %.2f" % (f, c, p, p / c),
-                  flush=True)
+            print("%-32s casadyn-compiled %10.0f  pinocchio %10.0f  ratio %.2f" % (f, c, p, p / c)
+                  + ("" if a is None else "  adam %10.0f  ratio %.2f" % (a, a / c)), flush=True)
     if args.markdown:
-        print("| function | casadyn compiled (instructions/call) | Pinocchio | Pinocchio / casadyn |")
-        print("|---|---:|---:|---:|")
-        for f, c, p in rows:
-            print("| `%s` | %.0f | %.0f | %.2f |" % (f, c, p, p / c))
+        adam_head = (" adam compiled | adam / casadyn |", "---:|---:|") if args.adam else ("", "")
+        print("| function | casadyn compiled (instructions/call) | Pinocchio | Pinocchio / casadyn |"
+              + adam_head[0])
+        print("|---|---:|---:|---:|" + adam_head[1])
+        for f, c, p, a in rows:
+            cells = "" if not args.adam else (" - | - |" if a is None else " %.0f | %.2f |" % (a, a / c))
+            print("| `%s` | %.0f | %.0f | %.2f |" % (f, c, p, p / c) + cells)
+
+
+def adam_per_call(args, function, fl):
+    """adam's compiled function per call, or None where adam does not offer it on this robot."""
+    python = os.path.join(ROOT, ".venv-adam", "bin", "python")
+    work = tempfile.mkdtemp(prefix="adam-callgrind-")
+    r = subprocess.run([python, os.path.join(ROOT, "scripts", "bench_adam.py"), args.urdf,
+                        "--save-only", "--work", work, "--functions", function] + fl,
+                       capture_output=True, text=True)
+    if r.returncode != 0 or not any(n.endswith(".casadi") for n in os.listdir(work)):
+        return None
+    return per_call([os.path.join(BUILD, "casadyn-bench"), "--time-casadi", work, "--library",
+                     "adam-compiled", args.urdf] + fl, args.samples, args.extra)
 
 
 if __name__ == "__main__":

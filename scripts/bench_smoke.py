@@ -11,7 +11,8 @@ benchmark. Runs it on one robot with a few samples and checks what it promises:
   samples asked and at least one, at most the asked number of, timed repeats.
 
     bench_smoke.py --bench BUILD/casadyn-bench --urdf URDF --robot NAME --out DIR
-        --functions LIST --libraries LIST [--samples 5] [--repeats 2]
+        --functions LIST --libraries LIST [--floating] [--peer-functions LIST]
+        [--samples 5] [--repeats 2]
 Exit status 0 when every check holds, 1 otherwise (each failure on stderr).
 """
 from __future__ import annotations
@@ -34,7 +35,7 @@ def check(args) -> list[str]:
     out.mkdir(parents=True, exist_ok=True)
     json_file = out / "smoke.json"
     json_file.unlink(missing_ok=True)
-    command = [args.bench, args.urdf, "--samples", str(args.samples), "--repeats",
+    command = [args.bench, args.urdf] + (["--floating"] if args.floating else []) + ["--samples", str(args.samples), "--repeats",
                str(args.repeats), "--max-seconds", "0.5", "--functions", ",".join(functions),
                "--libraries", ",".join(libraries), "--cache", str(out / "cache"),
                "--json", str(json_file)]
@@ -81,7 +82,8 @@ def check(args) -> list[str]:
     for lib in libraries:
         expected = set(functions)
         if lib not in CASADYN_LIBRARIES:
-            expected &= EVERY_LIBRARY_HAS
+            expected &= set(args.peer_functions.split(",")) if args.peer_functions \
+                else EVERY_LIBRARY_HAS
         missing = sorted(expected - timed[lib])
         if missing:
             errors.append(f"{lib}: no result for {', '.join(missing)}")
@@ -98,6 +100,10 @@ def main() -> int:
     ap.add_argument("--out", required=True, help="folder for the JSON and the generated code")
     ap.add_argument("--functions", required=True)
     ap.add_argument("--libraries", required=True)
+    ap.add_argument("--floating", action="store_true")
+    ap.add_argument("--peer-functions", default="",
+                    help="the functions every peer asked must time (default: %s)"
+                    % ",".join(sorted(EVERY_LIBRARY_HAS)))
     ap.add_argument("--samples", type=int, default=5)
     ap.add_argument("--repeats", type=int, default=2)
     ap.add_argument("--timeout", type=float, default=280)

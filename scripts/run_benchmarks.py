@@ -53,11 +53,11 @@ SWEEP_LABELS = {"gravity": "G", "coriolis": "C", "mass_matrix": "M", "inverse_dy
                 "forward_dynamics": "FD (ABA)"}
 KEY_N = [1, 2, 4, 8, 15, 30, 60]
 LIBRARIES = ["casadyn-compiled", "casadyn-numeric", "casadyn-casadi-vm", "pinocchio", "kdl",
-             "pybullet", "casadyn-compiled-python", "urdf2casadi-compiled"]
+             "pybullet", "casadyn-compiled-python", "urdf2casadi-compiled", "adam-compiled"]
 COLORS = {"casadyn-compiled": "#1f77b4", "casadyn-numeric": "#aec7e8",
           "casadyn-casadi-vm": "#9edae5", "pinocchio": "#d62728", "kdl": "#2ca02c",
           "pybullet": "#ff7f0e", "casadyn-compiled-python": "#17becf",
-          "urdf2casadi-compiled": "#9467bd"}
+          "urdf2casadi-compiled": "#9467bd", "adam-compiled": "#8c564b"}
 SHORT = {"inverse_dynamics": "ID", "forward_dynamics": "FD (ABA)", "forward_dynamics_crba": "FD (CRBA)",
          "mass_matrix": "M", "gravity": "G", "coriolis": "C", "coriolis_matrix": "C matrix"}
 
@@ -419,7 +419,13 @@ def render(out, command):
     md.append("- `urdf2casadi-compiled`: urdf2casadi's SX functions (`jit` off), saved as "
               "`.casadi`, compiled by `casadyn-bench --time-casadi` with casadyn's generate flags "
               "(same optimisation levels by instruction count) and called like ours. Serial chains, "
-              "fixed base. Derivatives: one dense `jacobian` per input.\n")
+              "fixed base. Derivatives: one dense `jacobian` per input.")
+    md.append("- `adam-compiled` (worker `scripts/bench_adam.py` in `.venv-adam`): adam's CasADi "
+              "functions (BODY_FIXED representation, Pinocchio's free-flyer convention) wrapped to "
+              "casadyn's inputs (H built from q's quaternion), checked against Pinocchio, compiled "
+              "and called like urdf2casadi's: M, C v, g, ABA (floating base only), CoM (floating "
+              "base only). Where adam fails on a robot, the error is in `skipped`. Instruction "
+              "counts and sizes: [peers.md](peers.md).\n")
     md.append("Accuracy against the peers (the paper's Table I) is in "
               "[../accuracy.md](../accuracy.md); operation counts beside urdf2casadi (Tables II "
               "and IV) in [../expression_size.md](../expression_size.md).\n")
