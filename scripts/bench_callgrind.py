@@ -9,7 +9,7 @@ the difference of the two totals over K * samples calls is the per-call count (s
 parsing and sampling cancel out).
 
     .venv/bin/python scripts/bench_callgrind.py URDF [--floating] [--functions LIST]
-        [--generated LIST] [--samples 20] [--extra 5] [--markdown] [--adam]
+        [--generated LIST] [--samples 20] [--extra 5] [--markdown] [--adam] [--numeric]
 """
 import argparse
 import os
@@ -52,6 +52,8 @@ def main():
     ap.add_argument("--extra", type=int, default=5)
     ap.add_argument("--markdown", action="store_true")
     ap.add_argument("--adam", action="store_true", help="adam's compiled functions too")
+    ap.add_argument("--numeric", action="store_true",
+                    help="casadyn's numeric path (casadyn-numeric) instead of its compiled code")
     args = ap.parse_args()
     fl = ["--floating"] if args.floating else []
     args.urdf = os.path.abspath(args.urdf)  # the path is part of casadyn-bench's cache key
@@ -62,14 +64,15 @@ def main():
                    capture_output=True)
     rows = []
     for f in args.functions.split(","):
+        ours = "casadyn-numeric" if args.numeric else "casadyn-compiled"
         c = per_call([os.path.join(BUILD, "casadyn-bench"), args.urdf, "--quiet", "--only", f,
-                      "--libraries", "casadyn-compiled"] + gen + fl, args.samples, args.extra)
+                      "--libraries", ours] + gen + fl, args.samples, args.extra)
         p = per_call([os.path.join(BUILD, "casadyn-bench-pinocchio"), args.urdf, "--functions", f]
                      + fl, args.samples, args.extra)
         a = adam_per_call(args, f, fl) if args.adam else None
         rows.append((f, c, p, a))
         if not args.markdown:
-            print("%-32s casadyn-compiled %10.0f  pinocchio %10.0f  ratio %.2f" % (f, c, p, p / c)
+            print("%-32s casadyn %10.0f  pinocchio %10.0f  ratio %.2f" % (f, c, p, p / c)
                   + ("" if a is None else "  adam %10.0f  ratio %.2f" % (a, a / c)), flush=True)
     if args.markdown:
         adam_head = (" adam compiled | adam / casadyn |", "---:|---:|") if args.adam else ("", "")
