@@ -12,6 +12,18 @@ option(CASADYN_BUILD_TESTS "Build the tests" ON)
 option(CASADYN_BUILD_PEER_TESTS "Build the cross-checks that link Pinocchio and KDL" ON)
 option(CASADYN_BUILD_BENCH "Build casadyn-bench and its peer workers" ON)
 option(CASADYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CASADYN_BUILD_CLI "Build the casadyn command-line tool" ON)
+option(CASADYN_INSTALL "Install the libraries, headers, package config and the CLI" ON)
+# The Python package (python/, layer 9): pyproject.toml turns these on for scikit-build-core.
+option(CASADYN_PYTHON "Build the Python extension casadyn._casadyn" OFF)
+option(CASADYN_BUNDLED_TINYXML2
+  "Compile the bundled tinyxml2 (third_party/tinyxml2) into a static library instead of using the system's" OFF)
+
+if(CASADYN_PYTHON)
+  # Everything linked into the extension keeps its symbols to itself.
+  set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+  set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+endif()
 
 if(CASADYN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
@@ -22,11 +34,22 @@ include(GNUInstallDirs)
 include(cmake/CasadynWarnings.cmake)
 include(cmake/FindCasadiFromPython.cmake)
 
-find_package(tinyxml2 CONFIG REQUIRED)
+if(CASADYN_BUNDLED_TINYXML2)
+  # Debian ships no static tinyxml2; the wheel must not need a shared one (third_party/tinyxml2).
+  add_library(casadyn_tinyxml2 STATIC third_party/tinyxml2/tinyxml2.cpp)
+  set_target_properties(casadyn_tinyxml2 PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(casadyn_tinyxml2 SYSTEM PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/third_party/tinyxml2>)
+  add_library(tinyxml2::tinyxml2 ALIAS casadyn_tinyxml2)
+else()
+  find_package(tinyxml2 CONFIG REQUIRED)
+  casadyn_system_dependencies(tinyxml2::tinyxml2)
+endif()
 find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 CONFIG REQUIRED)
-casadyn_system_dependencies(casadi::casadi tinyxml2::tinyxml2 nlohmann_json::nlohmann_json
-  CLI11::CLI11)
+if(CASADYN_BUILD_CLI)
+  find_package(CLI11 CONFIG REQUIRED)
+endif()
+casadyn_system_dependencies(casadi::casadi nlohmann_json::nlohmann_json CLI11::CLI11)
 
 # casadyn/version.hpp (casadyn::version and its parts), from project(VERSION).
 configure_file(include/casadyn/version.hpp.in
@@ -67,6 +90,7 @@ target_link_libraries(casadyn PUBLIC $<BUILD_INTERFACE:nlohmann_json::nlohmann_j
 casadyn_strict_warnings(casadyn)
 
 # Layer 8: the command-line tool.
+if(CASADYN_BUILD_CLI)
 add_executable(casadyn_cli
   cli/eval.cpp
   cli/generate.cpp
@@ -77,10 +101,19 @@ set_target_properties(casadyn_cli PROPERTIES OUTPUT_NAME casadyn
   INSTALL_RPATH "${CASADI_LIBRARY_DIR}" BUILD_RPATH "${CASADI_LIBRARY_DIR}")
 target_link_libraries(casadyn_cli PRIVATE casadyn nlohmann_json::nlohmann_json CLI11::CLI11)
 casadyn_strict_warnings(casadyn_cli)
+endif()
 
+# Layer 9: the Python extension.
+if(CASADYN_PYTHON)
+  add_subdirectory(python)
+endif()
+
+if(CASADYN_INSTALL)
 install(TARGETS casadyn_core casadyn EXPORT casadynTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS casadyn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(CASADYN_BUILD_CLI)
+  install(TARGETS casadyn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 install(DIRECTORY include/casadyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "*.in" EXCLUDE)
 install(FILES ${PROJECT_BINARY_DIR}/include/casadyn/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/casadyn)
@@ -94,6 +127,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/casadynConfigVersio
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/casadynConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/casadynConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/casadyn)
+endif()
 
 if(CASADYN_BUILD_TESTS)
   # The generated mixed-axis chains of the tests and benchmarks (not kept in git).

@@ -13,8 +13,10 @@ DEB_PACKAGES=(build-essential cmake pkg-config python3-venv ca-certificates
   clang libclang-rt-14-dev clang-format locales)
 # cmeel-urdfdom-headers: the headers Pinocchio's C++ API needs (the pin wheel does not bring
 # them); its version matches the urdfdom_headers libpinocchio was built against.
+# scikit-build-core and nanobind: the build of the Python package (pyproject.toml), below.
 PY_PACKAGES=(casadi==3.8.2 pin==4.1.0 cmeel-urdfdom-headers==3.0.0 example-robot-data==6.0.0
-  pybullet==3.2.7 urdf2casadi==1.0.0 numpy matplotlib pytest)
+  pybullet==3.2.7 urdf2casadi==1.0.0 numpy matplotlib pytest
+  scikit-build-core==1.2.0 nanobind==3.1.0)
 
 log=build/setup.log
 mkdir -p build
@@ -71,4 +73,20 @@ if [ ! -f build/CMakeCache.txt ] || { [ ! -f build/Makefile ] && [ ! -f build/bu
 fi
 echo "setup: building build/" >&2
 cmake --build build -j "$(nproc)" >&2
-echo "setup: done; the tool is build/casadyn" >&2
+
+# The Python package casadyn (pyproject.toml), installed into .venv once for the Python tests
+# (tests/python/): pip without build isolation, building incrementally in build/python, and
+# only where its sources changed since the last install (their hash is the stamp).
+py_stamp=.venv/.casadyn-python
+py_key=$(find pyproject.toml CMakeLists.txt cmake python src include third_party -type f \
+  ! -name '*.pyc' -print0 | sort -z | xargs -0 sha256sum | sha256sum | cut -d' ' -f1)
+if [ ! -f "$py_stamp" ] || [ "$(cat "$py_stamp")" != "$py_key" ] ||
+  ! .venv/bin/python -c "import casadyn" >/dev/null 2>&1; then
+  echo "setup: building and installing the Python package into .venv (log: $log)" >&2
+  start=$(date +%s)
+  run_logged env CMAKE_BUILD_PARALLEL_LEVEL="$(nproc)" .venv/bin/python -m pip install \
+    --disable-pip-version-check --no-build-isolation --no-deps -C build-dir=build/python .
+  echo "$py_key" > "$py_stamp"
+  echo "setup: Python package installed in $(( $(date +%s) - start )) s" >&2
+fi
+echo "setup: done; the tool is build/casadyn, the Python package casadyn is in .venv" >&2

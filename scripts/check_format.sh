@@ -5,8 +5,8 @@
 #   scripts/check_format.sh --fix    format those files in place (clang-format -i)
 #   CLANG_FORMAT=clang-format-14 scripts/check_format.sh   another clang-format binary
 # The files: git ls-files *.cpp *.hpp *.hxx *.c *.h and the C++ templates *.hpp.in, *.h.in;
-# not fuzz/corpus/ (libFuzzer's inputs) nor generated code (generated/, out/, build*/, which
-# are not tracked anyway). Exit status: 0 formatted, 1 files differ, 2 no usable clang-format.
+# not fuzz/corpus/ (libFuzzer's inputs), third_party/ (upstream sources, unmodified) nor
+# generated code (generated/, out/, build*/, which are not tracked anyway). Exit status: 0 formatted, 1 files differ, 2 no usable clang-format.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -31,7 +31,7 @@ fi
 files=()
 while IFS= read -r -d '' f; do [ -f "$f" ] && files+=("$f"); done < <(
   git ls-files -z -- '*.cpp' '*.hpp' '*.hxx' '*.c' '*.h' '*.hpp.in' '*.h.in' \
-    ':(exclude)fuzz/corpus/**' ':(exclude)generated/**' ':(exclude)out/**' ':(exclude)build*/**')
+    ':(exclude)fuzz/corpus/**' ':(exclude)third_party/**' ':(exclude)generated/**' ':(exclude)out/**' ':(exclude)build*/**')
 [ ${#files[@]} -gt 0 ] || exit 0
 
 # A .clang-format that this clang-format cannot read fails every file: say so once.

@@ -1,0 +1,364 @@
+"""casadyn.Robot: one robot model and its catalogue of functions (docs/design.md "Python")."""
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+from typing import Any, Optional, Sequence, Union
+
+import casadi
+import numpy as np
+
+from . import _casadyn
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+_DEFAULT_GRAVITY = (0.0, 0.0, -9.81)
+
+
+def _options(floating_base: bool, gravity: Optional[Sequence[float]]) -> Any:
+    options = _casadyn.RobotOptions()
+    options.floating_base = bool(floating_base)
+    g = _DEFAULT_GRAVITY if gravity is None else tuple(float(x) for x in gravity)
+    if len(g) != 3:
+        raise ValueError(f"gravity must have 3 entries [gx, gy, gz], got {len(g)}")
+    options.gravity = g
+    return options
+
+
+class GeneratedFunctions(dict):
+    """What Robot.generate returns: a dict of the plain function name (no prefix) -> the
+    generated casadi.Function (casadi.external on lib<robot>.so, or the .casadi file loaded
+    where compile=False). Also:
+
+    - `manifest`: manifest.json as a dict;
+    - `out_dir`: the output folder (pathlib.Path);
+    - `library`: the path of lib<robot>.so, None where compile=False;
+    - `cached`: True where the folder was up to date and nothing was regenerated;
+    - `left_out`: the messages on functions left out of the default set.
+    """
+
+    manifest: dict
+    out_dir: Path
+    library: Optional[Path]
+    cached: bool
+    left_out: list
+
+
+class Robot:
+    """A robot model read from a URDF, and its catalogue of dynamics functions.
+
+    Robot(path, floating_base=False, gravity=None) reads the URDF file `path`;
+    Robot.from_string(xml, ...) reads URDF text. `floating_base` adds a floating joint
+    `root_joint` between the world and the root link (q: `[x y z qx qy qz qw]`, v: the body-frame
+    twist `[v_linear, v_angular]`, first in q and v); `gravity` is the gravity vector in the
+    world frame (default `[0, 0, -9.81]`).
+
+    Raises URDFError (message 'FILE:LINE: error: ...') where the file cannot be read or is no
+    valid robot, ValueError for a gravity that is not 3 numbers.
+
+    Attributes: name, nq, nv, nb (moving bodies), floating_base, gravity, joints, bodies, frames
+    (lists of dicts with the fields of manifest.json), warnings (list of str), urdf (the path, or
+    None for a model read from text), catalogue (the catalogue for this model, as
+    `casadyn info --json` gives it).
+    """
+
+    def __init__(self, path: PathLike, floating_base: bool = False,
+                 gravity: Optional[Sequence[float]] = None):
+        self._init(_casadyn.Robot.from_file(os.fspath(path), _options(floating_base, gravity)),
+                   Path(path))
+
+    @classmethod
+    def from_string(cls, xml: str, floating_base: bool = False,
+                    gravity: Optional[Sequence[float]] = None) -> "Robot":
+        """A Robot from URDF text (diagnostics name it '<string>'); options as Robot(...)."""
+        if not isinstance(xml, str):
+            raise TypeError(f"from_string takes the URDF text as str, not {type(xml).__name__}")
+        robot = cls.__new__(cls)
+        robot._init(_casadyn.Robot.from_string(xml, _options(floating_base, gravity)), None)
+        return robot
+
+    def _init(self, core: Any, urdf: Optional[Path]) -> None:
+        self._core = core
+        self._urdf = urdf
+        self._manifest = json.loads(core.manifest_json())
+        self._catalogue = None
+        self._described: dict = {}
+        self._serialized: dict = {}
+
+    # ------------------------------------------------------------------ the model
+    @property
+    def name(self) -> str:
+        """The URDF's robot name."""
+        return self._core.name
+
+    @property
+    def nq(self) -> int:
+        """Size of the configuration q."""
+        return self._core.nq
+
+    @property
+    def nv(self) -> int:
+        """Size of the velocity v (and of a, tau)."""
+        return self._core.nv
+
+    @property
+    def nb(self) -> int:
+        """Number of moving bodies (the columns of f_ext)."""
+        return self._core.nb
+
+    @property
+    def floating_base(self) -> bool:
+        """Whether the model has the floating joint root_joint."""
+        return self._core.floating_base
+
+    @property
+    def gravity(self) -> tuple:
+        """The gravity vector in the world frame, (gx, gy, gz)."""
+        return tuple(self._manifest["gravity"])
+
+    @property
+    def urdf(self) -> Optional[Path]:
+        """The URDF file the model was read from; None for Robot.from_string."""
+        return self._urdf
+
+    @property
+    def joints(self) -> list:
+        """The moving joints in q order: dicts with name, type, idx_q, nq, idx_v, nv, lower,
+        upper, velocity, effort (None where the URDF gives none), damping, friction."""
+        return self._manifest["joints"]
+
+    @property
+    def bodies(self) -> list:
+        """The moving bodies: dicts with name, parent (index in bodies, -1: the world), joint,
+        mass."""
+        return self._manifest["bodies"]
+
+    @property
+    def frames(self) -> list:
+        """Every link, in file order: dicts with name, identifier (its C identifier, used in
+        function names), body (-1: the world), xyz and rpy (its placement in the body)."""
+        return self._manifest["frames"]
+
+    @property
+    def warnings(self) -> list:
+        """The reader's and the model's warnings, 'FILE:LINE: warning: message'."""
+        return self._manifest["warnings"]
+
+    @property
+    def catalogue(self) -> list:
+        """The catalogue for this model (`casadyn info --json`'s "catalogue"): per kind its
+        name, per_frame, inputs and outputs (name, rows, cols), needs_forward_dynamics,
+        default, analytical_derivatives."""
+        if self._catalogue is None:
+            self._catalogue = json.loads(self._core.catalogue_json())
+        return self._catalogue
+
+    def __repr__(self) -> str:
+        base = ", floating_base=True" if self.floating_base else ""
+        return f"<casadyn.Robot {self.name!r}: nq={self.nq}, nv={self.nv}, nb={self.nb}{base}>"
+
+    # ------------------------------------------------------------------ names
+    def describe(self, name: str) -> dict:
+        """The function `name` (any spelling): a dict with name (the plain name), spelling
+        (KIND:FRAME[:derivatives]), inputs and outputs (each: name, rows, cols, shape 'scalar',
+        'vector' or 'matrix', configuration), per_frame, derivative, and analytical (whether
+        the numeric path runs the library's double code; else CasADi's virtual machine).
+        Raises ValueError for an unknown or ambiguous name."""
+        info = self._described.get(name)
+        if info is None:
+            info = self._described[name] = self._core.describe(name)
+        return info
+
+    def function_names(self, derivatives: bool = False) -> list:
+        """The plain names of the frame-less functions of generate's default set, then
+        pose_, jacobian_ and jacobian_local_ of every link (frames order); each followed by its
+        `_derivatives` where `derivatives`."""
+        return list(self._core.function_names(bool(derivatives)))
+
+    # ------------------------------------------------------------------ symbolic
+    def function(self, name: str, dense: bool = False, prefix: str = "") -> casadi.Function:
+        """The catalogue function `name` as a casadi.Function (SX), with the catalogue's input
+        and output names (`robot.function("forward_dynamics")`: a = f(q, v, tau)); its name is
+        `prefix` + the plain name. It crosses from C++ by CasADi's serialisation.
+
+        dense: every output as a dense matrix (today every catalogue output already is).
+        Raises ValueError for an unknown or ambiguous name, ModelError for forward dynamics of
+        a structurally singular model."""
+        key = (name, prefix)
+        text = self._serialized.get(key)
+        if text is None:
+            text = self._serialized[key] = self._core.serialized_function(name, prefix)
+        f = casadi.Function.deserialize(text)
+        if dense and not all(f.sparsity_out(i).is_dense() for i in range(f.n_out())):
+            args = [casadi.SX.sym(f.name_in(i), f.sparsity_in(i)) for i in range(f.n_in())]
+            outs = [casadi.densify(y) for y in f.call(args)]
+            f = casadi.Function(f.name(), args, outs, f.name_in(), f.name_out())
+        return f
+
+    # ------------------------------------------------------------------ numeric
+    def evaluate(self, name: str, *inputs: Any) -> Any:
+        """Evaluates the catalogue function `name` (any spelling, derivatives included) on
+        numbers, through the library's double path (the analytical code; a derivative without
+        analytical form through the symbolic function on CasADi's virtual machine).
+
+        Inputs in the catalogue's order (robot.describe(name)["inputs"]). One sample: each
+        vector input a 1-D array (q: (nq,)), a matrix input 2-D (f_ext: (6, nb), column j the
+        wrench [f; n] on body j in its frame). A batch of N samples: a leading axis N on every
+        input ((N, nq), (N, 6, nb)); the loop runs in C++ without the GIL (for the analytical
+        functions). Outputs: a vector (n,) (or (N, n)), a matrix (rows, cols) (or (N, rows,
+        cols)), a scalar a float (or (N,)); one output returned as such, several as a tuple in
+        the catalogue's order.
+
+        Raises ValueError for an unknown name or a wrong number of inputs, ragged batches or
+        shapes; ModelError for forward dynamics of a structurally singular model;
+        NumericError where a sample makes the dynamics singular (the message names the sample).
+        Values are not checked: a NaN in gives NaN out (forward dynamics: NumericError)."""
+        info = self.describe(name)
+        specs = info["inputs"]
+        if len(inputs) != len(specs):
+            names = ", ".join(s["name"] for s in specs)
+            raise ValueError(f"{info['name']} takes {len(specs)} inputs ({names}), "
+                             f"got {len(inputs)}")
+        arrays, batch = [], None
+        for x, s in zip(inputs, specs):
+            a = np.asarray(x, dtype=np.float64)
+            matrix = s["shape"] == "matrix"
+            single = (s["rows"], s["cols"]) if matrix else (s["rows"],)
+            if a.shape == single:
+                n = None
+            elif a.ndim == len(single) + 1 and a.shape[1:] == single:
+                n = a.shape[0]
+            else:
+                want = f"{single} or (N, {', '.join(map(str, single))})"
+                raise ValueError(f"input '{s['name']}' of {info['name']} has shape {a.shape}, "
+                                 f"expected {want}")
+            if arrays and n != batch:
+                raise ValueError(f"input '{s['name']}' of {info['name']}: "
+                                 + ("a single sample" if n is None else f"a batch of {n}")
+                                 + " beside " + ("single samples" if batch is None
+                                                 else f"a batch of {batch}"))
+            batch = n
+            arrays.append(np.ascontiguousarray(a.reshape(n or 1, s["rows"], s["cols"])))
+        outs = self._core.evaluate(name, arrays)
+        results = []
+        for y, s in zip(outs, info["outputs"]):
+            if s["shape"] == "scalar":
+                y = y[:, 0, 0]
+            elif s["shape"] == "vector":
+                y = y[:, :, 0]
+            if batch is None:
+                y = float(y[0]) if s["shape"] == "scalar" else y[0]
+            results.append(y)
+        return results[0] if len(results) == 1 else tuple(results)
+
+    def inverse_dynamics(self, q, v, a):
+        """tau = M(q) a + C(q, v) v + g(q) (RNEA). Arrays as in evaluate()."""
+        return self.evaluate("inverse_dynamics", q, v, a)
+
+    def inverse_dynamics_fext(self, q, v, a, f_ext):
+        """tau of RNEA with external wrenches f_ext (6, nb): column j [f; n] on body j, in
+        its frame about its origin."""
+        return self.evaluate("inverse_dynamics_fext", q, v, a, f_ext)
+
+    def forward_dynamics(self, q, v, tau):
+        """a = M(q)^-1 (tau - C(q, v) v - g(q)) (ABA)."""
+        return self.evaluate("forward_dynamics", q, v, tau)
+
+    def forward_dynamics_fext(self, q, v, tau, f_ext):
+        """a of ABA with external wrenches f_ext (6, nb)."""
+        return self.evaluate("forward_dynamics_fext", q, v, tau, f_ext)
+
+    def forward_dynamics_crba(self, q, v, tau):
+        """a by CRBA and the tree-sparse L^T D L solve (equals forward_dynamics)."""
+        return self.evaluate("forward_dynamics_crba", q, v, tau)
+
+    def mass_matrix(self, q):
+        """M(q), nv x nv, both triangles (CRBA)."""
+        return self.evaluate("mass_matrix", q)
+
+    def coriolis(self, q, v):
+        """c = C(q, v) v (RNEA at a = 0 with gravity off)."""
+        return self.evaluate("coriolis", q, v)
+
+    def gravity_torques(self, q):
+        """g(q) = RNEA(q, 0, 0): the catalogue's `gravity` (named so beside the attribute
+        `gravity`, the gravity vector)."""
+        return self.evaluate("gravity", q)
+
+    def coriolis_matrix(self, q, v):
+        """C(q, v), nv x nv, with dM/dt = C + C^T and C v = coriolis(q, v)."""
+        return self.evaluate("coriolis_matrix", q, v)
+
+    def kinetic_energy(self, q, v):
+        """T = 1/2 v^T M(q) v (a float; (N,) for a batch)."""
+        return self.evaluate("kinetic_energy", q, v)
+
+    def potential_energy(self, q):
+        """U = -m_total g^T com(q) of the moving bodies."""
+        return self.evaluate("potential_energy", q)
+
+    def center_of_mass(self, q):
+        """The centre of mass of the moving bodies in the world frame, (3,)."""
+        return self.evaluate("center_of_mass", q)
+
+    def integrate(self, q, dv):
+        """q (+) dv (per joint: additive, SE(3) for floating joints, SE(2) for planar)."""
+        return self.evaluate("integrate", q, dv)
+
+    def difference(self, q0, q1):
+        """dv = q1 (-) q0, so that integrate(q0, dv) = q1."""
+        return self.evaluate("difference", q0, q1)
+
+    def pose(self, frame: str, q):
+        """The 4 x 4 pose of the link `frame` (its raw name) in the world."""
+        return self.evaluate(f"pose:{frame}", q)
+
+    def jacobian(self, frame: str, q):
+        """The 6 x nv Jacobian of the link `frame`, rows [linear; angular], at its origin,
+        world axes (Pinocchio's LOCAL_WORLD_ALIGNED)."""
+        return self.evaluate(f"jacobian:{frame}", q)
+
+    def jacobian_local(self, frame: str, q):
+        """The 6 x nv Jacobian of the link `frame` in its own axes (Pinocchio's LOCAL)."""
+        return self.evaluate(f"jacobian_local:{frame}", q)
+
+    # ------------------------------------------------------------------ code generation
+    def generate(self, out_dir: PathLike, functions: Optional[Sequence[str]] = None,
+                 frames: Optional[Sequence[str]] = None, derivatives: bool = False,
+                 compile: bool = True, cflags: Optional[str] = None,
+                 prefix: Optional[str] = None, derivatives_method: str = "analytical",
+                 cse: bool = True, max_instructions: int = 5_000_000,
+                 jobs: int = 0) -> GeneratedFunctions:
+        """`casadyn generate` in-process (the library's casadyn::generate, not the CLI):
+        writes manifest.json, <robot>.c/.h, lib<robot>.so (compile) and <symbol>.casadi into
+        out_dir, with the CLI's options: functions (names, any spelling; None: the default
+        set), frames (link names for pose_/jacobian_/jacobian_local_; None: the leaf links
+        where functions is None), derivatives (add <name>_derivatives after each),
+        compile, cflags (exactly these flags for every function; None: the compile policy),
+        prefix (of every C symbol), derivatives_method ('analytical' or 'ad'), cse,
+        max_instructions (0: no limit), jobs (compiler processes; 0: the hardware threads).
+        A rerun with the same inputs is a cache hit (nothing rewritten).
+
+        Returns a GeneratedFunctions: dict plain name -> casadi.Function (casadi.external on
+        the library, or the .casadi file where compile=False), with .manifest, .library,
+        .cached, .left_out. Raises ValueError for unknown names or options, ModelError,
+        CodegenError, InstructionLimitError. Holds the GIL (CasADi is not thread-safe)."""
+        out = Path(out_dir)
+        result = self._core.generate(
+            os.fspath(out), list(functions or []), list(frames or []), bool(derivatives),
+            derivatives_method, bool(compile), cflags or "", cflags is not None, prefix or "",
+            bool(cse), int(max_instructions), int(jobs))
+        manifest = json.loads((out / "manifest.json").read_text())
+        library = out / manifest["library"] if manifest.get("library") else None
+        generated = GeneratedFunctions()
+        for f in manifest["functions"]:
+            key = f["name"] if f["name"] not in generated else f["symbol"]
+            generated[key] = (casadi.external(f["symbol"], os.fspath(library)) if library
+                              else casadi.Function.load(os.fspath(out / f["file"])))
+        generated.manifest = manifest
+        generated.out_dir = out
+        generated.library = library
+        generated.cached = bool(result["cached"])
+        generated.left_out = list(result["left_out"])
+        return generated

@@ -1,0 +1,215 @@
+// casadyn._casadyn: the nanobind glue of the Python package (python/casadyn/__init__.py wraps
+// it; the work is in robot.cpp). No casadi object crosses this boundary: functions leave as
+// CasADi's serialisation (text), arrays as numpy arrays, model fields as JSON text.
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/array.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/unique_ptr.h>
+#include <nanobind/stl/vector.h>
+
+#include <casadi/casadi.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "casadyn/symbolic/version.hpp"
+#include "casadyn/version.hpp"
+#include "robot.hpp"
+
+namespace nb = nanobind;
+
+namespace casadyn::python {
+namespace {
+
+using InArray = nb::ndarray<const double, nb::ndim<3>, nb::c_contig, nb::device::cpu>;
+using OutArray = nb::ndarray<nb::numpy, double, nb::ndim<3>>;
+
+// The exceptions of the package (python/casadyn/__init__.py documents them).
+struct Exceptions {
+  PyObject* error = nullptr;
+  PyObject* urdf = nullptr;
+  PyObject* model = nullptr;
+  PyObject* numeric = nullptr;
+  PyObject* codegen = nullptr;
+  PyObject* limit = nullptr;
+};
+Exceptions exceptions;
+
+PyObject* new_exception(nb::module_& m, const char* name, const char* doc, PyObject* bases) {
+  const std::string qualified = std::string("casadyn.") + name;
+  PyObject* type = PyErr_NewExceptionWithDoc(qualified.c_str(), doc, bases, nullptr);
+  if (type == nullptr) throw nb::python_error();
+  m.attr(name) = nb::handle(type);
+  return type;
+}
+
+PyObject* bases(PyObject* a, PyObject* b) {
+  PyObject* tuple = b == nullptr ? PyTuple_Pack(1, a) : PyTuple_Pack(2, a, b);
+  if (tuple == nullptr) throw nb::python_error();
+  return tuple;
+}
+
+void add_exceptions(nb::module_& m) {
+  Exceptions& x = exceptions;
+  x.error = new_exception(m, "Error", "Base class of casadyn's exceptions.", PyExc_Exception);
+  x.urdf = new_exception(m, "URDFError",
+                         "The URDF cannot be read or is no valid robot; the message is "
+                         "'FILE:LINE: error: ...' ('<string>' for Robot.from_string).",
+                         bases(x.error, PyExc_ValueError));
+  x.model = new_exception(m, "ModelError",
+                          "The model cannot do what was asked (forward dynamics of a "
+                          "structurally singular model); the message names the joint.",
+                          bases(x.error, PyExc_ValueError));
+  x.numeric = new_exception(m, "NumericError",
+                            "A sample makes the numeric dynamics singular (a pivot that is not "
+                            "positive, a NaN in q); the message names the joint and the sample.",
+                            bases(x.error, PyExc_ArithmeticError));
+  x.codegen =
+      new_exception(m, "CodegenError", "Generating, compiling or checking the C code failed.",
+                    bases(x.error, PyExc_RuntimeError));
+  x.limit = new_exception(m, "InstructionLimitError",
+                          "generate() refused: the functions are over max_instructions.",
+                          bases(x.codegen, nullptr));
+  nb::register_exception_translator([](const std::exception_ptr& p, void*) {
+    try {
+      std::rethrow_exception(p);
+    } catch (const urdf::ParseError& e) {
+      PyErr_SetString(exceptions.urdf, e.what());
+    } catch (const ModelError& e) {
+      PyErr_SetString(exceptions.model, e.what());
+    } catch (const NumericError& e) {
+      PyErr_SetString(exceptions.numeric, e.what());
+    } catch (const InstructionLimitError& e) {
+      PyErr_SetString(exceptions.limit, e.what());
+    } catch (const CodegenError& e) {
+      PyErr_SetString(exceptions.codegen, e.what());
+    }
+  });
+}
+
+nb::dict argument_dict(const Argument& a) {
+  static const char* shapes[] = {"scalar", "vector", "matrix"};
+  nb::dict d;
+  d["name"] = a.name;
+  d["rows"] = a.rows;
+  d["cols"] = a.cols;
+  d["shape"] = shapes[a.shape];
+  d["configuration"] = a.configuration;
+  return d;
+}
+
+nb::dict describe(const Robot& robot, const std::string& name) {
+  const FunctionInfo info = robot.describe(name);
+  nb::list ins, outs;
+  for (const Argument& a : info.inputs) ins.append(argument_dict(a));
+  for (const Argument& a : info.outputs) outs.append(argument_dict(a));
+  nb::dict d;
+  d["name"] = info.plain;
+  d["spelling"] = info.spelled;
+  d["inputs"] = ins;
+  d["outputs"] = outs;
+  d["per_frame"] = info.per_frame;
+  d["derivative"] = info.derivative;
+  d["analytical"] = info.analytical;
+  return d;
+}
+
+// Inputs as (n, rows, cols) C-contiguous float64 arrays; outputs likewise, allocated here.
+nb::list evaluate(const Robot& robot, const std::string& name, const std::vector<InArray>& in) {
+  const FunctionInfo info = robot.describe(name);
+  std::vector<Batch> batches;
+  for (const InArray& a : in)
+    batches.push_back({a.data(), long(a.shape(0)), long(a.shape(1)), long(a.shape(2))});
+  const long n = batches.empty() ? 1 : batches[0].n;
+  std::vector<OutputBatch> outputs;
+  nb::list result;
+  for (const Argument& a : info.outputs) {
+    const std::size_t size = std::size_t(n) * std::size_t(a.rows) * std::size_t(a.cols);
+    auto* data = new double[size > 0 ? size : 1];
+    nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<double*>(p); });
+    result.append(
+        OutArray(data, {std::size_t(n), std::size_t(a.rows), std::size_t(a.cols)}, owner));
+    outputs.push_back({data, n, a.rows, a.cols});
+  }
+  if (info.analytical) {
+    // the library's double path touches no CasADi and no Python object
+    nb::gil_scoped_release release;
+    robot.evaluate(name, batches, outputs);
+  } else {
+    robot.evaluate(name, batches, outputs);
+  }
+  return result;
+}
+
+nb::dict generate(const Robot& robot, const std::string& out_dir,
+                  const std::vector<std::string>& functions, const std::vector<std::string>& frames,
+                  bool derivatives, const std::string& derivatives_method, bool compile,
+                  const std::string& cflags, bool cflags_given, const std::string& prefix, bool cse,
+                  long long max_instructions, int jobs) {
+  GenerateOptions options;
+  options.out_dir = out_dir;
+  options.functions = functions;
+  options.frames = frames;
+  options.derivatives = derivatives;
+  if (derivatives_method == "analytical")
+    options.derivatives_method = DerivativesMethod::analytical;
+  else if (derivatives_method == "ad") options.derivatives_method = DerivativesMethod::ad;
+  else
+    throw std::invalid_argument("derivatives_method must be 'analytical' or 'ad', not '" +
+                                derivatives_method + "'");
+  options.compile = compile;
+  if (cflags_given) options.policy = CompilePolicy::exactly(cflags);
+  options.prefix = prefix;
+  options.cse = cse;
+  options.max_instructions = max_instructions;
+  options.jobs = jobs;
+  const GenerateResult r = robot.generate(options);
+  nb::list names, files, left_out;
+  for (const GeneratedFunction& f : r.functions) names.append(f.name);
+  for (const std::string& f : r.files) files.append(f);
+  for (const std::string& m : r.left_out) left_out.append(m);
+  nb::dict d;
+  d["cached"] = r.cached;
+  d["functions"] = names;
+  d["files"] = files;
+  d["left_out"] = left_out;
+  return d;
+}
+
+}  // namespace
+}  // namespace casadyn::python
+
+NB_MODULE(_casadyn, m) {
+  using namespace casadyn::python;
+  m.doc() = "casadyn's C++ core (use the casadyn package, not this module)";
+  m.attr("version") = casadyn::version;
+  m.attr("casadi_version") = casadyn::casadi_version();
+  add_exceptions(m);
+
+  nb::class_<RobotOptions>(m, "RobotOptions")
+      .def(nb::init<>())
+      .def_rw("floating_base", &RobotOptions::floating_base)
+      .def_rw("gravity", &RobotOptions::gravity);
+
+  nb::class_<Robot>(m, "Robot")
+      .def_static("from_file", &Robot::from_file, nb::arg("path"), nb::arg("options"))
+      .def_static("from_string", &Robot::from_string, nb::arg("xml"), nb::arg("options"))
+      .def_prop_ro("name", [](const Robot& r) { return r.model().name; })
+      .def_prop_ro("nq", [](const Robot& r) { return r.model().nq; })
+      .def_prop_ro("nv", [](const Robot& r) { return r.model().nv; })
+      .def_prop_ro("nb", [](const Robot& r) { return r.model().nb(); })
+      .def_prop_ro("floating_base", [](const Robot& r) { return r.model().floating_base; })
+      .def_prop_ro("urdf_file", [](const Robot& r) { return r.model().urdf_file; })
+      .def("manifest_json", &Robot::manifest_json)
+      .def("catalogue_json", &Robot::catalogue_json)
+      .def("describe", &describe, nb::arg("name"))
+      .def("function_names", &Robot::function_names, nb::arg("derivatives"))
+      .def("serialized_function", &Robot::serialized_function, nb::arg("name"), nb::arg("prefix"))
+      .def("evaluate", &evaluate, nb::arg("name"), nb::arg("inputs"))
+      .def("generate", &generate, nb::arg("out_dir"), nb::arg("functions"), nb::arg("frames"),
+           nb::arg("derivatives"), nb::arg("derivatives_method"), nb::arg("compile"),
+           nb::arg("cflags"), nb::arg("cflags_given"), nb::arg("prefix"), nb::arg("cse"),
+           nb::arg("max_instructions"), nb::arg("jobs"));
+}

@@ -1,0 +1,185 @@
+#include "robot.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+#include <utility>
+
+#include "casadyn/codegen/manifest.hpp"
+#include "casadyn/symbolic/dynamics.hpp"
+
+namespace casadyn::python {
+
+namespace {
+
+ModelOptions model_options(const RobotOptions& options) {
+  ModelOptions out;
+  out.floating_base = options.floating_base;
+  out.gravity = {options.gravity[0], options.gravity[1], options.gravity[2]};
+  return out;
+}
+
+std::string shape_text(long rows, long cols) {
+  return "(" + std::to_string(rows) + ", " + std::to_string(cols) + ")";
+}
+
+// A file that holds text while it lives (generate reads the URDF it hashes from a file).
+class TemporaryFile {
+ public:
+  explicit TemporaryFile(const std::string& text) {
+    namespace fs = std::filesystem;
+    std::random_device seed;
+    for (int attempt = 0; attempt < 100 && path_.empty(); ++attempt) {
+      const fs::path candidate =
+          fs::temp_directory_path() / ("casadyn-" + std::to_string(seed()) + ".urdf");
+      std::FILE* file = std::fopen(candidate.c_str(), "wx");  // fails where it exists
+      if (file == nullptr) continue;
+      const bool ok = std::fwrite(text.data(), 1, text.size(), file) == text.size();
+      if (std::fclose(file) == 0 && ok) path_ = candidate.string();
+      else fs::remove(candidate);
+    }
+    if (path_.empty()) throw std::runtime_error("cannot write a temporary file for the URDF text");
+  }
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+  ~TemporaryFile() {
+    std::error_code ignored;
+    std::filesystem::remove(path_, ignored);
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+}  // namespace
+
+Robot::Robot(Model model, std::string xml)
+    : model_(std::move(model)), names_(model_), xml_(std::move(xml)) {}
+
+std::unique_ptr<Robot> Robot::from_file(const std::string& path, const RobotOptions& options) {
+  return std::unique_ptr<Robot>(new Robot(Model::from_file(path, model_options(options)), ""));
+}
+
+std::unique_ptr<Robot> Robot::from_string(const std::string& xml, const RobotOptions& options) {
+  const ModelOptions m = model_options(options);
+  Model model = Model::from_urdf(urdf::read_string(xml, urdf::ReadOptions{m.strict}), m);
+  return std::unique_ptr<Robot>(new Robot(std::move(model), xml));
+}
+
+std::string Robot::manifest_json() const { return model_manifest(model_).dump(); }
+
+std::string Robot::catalogue_json() const { return catalogue_manifest(model_).dump(); }
+
+FunctionInfo Robot::describe(const std::string& name) const {
+  const FunctionName f = names_.parse(name);
+  FunctionInfo info;
+  info.plain = names_.plain(f);
+  info.spelled = names_.spelled(f);
+  info.inputs = inputs(model_, f);
+  info.outputs = outputs(model_, f);
+  info.per_frame = f.spec().per_frame;
+  info.derivative = f.derivative != DerivativeForm::none;
+  info.analytical = !info.derivative || has_analytical_derivatives(model_, f);
+  return info;
+}
+
+std::vector<std::string> Robot::function_names(bool derivatives) const {
+  std::vector<FunctionName> functions = default_dynamics_functions();
+  std::vector<std::string> links;
+  for (const Frame& frame : model_.frames) links.push_back(frame.name);
+  for (const FunctionName& f : names_.frame_functions(links)) functions.push_back(f);
+  std::vector<std::string> out;
+  for (const FunctionName& f : functions) {
+    out.push_back(names_.plain(f));
+    if (derivatives) out.push_back(names_.plain({f.kind, f.frame, DerivativeForm::tangent}));
+  }
+  return out;
+}
+
+std::string Robot::serialized_function(const std::string& name, const std::string& prefix) const {
+  const FunctionName f = names_.parse(name);
+  if (f.spec().needs_forward_dynamics) model_.require_forward_dynamics();
+  return SymbolicDynamics(model_).function(f, prefix).serialize();
+}
+
+void Robot::evaluate(const std::string& name, const std::vector<Batch>& in,
+                     const std::vector<OutputBatch>& out) const {
+  const FunctionName f = names_.parse(name);
+  const FunctionInfo info = describe(name);
+  if (f.spec().needs_forward_dynamics) model_.require_forward_dynamics();
+  if (in.size() != info.inputs.size())
+    throw std::invalid_argument(info.plain + " takes " + std::to_string(info.inputs.size()) +
+                                " inputs, got " + std::to_string(in.size()));
+  if (out.size() != info.outputs.size())
+    throw std::invalid_argument(info.plain + " has " + std::to_string(info.outputs.size()) +
+                                " outputs");
+  const long n = in.empty() ? 1 : in[0].n;
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    const Argument& a = info.inputs[k];
+    if (in[k].rows != a.rows || in[k].cols != a.cols || in[k].n != n)
+      throw std::invalid_argument("input '" + a.name + "' of " + info.plain + " has shape " +
+                                  shape_text(in[k].rows, in[k].cols) + " x " +
+                                  std::to_string(in[k].n) + " samples, expected " +
+                                  shape_text(a.rows, a.cols) + " x " + std::to_string(n));
+  }
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const Argument& a = info.outputs[k];
+    if (out[k].rows != a.rows || out[k].cols != a.cols || out[k].n != n)
+      throw std::invalid_argument("output buffer '" + a.name + "' has the wrong shape");
+  }
+
+  casadi::Function symbolic;
+  if (!info.analytical) symbolic = SymbolicDynamics(model_).function(f);
+  Data<double> data(model_);
+  std::vector<std::vector<double>> sample(in.size()), values;
+  std::vector<casadi::DM> args(in.size());
+  for (long s = 0; s < n; ++s) {
+    // C order (numpy) to the catalogue's column-major, and back
+    for (std::size_t k = 0; k < in.size(); ++k) {
+      const long rows = in[k].rows, cols = in[k].cols;
+      const double* x = in[k].data + s * rows * cols;
+      sample[k].resize(std::size_t(rows * cols));
+      for (long i = 0; i < rows; ++i)
+        for (long j = 0; j < cols; ++j) sample[k][std::size_t(i + rows * j)] = x[i * cols + j];
+    }
+    try {
+      if (!info.analytical) {
+        for (std::size_t k = 0; k < in.size(); ++k)
+          args[k] = casadi::DM::reshape(casadi::DM(sample[k]), in[k].rows, in[k].cols);
+        values.clear();
+        for (const casadi::DM& y : symbolic(args))
+          values.push_back(casadi::DM::densify(y).nonzeros());
+      } else if (info.derivative) {
+        evaluate_derivatives(model_, data, f, sample, values);
+      } else {
+        casadyn::evaluate(model_, data, f, sample, values);
+      }
+    } catch (const NumericError& e) {
+      throw NumericError(n == 1 ? std::string(e.what())
+                                : "sample " + std::to_string(s) + ": " + e.what());
+    }
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      const long rows = out[k].rows, cols = out[k].cols;
+      double* y = out[k].data + s * rows * cols;
+      for (long i = 0; i < rows; ++i)
+        for (long j = 0; j < cols; ++j) y[i * cols + j] = values[k][std::size_t(i + rows * j)];
+    }
+  }
+}
+
+GenerateResult Robot::generate(GenerateOptions options) const {
+  if (xml_.empty()) {
+    if (options.urdf_path.empty()) options.urdf_path = model_.urdf_file;
+    return casadyn::generate(model_, options);
+  }
+  const TemporaryFile file(xml_);
+  Model model = model_;
+  model.urdf_file = file.path();
+  options.urdf_path = "<string>";
+  return casadyn::generate(model, options);
+}
+
+}  // namespace casadyn::python
