@@ -65,6 +65,7 @@ class Robot:
 
     def __init__(self, path: PathLike, floating_base: bool = False,
                  gravity: Optional[Sequence[float]] = None):
+        """Reads the URDF file `path` (str or path-like); options as in the class's text."""
         self._init(_casadyn.Robot.from_file(os.fspath(path), _options(floating_base, gravity)),
                    Path(path))
 
@@ -239,7 +240,7 @@ class Robot:
                                  + " beside " + ("single samples" if batch is None
                                                  else f"a batch of {batch}"))
             batch = n
-            arrays.append(np.ascontiguousarray(a.reshape(n or 1, s["rows"], s["cols"])))
+            arrays.append(np.ascontiguousarray(a.reshape(1 if n is None else n, s["rows"], s["cols"])))
         outs = self._core.evaluate(name, arrays)
         results = []
         for y, s in zip(outs, info["outputs"]):

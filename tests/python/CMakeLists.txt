@@ -1,0 +1,14 @@
+# Layer 9: the Python package casadyn (pytest), as setup.sh installed it into .venv. The
+# functions against the CLI's eval and Pinocchio, the API and its errors; and the package
+# itself (ldd of the extension, a wheel installed into a fresh venv), apart because it builds.
+add_test(NAME python
+  COMMAND ${Python3_EXECUTABLE} -m pytest -q -c ${PROJECT_SOURCE_DIR}/tests/pytest.ini
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_functions.py ${CMAKE_CURRENT_SOURCE_DIR}/test_api.py
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_api_doc.py)
+add_test(NAME python_package
+  COMMAND ${Python3_EXECUTABLE} -m pytest -q -c ${PROJECT_SOURCE_DIR}/tests/pytest.ini
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_package.py)
+set_tests_properties(python python_package PROPERTIES TIMEOUT 900
+  ENVIRONMENT "CASADYN_BIN=$<TARGET_FILE:casadyn_cli>;CASADYN_BUILD_DIR=${PROJECT_BINARY_DIR};CASADYN_ROBOT_DATA=${CASADYN_ROBOT_DATA}")
+# One wheel build at a time in build/python: not beside setup.sh's (it has finished) nor another.
+set_tests_properties(python_package PROPERTIES RUN_SERIAL ON)
