@@ -11,6 +11,8 @@
 # - the benchmarks (CASADYN_BUILD_BENCH=OFF): not tests.
 # - install_consumer: the consumer project links the installed static libraries without
 #   -fsanitize, so it cannot link ASan-instrumented ones; packaging is tested in build/.
+# - the Python package's tests (tests/python, not registered with CASADYN_SANITIZE): pip builds
+#   the extension without sanitizers (setup.sh), so they would re-test the same extension.
 # CasADi dlopen()s its plugins and compiled libraries with RTLD_DEEPBIND, which the ASan
 # runtime refuses: every test process gets scripts/sanitize/no_deepbind.c preloaded, which
 # drops the flag (verify_asan_link_order=0 lets it come before the ASan runtime).

@@ -62,7 +62,11 @@ add_subdirectory(symbolic)
 add_subdirectory(codegen)
 add_subdirectory(cli)
 add_subdirectory(hostile)
-add_subdirectory(python)
+# The Python package is built by pip (setup.sh), never with the sanitizers: in a sanitizer build
+# these tests would only re-test the same extension (and rebuild its wheel).
+if(NOT CASADYN_SANITIZE)
+  add_subdirectory(python)
+endif()
 if(CASADYN_BUILD_PEER_TESTS)
   add_subdirectory(peers)
 endif()
