@@ -7,6 +7,7 @@
 #   codegen/     layer 7, code generation (C++ and pytest)
 #   cli/         layer 8, the command line (pytest)
 #   hostile/     the command line on hostile input (pytest)
+#   examples/    the examples of examples/ on short horizons
 #   peers/       cross-checks against Pinocchio, KDL and PyBullet
 #   install/     the installed package, used by a separate project
 # Shared: support/ (C++ helpers, the sampler), conftest.py and pytest.ini (the Python tests'
@@ -61,6 +62,7 @@ add_subdirectory(symbolic)
 add_subdirectory(codegen)
 add_subdirectory(cli)
 add_subdirectory(hostile)
+add_subdirectory(examples)  # examples/ on short horizons (issue 10)
 if(CASADYN_BUILD_PEER_TESTS)
   add_subdirectory(peers)
 endif()
