@@ -189,6 +189,14 @@ def test_bad_input():
         ours.URDFparser().from_string("<robot><link name='a'>")
     with pytest.raises(NotImplementedError):
         parser.from_server()
+    planar = ours.URDFparser()
+    planar.from_string(
+        "<robot name='p'><link name='a'/><link name='b'><inertial><mass value='1'/>"
+        "<inertia ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/></inertial></link>"
+        "<joint name='j' type='planar'><parent link='a'/><child link='b'/><axis xyz='0 0 1'/></joint></robot>"
+    )
+    with pytest.raises(ValueError, match="joint 'j' is planar"):
+        planar.get_inverse_dynamics_rnea("a", "b")
 
 
 # -- a tree: Panda's arm and both fingers -------------------------------------------------------
