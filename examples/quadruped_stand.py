@@ -80,7 +80,8 @@ def main():
     U, F = opti.variable(nv - 6, N), opti.variable(3 * len(feet), N)
     tau = cs.vertcat(cs.MX.zeros(6, N), U)
     forces_k = [cs.reshape(F[:, k], 3, len(feet)) for k in range(N)]
-    A = cs.horzcat(*[fd(Q[:, k], V[:, k], tau[:, k], f_ext(Q[:, k], forces_k[k])) for k in range(N)])
+    A = cs.horzcat(*[fd(Q[:, k], V[:, k], tau[:, k], f_ext(Q[:, k], forces_k[k]))
+                     for k in range(N)])
     opti.subject_to(V[:, 1:] == V[:, :N] + dt * A)
     opti.subject_to(Q[:, 1:] == integrate.map(N)(Q[:, :N], dt * V[:, 1:]))
     opti.subject_to(Q[:, 0] == q0)

@@ -1,8 +1,9 @@
-"""UR5 point-to-point in 2 s with the least torque: casadi.Opti + IPOPT on casadyn's inverse dynamics.
+"""UR5 point to point in 2 s with the least torque: casadi.Opti + IPOPT, casadyn's inverse dynamics.
 
-States q, v at N + 1 knots, accelerations a on the N intervals (constant on each: q and v exact
-for that a), tau = inverse_dynamics(q_k, v_k, a_k) at the start of each interval, cost the sum of
-|tau|^2 dt, torques within the URDF's effort limits, q within its joint limits, at rest at both ends.
+States q, v at N + 1 knots, accelerations a on the N intervals (constant on each: q and v
+exact for that a), tau = inverse_dynamics(q_k, v_k, a_k) at the start of each interval, cost
+the sum of |tau|^2 dt, torques within the URDF's effort limits, q within its joint limits, at
+rest at both ends.
 
     python examples/ur5_min_torque.py                      # 50 intervals, casadyn
     python examples/ur5_min_torque.py --backend urdf2casadi # the same problem on urdf2casadi's RNEA
@@ -85,7 +86,8 @@ def main():
     wall = time.perf_counter() - start
     stats = sol.stats()
     print(f"ur5_min_torque ({args.backend}): {N} intervals, solve {wall:.3f} s, "
-          f"{stats['iter_count']} iterations, {stats['return_status']}, cost {sol.value(opti.f):.6f}")
+          f"{stats['iter_count']} iterations, {stats['return_status']}, "
+          f"cost {sol.value(opti.f):.6f}")
 
     t = np.linspace(0, args.duration, N + 1)
     fig, (ax_q, ax_tau) = plt.subplots(2, 1, sharex=True, figsize=(7, 6))

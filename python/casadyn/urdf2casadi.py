@@ -87,19 +87,22 @@ class Joint:
         self.axis = _numbers(axis, "xyz", where, self.name) if axis is not None else None
         if self.axis is None and self.type in _ACTUATED:
             self.axis = [1.0, 0.0, 0.0]  # URDF's default, as urdf2casadi sets it
-        self.limit = _optional(element.find("limit"), JointLimit, ("lower", "upper", "effort", "velocity"))
+        self.limit = _optional(element.find("limit"), JointLimit,
+                               ("lower", "upper", "effort", "velocity"))
         self.dynamics = _optional(element.find("dynamics"), JointDynamics, ("damping", "friction"))
         mimic = element.find("mimic")
         self.mimic = None
         if mimic is not None:
-            self.mimic = JointMimic(mimic.get("joint"), _float(mimic.get("multiplier")), _float(mimic.get("offset")))
+            self.mimic = JointMimic(mimic.get("joint"), _float(mimic.get("multiplier")),
+                                    _float(mimic.get("offset")))
 
     @property
     def joint_type(self):
         return self.type
 
     def __repr__(self):
-        return f"Joint(name={self.name!r}, type={self.type!r}, parent={self.parent!r}, child={self.child!r})"
+        return (f"Joint(name={self.name!r}, type={self.type!r}, parent={self.parent!r}, "
+                f"child={self.child!r})")
 
 
 def _float(text):
@@ -183,7 +186,9 @@ class _Description:
         robot = ET.Element("robot", {"name": self.root_element.get("name", "robot")})
         for element in self.root_element:
             name = element.get("name")
-            if (element.tag == "link" and name in links) or (element.tag == "joint" and name in joints):
+            keep = (element.tag == "link" and name in links) or (
+                element.tag == "joint" and name in joints)
+            if keep:
                 robot.append(copy.deepcopy(element))
         return ET.tostring(robot, encoding="unicode"), joints
 
@@ -247,7 +252,8 @@ class URDFparser:
     def from_server(self, key="robot_description"):
         """urdf2casadi reads a ROS parameter server here; casadyn has no ROS."""
         raise NotImplementedError(
-            f"from_server('{key}'): casadyn needs no ROS; read the text yourself and call from_string"
+            f"from_server('{key}'): casadyn needs no ROS; read the text yourself and call "
+            "from_string"
         )
 
     def _load(self, text, where):
@@ -348,10 +354,13 @@ class URDFparser:
         body's force, i_X_p[j] the Plücker transform from the parent body's frame to body j's."""
         robot, _ = self._model(root, tip, None)
         if len(f_ext) != robot.nb:
-            raise ValueError(f"f_ext: expected {robot.nb} wrenches (one per chain body), got {len(f_ext)}")
+            raise ValueError(
+                f"f_ext: expected {robot.nb} wrenches (one per chain body), got {len(f_ext)}")
         columns = []
         for j, body in enumerate(robot.bodies):
-            wrench = f_ext[j] if isinstance(f_ext[j], cs.SX) else cs.SX(np.asarray(f_ext[j], dtype=float).reshape(-1))
+            wrench = f_ext[j]
+            if not isinstance(wrench, cs.SX):
+                wrench = cs.SX(np.asarray(wrench, dtype=float).reshape(-1))
             wrench = cs.reshape(wrench, -1, 1)
             if wrench.shape != (6, 1):
                 raise ValueError(f"f_ext[{j}]: expected 6 numbers, got {wrench.numel()}")
@@ -400,7 +409,8 @@ class URDFparser:
             c = self._function(root, tip, None, "coriolis")(q, q_dot)
         else:
             F = self._external_forces(root, tip, f_ext, q)
-            c = self._function(root, tip, None, "inverse_dynamics_fext")(q, q_dot, cs.SX.zeros(q.numel()), F)
+            rnea = self._function(root, tip, None, "inverse_dynamics_fext")
+            c = rnea(q, q_dot, cs.SX.zeros(q.numel()), F)
         return cs.Function("C", [q, q_dot], [c], self.func_opts)
 
     def get_inertia_matrix_crba(self, root, tip):
@@ -446,7 +456,8 @@ class URDFparser:
             if joint.type in ("revolute", "continuous"):
                 axis = np.asarray(joint.axis, dtype=float)
                 axis = axis / np.linalg.norm(axis)
-                step = _quaternion_product(step, cs.vertcat(axis * cs.sin(q[i] / 2), cs.cos(q[i] / 2)))
+                rotation = cs.vertcat(axis * cs.sin(q[i] / 2), cs.cos(q[i] / 2))
+                step = _quaternion_product(step, rotation)
             if joint.type in _ACTUATED:
                 i += 1
             quat = _quaternion_product(quat, step)
@@ -458,6 +469,7 @@ class URDFparser:
             "joint_list": joint_list,
             "q": q,
             "quaternion_fk": cs.Function("quaternion_fk", [q], [quat], self.func_opts),
-            "dual_quaternion_fk": cs.Function("dual_quaternion_fk", [q], [cs.vertcat(quat, dual)], self.func_opts),
+            "dual_quaternion_fk": cs.Function("dual_quaternion_fk", [q], [cs.vertcat(quat, dual)],
+                                              self.func_opts),
             "T_fk": cs.Function("T_fk", [q], [T], self.func_opts),
         }

@@ -39,7 +39,9 @@ def peer_text(path: Path) -> str:
 
     def add_origin(m):
         body = m.group(1)
-        return m.group(0) if "<origin" in body else f'<inertial><origin xyz="0 0 0"/>{body}</inertial>'
+        if "<origin" in body:
+            return m.group(0)
+        return f'<inertial><origin xyz="0 0 0"/>{body}</inertial>'
 
     return re.sub(r"<inertial>(.*?)</inertial>", add_origin, path.read_text(), flags=re.S)
 
@@ -63,12 +65,14 @@ def assert_close(a, b, what):
     a, b = np.asarray(cs.DM(a).full()), np.asarray(cs.DM(b).full())
     assert a.shape == b.shape, what
     scale = max(1.0, float(np.abs(b).max()))
-    assert float(np.abs(a - b).max()) <= 1e-10 * scale, f"{what}: max |diff| {np.abs(a - b).max():.3e}"
+    diff = float(np.abs(a - b).max())
+    assert diff <= 1e-10 * scale, f"{what}: max |diff| {diff:.3e}"
 
 
 def samples(n, count, seed):
     rng = np.random.default_rng(seed)
-    return [(rng.uniform(-np.pi, np.pi, n), rng.uniform(-2, 2, n), rng.uniform(-3, 3, n)) for _ in range(count)]
+    return [(rng.uniform(-np.pi, np.pi, n), rng.uniform(-2, 2, n), rng.uniform(-3, 3, n))
+            for _ in range(count)]
 
 
 def wrenches(n, seed):
@@ -100,7 +104,8 @@ DYNAMICS = [
 ]
 
 
-@pytest.mark.parametrize("method,n_in,kwargs", DYNAMICS, ids=[f"{m}-{'-'.join(k) or 'plain'}" for m, _, k in DYNAMICS])
+@pytest.mark.parametrize("method,n_in,kwargs", DYNAMICS,
+                         ids=[f"{m}-{'-'.join(k) or 'plain'}" for m, _, k in DYNAMICS])
 def test_dynamics_equal_urdf2casadi(chain, method, n_in, kwargs):
     mine, peer, root, tip = chain
     n = peer.get_n_joints(root, tip)
@@ -116,7 +121,8 @@ def test_forward_kinematics_equal_urdf2casadi(chain):
     mine, peer, root, tip = chain
     f, g = mine.get_forward_kinematics(root, tip), peer.get_forward_kinematics(root, tip)
     assert set(f) == set(g)
-    assert f["joint_names"] == g["joint_names"] and f["upper"] == g["upper"] and f["lower"] == g["lower"]
+    for key in ("joint_names", "upper", "lower"):
+        assert f[key] == g[key], key
     assert [j.name for j in f["joint_list"]] == [j.name for j in g["joint_list"]]
     assert f["q"].shape == g["q"].shape and str(f["q"]) == str(g["q"])
     for key in ("T_fk", "quaternion_fk", "dual_quaternion_fk"):
@@ -136,11 +142,14 @@ def test_joint_info_equal_urdf2casadi(chain):
         assert np.allclose(j.origin.xyz, p.origin.xyz) and np.allclose(j.origin.rpy, p.origin.rpy)
         if p.axis is not None:
             assert np.allclose(j.axis, p.axis)
-        for part, fields in (("limit", ("lower", "upper", "effort", "velocity")), ("dynamics", ("damping", "friction"))):
+        parts = (("limit", ("lower", "upper", "effort", "velocity")),
+                 ("dynamics", ("damping", "friction")))
+        for part, fields in parts:
             a, b = getattr(j, part), getattr(p, part)
             assert (a is None) == (b is None), f"{j.name}.{part}"
             if b is not None:
-                assert [getattr(a, x) for x in fields] == [getattr(b, x) for x in fields], f"{j.name}.{part}"
+                values = [getattr(a, x) for x in fields]
+                assert values == [getattr(b, x) for x in fields], f"{j.name}.{part}"
     assert mine.get_dynamics_limits(root, tip) == peer.get_dynamics_limits(root, tip)
 
 
@@ -167,7 +176,8 @@ def test_external_forces_where_urdf2casadi_fails(chain):
 def test_smaller_or_equal_expressions(chain):
     """casadyn's expressions beside urdf2casadi's (the inverse dynamics and the mass matrix)."""
     mine, peer, root, tip = chain
-    for method in ("get_inverse_dynamics_rnea", "get_inertia_matrix_crba", "get_forward_dynamics_aba"):
+    methods = ("get_inverse_dynamics_rnea", "get_inertia_matrix_crba", "get_forward_dynamics_aba")
+    for method in methods:
         f, g = getattr(mine, method)(root, tip), getattr(peer, method)(root, tip)
         assert f.n_nodes() <= g.n_nodes(), f"{method}: {f.n_nodes()} > {g.n_nodes()}"
 
@@ -193,7 +203,8 @@ def test_bad_input():
     planar.from_string(
         "<robot name='p'><link name='a'/><link name='b'><inertial><mass value='1'/>"
         "<inertia ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/></inertial></link>"
-        "<joint name='j' type='planar'><parent link='a'/><child link='b'/><axis xyz='0 0 1'/></joint></robot>"
+        "<joint name='j' type='planar'><parent link='a'/><child link='b'/>"
+        "<axis xyz='0 0 1'/></joint></robot>"
     )
     with pytest.raises(ValueError, match="joint 'j' is planar"):
         planar.get_inverse_dynamics_rnea("a", "b")
