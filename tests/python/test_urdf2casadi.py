@@ -15,11 +15,11 @@ from pathlib import Path
 
 import casadi as cs
 import numpy as np
+import pinocchio as pin  # the peer for the tree (setup.sh installs it): never skipped
 import pytest
+from urdf2casadi import urdfparser as reference  # the peer (setup.sh installs it): never skipped
 
 from casadyn import urdf2casadi as ours
-
-reference = pytest.importorskip("urdf2casadi.urdfparser")  # the peer; in setup.sh's packages
 
 ROOT = Path(__file__).resolve().parents[2]
 PAPER = ROOT / "models/paper"
@@ -235,7 +235,6 @@ def test_chain_of_a_tree_equals_urdf2casadi():
 def test_tree_equals_pinocchio():
     """tip as a list of tips, a subtree (urdf2casadi takes one chain): Panda's arm and both
     fingers, the whole robot, beside Pinocchio's model of the file."""
-    pin = pytest.importorskip("pinocchio")
     path = robot_data() / "panda_description/urdf/panda.urdf"
     parser = ours.URDFparser()
     parser.from_file(str(path))
