@@ -65,14 +65,18 @@ def main():
     opti.subject_to(opti.bounded(-slider["effort"], U, slider["effort"]))
     opti.subject_to(opti.bounded(slider["lower"], X[0, :], slider["upper"]))
     opti.set_initial(X[1, :], np.linspace(np.pi, 0, N + 1))
-    opti.solver("ipopt", {"print_time": False}, {"print_level": 0, "sb": "yes"})
+    opti.solver("ipopt", {"print_time": False, "record_time": True},
+                {"print_level": 0, "sb": "yes"})
 
     start = time.perf_counter()
     sol = opti.solve()
     wall = time.perf_counter() - start
     stats = sol.stats()
-    print(f"cartpole_swingup: {N} intervals, solve {wall:.3f} s, {stats['iter_count']} iterations, "
-          f"{stats['return_status']}, cost {sol.value(opti.f):.4f}")
+    functions = sum(v for k, v in stats.items() if k.startswith("t_wall_nlp_"))
+    print(f"cartpole_swingup: {N} intervals, solve {wall:.3f} s "
+          f"(IPOPT {stats['t_wall_total']:.3f} s, {functions:.3f} s of it in the NLP's functions), "
+          f"{stats['iter_count']} iterations, {stats['return_status']}, "
+          f"cost {sol.value(opti.f):.6f}")
 
     t = np.linspace(0, args.duration, N + 1)
     Xs = sol.value(X)

@@ -99,14 +99,18 @@ def main():
     weight = 9.81 * sum(b["mass"] for b in robot.bodies)
     opti.set_initial(Q, np.tile(q0, (N + 1, 1)).T)
     opti.set_initial(F, np.tile([0, 0, weight / len(feet)] * len(feet), (N, 1)).T)
-    opti.solver("ipopt", {"print_time": False}, {"print_level": 0, "sb": "yes"})
+    opti.solver("ipopt", {"print_time": False, "record_time": True},
+                {"print_level": 0, "sb": "yes"})
 
     start = time.perf_counter()
     sol = opti.solve()
     wall = time.perf_counter() - start
     stats = sol.stats()
-    print(f"quadruped_stand: {N} intervals, solve {wall:.3f} s, {stats['iter_count']} iterations, "
-          f"{stats['return_status']}, cost {sol.value(opti.f):.4f}")
+    functions = sum(v for k, v in stats.items() if k.startswith("t_wall_nlp_"))
+    print(f"quadruped_stand: {N} intervals, solve {wall:.3f} s "
+          f"(IPOPT {stats['t_wall_total']:.3f} s, {functions:.3f} s of it in the NLP's functions), "
+          f"{stats['iter_count']} iterations, {stats['return_status']}, "
+          f"cost {sol.value(opti.f):.6f}")
     Qs, Fs = sol.value(Q), sol.value(F)
     drift = max(float(np.abs(feet_at(Qs[:, k]).full() - feet0).max()) for k in range(N + 1))
     print(f"base height {Qs[2, 0]:.3f} -> {Qs[2, N]:.3f} m, feet moved at most {drift:.1e} m, "

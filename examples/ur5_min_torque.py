@@ -2,8 +2,9 @@
 
 States q, v at N + 1 knots, accelerations a on the N intervals (constant on each: q and v
 exact for that a), tau = inverse_dynamics(q_k, v_k, a_k) at the start of each interval, cost
-the sum of |tau|^2 dt, torques within the URDF's effort limits, q within its joint limits, at
-rest at both ends.
+the sum of (|tau|^2 + |v|^2) dt, torques within the URDF's effort limits, q within its joint
+limits, at rest at both ends. There is no collision model: the least-torque answer lifts the
+arm upright and folds the elbow on the way, where gravity costs least.
 
     python examples/ur5_min_torque.py                      # 50 intervals, casadyn
     python examples/ur5_min_torque.py --backend urdf2casadi # the same problem on urdf2casadi's RNEA
@@ -24,6 +25,7 @@ import numpy as np  # noqa: E402
 
 URDF = Path(__file__).resolve().parents[1] / "models/paper/ur5_mod.urdf"
 ROOT, TIP = "base_link", "tool0"
+VELOCITY_WEIGHT = 1.0  # (N m s / rad)^2
 
 
 def inverse_dynamics(backend, urdf):
@@ -68,7 +70,8 @@ def main():
     opti = cs.Opti()
     Q, V, A = opti.variable(n, N + 1), opti.variable(n, N + 1), opti.variable(n, N)
     tau = ID.map(N)(Q[:, :N], V[:, :N], A)
-    opti.minimize(cs.sumsqr(tau) * dt)
+    # the velocities' small weight makes the answer unique where a joint moves nearly for free
+    opti.minimize((cs.sumsqr(tau) + VELOCITY_WEIGHT * cs.sumsqr(V)) * dt)
     opti.subject_to(Q[:, 1:] == Q[:, :N] + dt * V[:, :N] + 0.5 * dt**2 * A)
     opti.subject_to(V[:, 1:] == V[:, :N] + dt * A)
     opti.subject_to(Q[:, 0] == q_start)
@@ -79,13 +82,16 @@ def main():
         opti.subject_to(opti.bounded(-effort[i], tau[i, :], effort[i]))
         opti.subject_to(opti.bounded(lower[i], Q[i, :], upper[i]))
     opti.set_initial(Q, np.linspace(q_start, q_goal, N + 1).T)
-    opti.solver("ipopt", {"print_time": False}, {"print_level": 0, "sb": "yes"})
+    opti.solver("ipopt", {"print_time": False, "record_time": True},
+                {"print_level": 0, "sb": "yes"})
 
     start = time.perf_counter()
     sol = opti.solve()
     wall = time.perf_counter() - start
     stats = sol.stats()
-    print(f"ur5_min_torque ({args.backend}): {N} intervals, solve {wall:.3f} s, "
+    functions = sum(v for k, v in stats.items() if k.startswith("t_wall_nlp_"))
+    print(f"ur5_min_torque ({args.backend}): {N} intervals, solve {wall:.3f} s "
+          f"(IPOPT {stats['t_wall_total']:.3f} s, {functions:.3f} s of it in the NLP's functions), "
           f"{stats['iter_count']} iterations, {stats['return_status']}, "
           f"cost {sol.value(opti.f):.6f}")
 
