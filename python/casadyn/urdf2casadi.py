@@ -129,7 +129,9 @@ def _optional(element, cls, attributes):
 
 
 class _Description:
-    """The URDF's links and joints, enough to find chains and write a sub-model."""
+    """The URDF's links and joints, enough to find chains and write a sub-model (the parser's
+    `robot_desc`): joint_map (name -> Joint), link_map (name -> the <link> XML element),
+    get_chain(root, tip), get_root()."""
 
     def __init__(self, text, where):
         try:
@@ -139,14 +141,14 @@ class _Description:
         if self.root_element.tag != "robot":
             raise ValueError(f"{where}: the root element is <{self.root_element.tag}>, not <robot>")
         self.where = where
-        self.link_elements = {}
+        self.link_map = {}
         self.joint_elements = {}
         self.joint_map = {}
         self.parent_map = {}  # child link -> (joint name, parent link)
         for element in self.root_element:
             name = element.get("name")
             if element.tag == "link":
-                self.link_elements[name] = element
+                self.link_map[name] = element
             elif element.tag == "joint":
                 joint = Joint(element, where)
                 self.joint_elements[joint.name] = element
@@ -156,7 +158,7 @@ class _Description:
     def get_chain(self, root, tip):
         """[root, joint, link, ..., tip] from root down to tip (urdf_parser_py's get_chain)."""
         for link in (root, tip):
-            if link not in self.link_elements:
+            if link not in self.link_map:
                 raise ValueError(f"{self.where}: no link named '{link}'")
         chain = [tip]
         link = tip
@@ -165,9 +167,16 @@ class _Description:
                 raise ValueError(f"{self.where}: link '{tip}' is not below link '{root}'")
             joint, link = self.parent_map[link]
             chain[:0] = [link, joint]
-            if len(chain) > 2 * len(self.link_elements) + 1:
+            if len(chain) > 2 * len(self.link_map) + 1:
                 raise ValueError(f"{self.where}: the joints above '{tip}' form a cycle")
         return chain
+
+    def get_root(self):
+        """The link that is no joint's child (the first, where several are)."""
+        roots = [link for link in self.link_map if link not in self.parent_map]
+        if not roots:
+            raise ValueError(f"{self.where}: no root link (every link is a joint's child)")
+        return roots[0]
 
     def sub_model(self, root, tips):
         """The URDF text of the links and joints on the chains root -> each tip, in file order."""

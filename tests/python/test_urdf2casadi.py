@@ -151,6 +151,10 @@ def test_joint_info_equal_urdf2casadi(chain):
                 values = [getattr(a, x) for x in fields]
                 assert values == [getattr(b, x) for x in fields], f"{j.name}.{part}"
     assert mine.get_dynamics_limits(root, tip) == peer.get_dynamics_limits(root, tip)
+    assert mine.robot_desc.get_root() == peer.robot_desc.get_root()
+    assert set(mine.robot_desc.link_map) == set(peer.robot_desc.link_map)
+    assert set(mine.robot_desc.joint_map) == set(peer.robot_desc.joint_map)
+    assert mine.robot_desc.get_chain(root, tip) == peer.robot_desc.get_chain(root, tip)
 
 
 def test_external_forces_where_urdf2casadi_fails(chain):
