@@ -7,6 +7,7 @@
 #   codegen/     layer 7, code generation (C++ and pytest)
 #   cli/         layer 8, the command line (pytest)
 #   hostile/     the command line on hostile input (pytest)
+#   python/      layer 9, the Python package (pytest)
 #   examples/    the examples of examples/ on short horizons
 #   peers/       cross-checks against Pinocchio, KDL and PyBullet
 #   install/     the installed package, used by a separate project
@@ -62,10 +63,15 @@ add_subdirectory(symbolic)
 add_subdirectory(codegen)
 add_subdirectory(cli)
 add_subdirectory(hostile)
-add_subdirectory(examples)  # examples/ on short horizons (issue 10)
-# casadyn.urdf2casadi beside urdf2casadi 1.0.0 and Pinocchio (pytest, the installed package)
-casadyn_add_pytest(python_urdf2casadi ${CMAKE_CURRENT_SOURCE_DIR}/python/test_urdf2casadi.py
-  TIMEOUT 120)
+# The Python package is built by pip (setup.sh), never with the sanitizers: in a sanitizer build
+# these tests would only re-test the same extension (and rebuild its wheel).
+if(NOT CASADYN_SANITIZE)
+  add_subdirectory(python)
+  # casadyn.urdf2casadi beside urdf2casadi 1.0.0 and Pinocchio (pytest, the installed package)
+  casadyn_add_pytest(python_urdf2casadi ${CMAKE_CURRENT_SOURCE_DIR}/python/test_urdf2casadi.py
+    TIMEOUT 120)
+  add_subdirectory(examples)  # examples/ on short horizons, the installed package
+endif()
 if(CASADYN_BUILD_PEER_TESTS)
   add_subdirectory(peers)
 endif()
