@@ -8,6 +8,7 @@
 #   cli/         layer 8, the command line (pytest)
 #   hostile/     the command line on hostile input (pytest)
 #   python/      layer 9, the Python package (pytest)
+#   examples/    the examples of examples/ on short horizons
 #   peers/       cross-checks against Pinocchio, KDL and PyBullet
 #   install/     the installed package, used by a separate project
 # Shared: support/ (C++ helpers, the sampler), conftest.py and pytest.ini (the Python tests'
@@ -66,6 +67,10 @@ add_subdirectory(hostile)
 # these tests would only re-test the same extension (and rebuild its wheel).
 if(NOT CASADYN_SANITIZE)
   add_subdirectory(python)
+  # casadyn.urdf2casadi beside urdf2casadi 1.0.0 and Pinocchio (pytest, the installed package)
+  casadyn_add_pytest(python_urdf2casadi ${CMAKE_CURRENT_SOURCE_DIR}/python/test_urdf2casadi.py
+    TIMEOUT 120)
+  add_subdirectory(examples)  # examples/ on short horizons, the installed package
 endif()
 if(CASADYN_BUILD_PEER_TESTS)
   add_subdirectory(peers)
