@@ -22,6 +22,8 @@ using nlohmann::json;
 
 struct EvalOptions {
   std::string urdf, function;
+  std::vector<std::string> fext_frames;  // link names
+  std::vector<std::string> contacts;     // LINK:3d, LINK:6d
   bool floating = false;
   std::vector<double> gravity{0.0, 0.0, -9.81};
 };
@@ -84,16 +86,18 @@ std::vector<double> vector_input(const json& x, const std::string& name, int siz
   return out;
 }
 
-// f_ext: a list of nb wrenches [fx, fy, fz, nx, ny, nz]; column j of the 6 x nb result.
-std::vector<double> wrenches_input(const json& x, int nb) {
-  if (!x.is_array()) throw SampleError("input 'f_ext' is not a list of wrenches");
+// f_ext (f_frames): a list of nb (k) wrenches [fx, fy, fz, nx, ny, nz]; column j of the
+// 6 x nb (6 x k) result.
+std::vector<double> wrenches_input(const json& x, const std::string& input, int nb) {
+  if (!x.is_array()) throw SampleError("input '" + input + "' is not a list of wrenches");
+  const char* per = input == "f_ext" ? "one per body" : "one per frame of --fext-frames";
   if (static_cast<int>(x.size()) != nb)
-    throw SampleError("input 'f_ext' has " + std::to_string(x.size()) +
-                      " wrenches, expected one per body: " + std::to_string(nb));
+    throw SampleError("input '" + input + "' has " + std::to_string(x.size()) +
+                      " wrenches, expected " + per + ": " + std::to_string(nb));
   std::vector<double> out;
   out.reserve(6 * nb);
   for (int j = 0; j < nb; ++j) {
-    const std::string name = "f_ext[" + std::to_string(j) + "]";
+    const std::string name = input + "[" + std::to_string(j) + "]";
     const std::vector<double> wrench = vector_input(x[j], name, 6);
     out.insert(out.end(), wrench.begin(), wrench.end());
   }
@@ -132,8 +136,8 @@ std::vector<std::vector<double>> parse_sample(const std::string& line,
     const auto it = sample.find(in.name);
     if (it == sample.end())
       throw SampleError("missing input '" + in.name + "' (inputs: " + expected + ")");
-    // f_ext, the one matrix input: a list of wrenches (its columns)
-    values.push_back(in.shape == Argument::matrix ? wrenches_input(*it, in.cols)
+    // f_ext and f_frames, the matrix inputs: lists of wrenches (their columns)
+    values.push_back(in.shape == Argument::matrix ? wrenches_input(*it, in.name, in.cols)
                                                   : vector_input(*it, in.name, in.rows));
   }
   return values;
@@ -187,6 +191,18 @@ int run_eval(const EvalOptions& options) {
     if (!e.readings().empty()) throw UsageError(e.what());
     throw UsageError(std::string(e.what()) + "; the functions are:" + function_list(names, model));
   }
+  FunctionOptions function_options;
+  try {
+    for (const std::string& link : options.fext_frames)
+      function_options.fext_frames.push_back(names.frame(link));
+    function_options.contacts = names.contacts(options.contacts);
+    check_options(function, function_options);
+    if (function.kind == FunctionKind::forward_dynamics_contact ||
+        function.kind == FunctionKind::impulse_dynamics)
+      check_contacts(model, function_options.contacts);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
   // Derivatives: the analytical ones on the numeric path, in the tangent space (also the raw
   // ones where every joint is additive, so that the two are the same); the others (mass
   // matrix, frames, energies, ...) by the symbolic function on CasADi's virtual machine.
@@ -200,10 +216,14 @@ int run_eval(const EvalOptions& options) {
       return 1;
     }
   }
-  const std::vector<Argument> inputs = casadyn::inputs(model, function);
-  const std::vector<Argument> outputs = casadyn::outputs(model, function);
+  const std::vector<Argument> inputs = casadyn::inputs(model, function, function_options);
+  const std::vector<Argument> outputs = casadyn::outputs(model, function, function_options);
   casadi::Function symbolic;
-  if (!numeric) symbolic = SymbolicDynamics(model).function(function);
+  if (!numeric) {
+    SymbolicOptions symbolic_options;
+    symbolic_options.functions = function_options;
+    symbolic = SymbolicDynamics(model, symbolic_options).function(function);
+  }
 
   std::string line;
   std::vector<std::vector<double>> values;
@@ -213,7 +233,7 @@ int run_eval(const EvalOptions& options) {
       const std::vector<std::vector<double>> sample = parse_sample(line, inputs);
       if (!numeric) values = call(symbolic, sample);
       else if (derivative) evaluate_derivatives(model, data, function, sample, values);
-      else evaluate(model, data, function, sample, values);
+      else evaluate(model, data, function, sample, values, function_options);
       json answer = json::object();
       for (std::size_t k = 0; k < outputs.size(); ++k)
         answer[outputs[k].name] = output_json(outputs[k], values[k]);
@@ -238,6 +258,12 @@ Command add_eval(CLI::App& app) {
                    "Function name or KIND:FRAME[:derivatives] (docs/design.md catalogue)")
       ->required();
   eval->add_flag("--floating", options->floating, "Add a floating base (joint root_joint)");
+  eval->add_option("--fext-frames", options->fext_frames,
+                   "Links of the wrenches f_frames of *_fext_frames (world axes, at the link)")
+      ->delimiter(',');
+  eval->add_option("--contacts", options->contacts,
+                   "Contacts LINK:3d or LINK:6d of forward_dynamics_contact, impulse_dynamics")
+      ->delimiter(',');
   eval->add_option("--gravity", options->gravity, "Gravity in the world frame (default 0 0 -9.81)")
       ->expected(3);
   return {eval, [options] { return run_eval(*options); }};

@@ -1,5 +1,6 @@
 // `casadyn generate URDF --out DIR [--floating] [--functions LIST] [--frames LIST]
-// [--derivatives] [--no-compile] [--cflags FLAGS] [--prefix P]
+// [--derivatives] [--no-compile] [--cflags FLAGS] [--prefix P] [--fext-frames LIST] [--contacts
+// LIST]
 // [--max-instructions N]`: manifest.json, <robot>.c,
 // <robot>.h, lib<robot>.so and <function>.casadi in DIR (docs/design.md "Command line").
 #include <algorithm>
@@ -19,7 +20,7 @@ namespace casadyn::cli {
 namespace {
 
 struct GenerateCliOptions {
-  std::string urdf, out, functions, frames, prefix;
+  std::string urdf, out, functions, frames, prefix, fext_frames, contacts;
   std::string cflags;
   long long max_instructions = GenerateOptions().max_instructions;
   std::string derivatives_method = "analytical";
@@ -65,6 +66,8 @@ int run_generate(const GenerateCliOptions& o) {
   options.out_dir = o.out;
   options.functions = split_list(o.functions);
   options.frames = split_list(o.frames);
+  options.fext_frames = split_list(o.fext_frames);
+  options.contacts = split_list(o.contacts);
   options.derivatives = o.derivatives;
   options.compile = !o.no_compile;
   options.cse = !o.no_cse;
@@ -123,6 +126,11 @@ Command add_generate(CLI::App& app) {
                   "C compiler flags for every function (default: -O3, -O1/-O0 for large ones)")
       ->allow_extra_args(false);
   cmd->add_option("--prefix", o->prefix, "Prefix for every exported C symbol");
+  cmd->add_option("--fext-frames", o->fext_frames,
+                  "Comma-separated links of the wrenches f_frames of *_fext_frames");
+  cmd->add_option("--contacts", o->contacts,
+                  "Comma-separated contacts LINK:3d or LINK:6d (forward_dynamics_contact, "
+                  "impulse_dynamics)");
   cmd->add_option("--max-instructions", o->max_instructions,
                   "Refuse where the functions would total more instructions than this "
                   "(0: no limit)")

@@ -79,7 +79,14 @@ ALL_CHAINS = list(range(1, 61))
 # every frame kind.
 def pinocchio_functions() -> list[str]:
     return [k for k, e in catalogue().items()
-            if not e["per_frame"] and k not in ("integrate", "difference")]
+            if not e["per_frame"] and k not in ("integrate", "difference")
+            and not needs_function_options(e)]
+
+
+def needs_function_options(entry: dict) -> bool:
+    """A kind with an argument sized by a function option (f_frames by --fext-frames, lambda
+    by --contacts): the catalogue gives it 0 rows or columns without the option."""
+    return any(a["rows"] == 0 or a["cols"] == 0 for a in entry["inputs"] + entry["outputs"])
 
 
 def frame_kinds() -> list[str]:
@@ -416,13 +423,8 @@ class PinocchioRobot:
     def evaluate(self, function: str, s: dict, frame: str | None = None) -> np.ndarray:
         pin, m, d = self.pin, self.model, self.data
         q = self.q(s["q"])
-        if function in ("pose", "jacobian", "jacobian_local"):
-            fid = self.frame_id(frame)
-            if function == "pose":
-                pin.framesForwardKinematics(m, d, q)
-                return d.oMf[fid].homogeneous.copy()
-            ref = pin.LOCAL_WORLD_ALIGNED if function == "jacobian" else pin.LOCAL
-            return self.cols(pin.computeFrameJacobian(m, d, q, fid, ref))
+        if frame is not None:
+            return self.evaluate_frame(function, s, frame)
         v = self.v(s["v"]) if "v" in s else None
         if function == "inverse_dynamics":
             return self.vec(pin.rnea(m, d, q, v, self.v(s["a"])))
@@ -449,7 +451,47 @@ class PinocchioRobot:
             return np.array(pin.computePotentialEnergy(m, d, q))
         if function == "center_of_mass":
             return pin.centerOfMass(m, d, q, False).copy()
+        if function == "center_of_mass_velocity":
+            pin.centerOfMass(m, d, q, v, False)
+            return d.vcom[0].copy()
+        if function == "center_of_mass_jacobian":
+            return self.cols(pin.jacobianCenterOfMass(m, d, q, False))
+        if function == "centroidal_momentum":
+            return pin.computeCentroidalMomentum(m, d, q, v).vector.copy()
+        if function == "centroidal_momentum_matrix":
+            return self.cols(pin.computeCentroidalMap(m, d, q))
+        if function == "centroidal_momentum_matrix_dot":
+            # Pinocchio 4.1.0's computeCentroidalMapTimeVariation reads data.vcom[0] without
+            # computing it (centroidal.hxx; dccrba computes it): centerOfMass(q, v) sets it first
+            pin.centerOfMass(m, d, q, v, False)
+            pin.computeCentroidalMapTimeVariation(m, d, q, v)
+            return self.cols(d.dAg)
         raise KeyError(function)
+
+    def evaluate_frame(self, kind: str, s: dict, frame: str) -> np.ndarray:
+        """A frame kind at link `frame`: the unsuffixed kinds in LOCAL_WORLD_ALIGNED, the
+        _local ones in LOCAL (DESIGN.md); accelerations are the classical ones."""
+        pin, m, d = self.pin, self.model, self.data
+        q, fid = self.q(s["q"]), self.frame_id(frame)
+        ref = pin.LOCAL if kind.endswith("_local") else pin.LOCAL_WORLD_ALIGNED
+        base = kind[:-len("_local")] if kind.endswith("_local") else kind
+        if base == "pose":
+            pin.framesForwardKinematics(m, d, q)
+            return d.oMf[fid].homogeneous.copy()
+        if base == "jacobian":
+            return self.cols(pin.computeFrameJacobian(m, d, q, fid, ref))
+        v = self.v(s["v"])
+        if base == "velocity":
+            pin.forwardKinematics(m, d, q, v)
+            return pin.getFrameVelocity(m, d, fid, ref).vector.copy()
+        if base == "acceleration":
+            pin.forwardKinematics(m, d, q, v, self.v(s["a"]))
+            return pin.getFrameClassicalAcceleration(m, d, fid, ref).vector.copy()
+        if base == "jacobian_dot":
+            pin.computeJointJacobiansTimeVariation(m, d, q, v)
+            pin.updateFramePlacements(m, d)
+            return self.cols(pin.getFrameJacobianTimeVariation(m, d, fid, ref))
+        raise KeyError(kind)
 
     def tau(self, s: dict) -> np.ndarray:
         """A plausible torque for forward dynamics: Pinocchio's ID at the sample's a."""
@@ -568,7 +610,7 @@ def pinocchio_results(robot: Robot, n: int, seed: int = 1, all_frames: bool = Fa
     for frame in frames_to_check(pr.info, all_frames):
         for kind in frame_kinds():
             fn = frame_function(kind, frame)
-            ours = evaluate(robot.path, fn, [{"q": s["q"]} for s in samples], robot.floating)
+            ours = evaluate(robot.path, fn, [inputs_of(fn, s) for s in samples], robot.floating)
             theirs = [pr.evaluate(kind, s, frame) for s in samples]
             results.append(compare(robot.name, fn, "pinocchio",
                                    [o[output_of(kind)] for o in ours], theirs))

@@ -4,7 +4,8 @@
 
 namespace casadyn {
 template void evaluate(const Model&, Data<double>&, const FunctionName&,
-                       const std::vector<Vector<double>>&, std::vector<Vector<double>>&);
+                       const std::vector<Vector<double>>&, std::vector<Vector<double>>&,
+                       const FunctionOptions&);
 template void evaluate_derivatives(const Model&, Data<double>&, const FunctionName&,
                                    const std::vector<Vector<double>>&,
                                    std::vector<Vector<double>>&);

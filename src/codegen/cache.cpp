@@ -37,6 +37,8 @@ std::string cache_key(const Model& model, const GenerateOptions& options,
                         {"matrix_limit", options.default_matrix_derivative_limit},
                         {"max_instructions", options.max_instructions},
                         {"prefix", options.prefix},
+                        {"fext_frames", options.fext_frames},
+                        {"contacts", options.contacts},
                         {"compiler_command", options.compiler},
                         {"seed", options.seed},
                         {"tolerance", options.check_tolerance}};

@@ -79,7 +79,16 @@ double estimate(const Model& model, const TreeSize& t, const FunctionName& name,
       f = 220 * t.nv + 6.3 * t.sum_depth, inputs = 3 * coupling, ratio = 0.35;
       break;
     case K::forward_dynamics_fext:
+    case K::forward_dynamics_fext_frames:
       f = 220 * t.nv + 6.3 * t.sum_depth + 10 * t.nb, inputs = 3 * coupling, ratio = 0.4;
+      break;
+    case K::inverse_dynamics_fext_frames:
+      f = id + 40 * t.nb, inputs = 3 * coupling, ratio = 0.43;
+      break;
+    case K::forward_dynamics_contact:
+    case K::impulse_dynamics:  // CRBA, L^T D L, and per contact row a Jacobian and a solve
+      f = id + 20 * t.sum_depth + t.sum_depth2 + 6 * (200 * t.nv + 2 * t.sum_depth),
+      inputs = 3 * coupling, ratio = 0.6;
       break;
     case K::forward_dynamics_crba:
       f = id + 20 * t.sum_depth + t.sum_depth2, inputs = 3 * coupling, ratio = 0.39;
@@ -117,6 +126,30 @@ double estimate(const Model& model, const TreeSize& t, const FunctionName& name,
       ratio = name.kind == K::pose ? 0.55 : name.kind == K::jacobian ? 1.0 : 1.3;
       break;
     }
+    // Not fitted (generated only when named): forward kinematics to the frame's body and, for
+    // J-dot, a few times a Jacobian; the centroidal functions walk the whole tree.
+    case K::velocity:
+    case K::velocity_local:
+    case K::acceleration:
+    case K::acceleration_local:
+    case K::jacobian_dot:
+    case K::jacobian_dot_local: {
+      const int body = model.frames.at(std::size_t(name.frame)).body;
+      const double depth = body >= 0 ? t.depth[static_cast<std::size_t>(body)] : 0.0;
+      const bool dot = name.kind == K::jacobian_dot || name.kind == K::jacobian_dot_local;
+      f = 20 + (dot ? 200 : 90) * depth, inputs = 2 * depth, ratio = 1.3;
+      break;
+    }
+    case K::center_of_mass_velocity:
+    case K::centroidal_momentum:
+      f = 80 * t.nv, inputs = 2, ratio = 1;
+      break;
+    case K::center_of_mass_jacobian:
+    case K::centroidal_momentum_matrix:
+    case K::centroidal_momentum_matrix_dot:
+      f = (name.kind == K::centroidal_momentum_matrix_dot ? 400 : 150) * t.nv + 20 * t.sum_depth,
+      inputs = coupling, ratio = 1.3;
+      break;
   }
   if (name.derivative == DerivativeForm::none) return f;
   if (analytical && has_analytical_derivatives(model, name)) return analytical_estimate(t, name, f);

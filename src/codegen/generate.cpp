@@ -140,6 +140,7 @@ class Generator {
   void build_all() {
     SymbolicOptions symbolic;
     symbolic.cse = options_.cse;
+    symbolic.functions = function_options(model_, options_);
     symbolic.derivatives = options_.derivatives_method;
     const SymbolicDynamics dynamics(model_, symbolic);
     long long total_instructions = 0;  // of the functions kept so far
@@ -310,6 +311,8 @@ class Generator {
     manifest["cflags"] = options_.policy.cflags;
     manifest["cse"] = options_.cse;
     manifest["prefix"] = options_.prefix;
+    manifest["fext_frames"] = options_.fext_frames;
+    manifest["contacts"] = options_.contacts;
     manifest["casadi_version"] = casadi_version();
     manifest["compiler"] = compiler_;
     manifest["left_out"] = result_.left_out;
@@ -339,6 +342,19 @@ class Generator {
 
 }  // namespace
 
+FunctionOptions function_options(const Model& model, const GenerateOptions& options) {
+  const FunctionNames names(model);
+  FunctionOptions out;
+  for (const std::string& link : options.fext_frames) out.fext_frames.push_back(names.frame(link));
+  out.contacts = names.contacts(options.contacts);
+  try {
+    check_contacts(model, out.contacts);
+  } catch (const std::invalid_argument& e) {
+    throw FunctionNameError(e.what());
+  }
+  return out;
+}
+
 std::vector<FunctionName> generate_functions(const Model& model, const GenerateOptions& options) {
   const FunctionNames names(model);
   std::vector<FunctionName> base;
@@ -351,7 +367,13 @@ std::vector<FunctionName> generate_functions(const Model& model, const GenerateO
   auto add = [&](const FunctionName& f) {
     if (std::find(functions.begin(), functions.end(), f) == functions.end()) functions.push_back(f);
   };
+  const FunctionOptions function_options = casadyn::function_options(model, options);
   for (const FunctionName& f : base) {
+    try {
+      check_options(f, function_options);
+    } catch (const std::invalid_argument& e) {
+      throw FunctionNameError(e.what());
+    }
     add(f);
     if (options.derivatives && f.derivative == DerivativeForm::none)
       add({f.kind, f.frame, DerivativeForm::tangent});

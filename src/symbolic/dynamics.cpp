@@ -36,10 +36,10 @@ SymbolicDynamics::Expressions SymbolicDynamics::build(const FunctionName& f,
                                                       bool for_derivatives) const {
   const Model& m = model_;
   Expressions e;
-  const std::vector<std::vector<SX>> in = add_inputs(m, f, e);
+  const std::vector<std::vector<SX>> in = add_inputs(m, f, options_.functions, e);
   Data<SX> data(m);
   std::vector<std::vector<SX>> out;
-  evaluate(m, data, f.base(), in, out);
+  evaluate(m, data, f.base(), in, out, options_.functions);
   if (f.kind == FunctionKind::gravity) {
     // Composite moments are smaller with joint offsets, RNEA(q, 0, 0) without (the snake):
     // keep the smaller expression (of what will be built: g, or its Jacobian).
@@ -53,7 +53,7 @@ SymbolicDynamics::Expressions SymbolicDynamics::build(const FunctionName& f,
     };
     if (size(by_rnea[0]) < size(out[0])) out[0] = by_rnea[0];
   }
-  add_outputs(outputs(m, f.base()), out, e);
+  add_outputs(outputs(m, f.base(), options_.functions), out, e);
   return e;
 }
 
@@ -62,17 +62,19 @@ SymbolicDynamics::Expressions SymbolicDynamics::derivatives(const FunctionName& 
   const Expressions base = build(f, true);
   Expressions d;
   d.in_names = base.in_names, d.in = base.in, d.base_out = base.out;
-  const SX out = SX::vec(base.out.at(0));
   const bool inverse_dynamics =
       f.kind == FunctionKind::inverse_dynamics || f.kind == FunctionKind::inverse_dynamics_fext;
-  for (std::size_t i = 0; i < base.in.size(); ++i) {
-    d.out_names.push_back("d" + base.out_names[0] + "_d" + base.in_names[i]);
-    if (inverse_dynamics && base.in_names[i] == "a") {
-      // dtau/da = M: CRBA builds it in about half the nodes of differentiating RNEA
-      Data<SX> data(model_);
-      d.out.push_back(matrix(crba(model_, data, elements(base.in[0])), model_.nv, model_.nv));
-    } else {
-      d.out.push_back(SX::densify(SX::jacobian(out, SX::vec(base.in[i]))));
+  for (std::size_t o = 0; o < base.out.size(); ++o) {  // outputs outer, inputs inner
+    const SX out = SX::vec(base.out[o]);
+    for (std::size_t i = 0; i < base.in.size(); ++i) {
+      d.out_names.push_back("d" + base.out_names[o] + "_d" + base.in_names[i]);
+      if (inverse_dynamics && base.in_names[i] == "a") {
+        // dtau/da = M: CRBA builds it in about half the nodes of differentiating RNEA
+        Data<SX> data(model_);
+        d.out.push_back(matrix(crba(model_, data, elements(base.in[0])), model_.nv, model_.nv));
+      } else {
+        d.out.push_back(SX::densify(SX::jacobian(out, SX::vec(base.in[i]))));
+      }
     }
   }
   return d;
@@ -122,9 +124,10 @@ SymbolicDynamics::Expressions SymbolicDynamics::forward_dynamics_derivatives_by_
 
 // The symbols of f's inputs, into e as matrices and returned entry by entry (column-major).
 std::vector<std::vector<SX>> SymbolicDynamics::add_inputs(const Model& m, const FunctionName& f,
+                                                          const FunctionOptions& options,
                                                           Expressions& e) {
   std::vector<std::vector<SX>> in;
-  for (const Argument& arg : inputs(m, f)) {
+  for (const Argument& arg : inputs(m, f, options)) {
     e.in_names.push_back(arg.name);
     e.in.push_back(SX::sym(arg.name, arg.rows, arg.cols));
     in.push_back(elements(e.in.back()));
@@ -145,11 +148,11 @@ SymbolicDynamics::Expressions SymbolicDynamics::analytical_derivatives(
     const FunctionName& f) const {
   const Model& m = model_;
   Expressions d;
-  const std::vector<std::vector<SX>> in = add_inputs(m, f, d);
+  const std::vector<std::vector<SX>> in = add_inputs(m, f, options_.functions, d);
   Data<SX> data(m);
   std::vector<std::vector<SX>> out;
   evaluate_derivatives(m, data, f, in, out);
-  add_outputs(outputs(m, f), out, d);
+  add_outputs(outputs(m, f, options_.functions), out, d);
   return d;
 }
 
@@ -207,7 +210,8 @@ void SymbolicDynamics::to_tangent(const FunctionName& f, Expressions& d) const {
     }
     return B;
   };
-  const std::vector<Argument> ins = inputs(m, f.base()), outs = outputs(m, f.base());
+  const std::vector<Argument> ins = inputs(m, f.base(), options_.functions),
+                              outs = outputs(m, f.base(), options_.functions);
   for (std::size_t k = 0; k < d.out.size(); ++k) {  // outputs outer, inputs inner
     const std::size_t o = k / ins.size(), i = k % ins.size();
     if (ins[i].configuration) d.out[k] = SX::mtimes(d.out[k], blocks(d.in[i], false));

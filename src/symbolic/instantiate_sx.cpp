@@ -7,7 +7,8 @@
 namespace casadyn {
 CASADYN_ALGORITHMS(, casadi::SX)
 template void evaluate(const Model&, Data<casadi::SX>&, const FunctionName&,
-                       const std::vector<Vector<casadi::SX>>&, std::vector<Vector<casadi::SX>>&);
+                       const std::vector<Vector<casadi::SX>>&, std::vector<Vector<casadi::SX>>&,
+                       const FunctionOptions&);
 template void evaluate_derivatives(const Model&, Data<casadi::SX>&, const FunctionName&,
                                    const std::vector<Vector<casadi::SX>>&,
                                    std::vector<Vector<casadi::SX>>&);

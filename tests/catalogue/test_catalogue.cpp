@@ -83,11 +83,29 @@ TEST(FunctionNames, CollidingIdentifiersGetSuffixes) {
   EXPECT_EQ(robot_identifier("2dof"), "robot_2dof");
 }
 
-// Every function of the catalogue on this model, with inputs drawn by the sampler.
+// Every function of the catalogue on this model, with inputs drawn by the sampler; wrenches
+// at the first and the last frame for the *_fext_frames functions, and a 3d contact at a frame
+// of the last body for the contact functions (left out where that is rank-deficient).
 struct Call {
   FunctionName f;
   std::vector<std::vector<double>> in;
 };
+
+FunctionOptions call_options(const Model& model) {
+  FunctionOptions options;
+  options.fext_frames = {0, int(model.frames.size()) - 1};
+  for (int frame = int(model.frames.size()) - 1; frame >= 0; --frame)
+    if (model.frames[std::size_t(frame)].body == model.nb() - 1) {
+      options.contacts = {{frame, 3}};
+      break;
+    }
+  try {
+    check_contacts(model, options.contacts);
+  } catch (const std::invalid_argument&) {
+    options.contacts.clear();
+  }
+  return options;
+}
 
 std::vector<Call> every_call(const Model& model, test::Sampler& sampler) {
   std::vector<Call> calls;
@@ -96,7 +114,12 @@ std::vector<Call> every_call(const Model& model, test::Sampler& sampler) {
     const int frames = s.per_frame ? int(model.frames.size()) : 1;
     for (int frame = 0; frame < frames; frame += std::max(1, frames / 3)) {
       Call c{{s.kind, s.per_frame ? frame : -1, DerivativeForm::none}, {}};
-      for (const Argument& arg : inputs(model, c.f))
+      try {
+        check_options(c.f, call_options(model));
+      } catch (const std::invalid_argument&) {
+        continue;  // no contact for this model
+      }
+      for (const Argument& arg : inputs(model, c.f, call_options(model)))
         c.in.push_back(arg.configuration ? sampler.q() : sampler.vector(arg.numel()));
       calls.push_back(std::move(c));
     }
@@ -112,8 +135,8 @@ TEST_P(CatalogueOnRobots, OutputsHaveTheirShapes) {
   Data<double> data(model);
   std::vector<std::vector<double>> out;
   for (const Call& c : every_call(model, sampler)) {
-    evaluate(model, data, c.f, c.in, out);
-    const std::vector<Argument> outs = outputs(model, c.f);
+    evaluate(model, data, c.f, c.in, out, call_options(model));
+    const std::vector<Argument> outs = outputs(model, c.f, call_options(model));
     ASSERT_EQ(out.size(), outs.size());
     for (std::size_t k = 0; k < outs.size(); ++k) EXPECT_EQ(int(out[k].size()), outs[k].numel());
   }
@@ -131,9 +154,9 @@ TEST_P(CatalogueOnRobots, InterleavedOnOneDataEqualsFreshData) {
   for (int round = 0; round < 2; ++round) {
     std::shuffle(calls.begin(), calls.end(), shuffle);
     for (const Call& c : calls) {
-      evaluate(model, shared, c.f, c.in, got);
+      evaluate(model, shared, c.f, c.in, got, call_options(model));
       Data<double> fresh(model);
-      evaluate(model, fresh, c.f, c.in, want);
+      evaluate(model, fresh, c.f, c.in, want, call_options(model));
       const FunctionNames names(model);
       for (std::size_t k = 0; k < want.size(); ++k)
         EXPECT_EQ(got[k], want[k]) << names.spelled(c.f);

@@ -4,6 +4,8 @@ On tests/models/names.urdf: links foo and local_foo make `jacobian_local_foo` re
 both commands refuse it (exit 2) listing both KIND:FRAME readings, and both accept the two
 spellings, with the same values from the numeric path (`eval`) and the generated functions.
 Links a-b and a_b share a C identifier: the later gets a_b_2, in the manifest's frames.
+Links foo and dot_foo make `jacobian_dot_foo` read two ways (jacobian_dot at foo, jacobian at
+dot_foo), and `velocity_local_foo` likewise.
 """
 import json
 import os
@@ -112,3 +114,30 @@ def test_eval_answers_every_derivative():
                 {"q": (q + s * e).tolist()}) + "\n").stdout)[out]).flatten(order="F") for s in (1, -1))
             columns.append((plus - minus) / (2 * h))
         np.testing.assert_allclose(dq, np.array(columns).T, atol=1e-7, err_msg=name)
+
+
+@pytest.mark.parametrize("name,readings", [
+    ("jacobian_dot_foo", ["jacobian:dot_foo", "jacobian_dot:foo"]),
+    ("velocity_local_foo", ["velocity:local_foo", "velocity_local:foo"]),
+    ("jacobian_dot_local_foo", ["jacobian_dot:local_foo", "jacobian_dot_local:foo"]),
+])
+def test_frame_kinematics_prefixes_are_ambiguous_where_links_make_them(name, readings):
+    r = casadyn("eval", URDF, "--function", name, stdin="")
+    assert r.returncode == 2, r.stderr
+    assert "reads more than one way" in r.stderr
+    for reading in readings:
+        assert reading in r.stderr
+
+
+def test_jacobian_dot_spellings_are_two_functions():
+    sample = json.dumps({"q": Q, "v": [0.3, -0.2]}) + "\n"
+    outputs = {}
+    for spelling in ("jacobian:dot_foo", "jacobian_dot:foo", "jacobian_dot_local:foo:derivatives"):
+        r = casadyn("eval", URDF, "--function", spelling, stdin=sample if "dot:" in spelling or
+                    "derivatives" in spelling else json.dumps({"q": Q}) + "\n")
+        assert r.returncode == 0, r.stderr
+        outputs[spelling] = json.loads(r.stdout)
+    assert list(outputs["jacobian:dot_foo"]) == ["J"]
+    assert list(outputs["jacobian_dot:foo"]) == ["dJ"]
+    # and the derivatives of a frame kinematics function (CasADi's AD)
+    assert sorted(outputs["jacobian_dot_local:foo:derivatives"]) == ["ddJ_dq", "ddJ_dv"]

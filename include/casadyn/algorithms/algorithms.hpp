@@ -106,6 +106,96 @@ template <class Scalar>
 const Vector<Scalar>& frame_jacobian(const Model& model, Data<Scalar>& data,
                                      const Vector<Scalar>& q, int frame, JacobianFrame axes);
 
+// Forward kinematics to second order (frame_kinematics.hxx): the poses, and per body the world
+// velocity data.ov and (with a) the world acceleration without gravity data.oa_kinematic,
+// spatial, about the world origin; data.oJ the world joint axes.
+template <class Scalar>
+void forward_kinematics(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
+                        const Vector<Scalar>& v);
+template <class Scalar>
+void forward_kinematics(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
+                        const Vector<Scalar>& v, const Vector<Scalar>& a);
+
+// The frame's twist [linear velocity of its origin; angular velocity], world axes (Pinocchio's
+// LOCAL_WORLD_ALIGNED) or frame axes (LOCAL). After forward_kinematics(q, v, ...).
+template <class Scalar>
+Motion<Scalar> frame_velocity(const Model& model, const Data<Scalar>& data, int frame,
+                              JacobianFrame axes);
+
+// The frame's classical acceleration [acceleration of its origin; angular acceleration],
+// axes as frame_velocity. After forward_kinematics(q, v, &a).
+template <class Scalar>
+Motion<Scalar> frame_classical_acceleration(const Model& model, const Data<Scalar>& data, int frame,
+                                            JacobianFrame axes);
+
+// dJ/dt along v of frame_jacobian(q, frame, axes): data.dJ (6 x nv, column-major). With J,
+// J a + dJ v is the classical acceleration (world axes) or the spatial one (frame axes).
+template <class Scalar>
+const Vector<Scalar>& frame_jacobian_time_variation(const Model& model, Data<Scalar>& data,
+                                                    const Vector<Scalar>& q,
+                                                    const Vector<Scalar>& v, int frame,
+                                                    JacobianFrame axes);
+
+// The velocity of the centre of mass (moving bodies), world frame.
+template <class Scalar>
+Vec3<Scalar> center_of_mass_velocity(const Model& model, Data<Scalar>& data,
+                                     const Vector<Scalar>& q, const Vector<Scalar>& v);
+
+// d com / dq (3 x nv, tangent space): data.Jcom.
+template <class Scalar>
+const Vector<Scalar>& center_of_mass_jacobian(const Model& model, Data<Scalar>& data,
+                                              const Vector<Scalar>& q);
+
+// The centroidal momentum [linear; angular] about the CoM, world axes: Ag(q) v.
+template <class Scalar>
+Force<Scalar> centroidal_momentum(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
+                                  const Vector<Scalar>& v);
+
+// The centroidal momentum matrix Ag (6 x nv): data.Ag.
+template <class Scalar>
+const Vector<Scalar>& centroidal_momentum_matrix(const Model& model, Data<Scalar>& data,
+                                                 const Vector<Scalar>& q);
+
+// dAg/dt along v (6 x nv), Pinocchio's dccrba / computeCentroidalMapTimeVariation: data.dAg;
+// d/dt (Ag v) = Ag a + dAg v.
+template <class Scalar>
+const Vector<Scalar>& centroidal_momentum_matrix_dot(const Model& model, Data<Scalar>& data,
+                                                     const Vector<Scalar>& q,
+                                                     const Vector<Scalar>& v);
+
+// A contact (forward_dynamics_contact, impulse_dynamics): dim 3 holds the frame origin's
+// linear motion, dim 6 the whole frame's (world axes).
+struct Contact {
+  int frame = 0;
+  int dim = 3;
+};
+
+// Contact-constrained forward dynamics (contact.hxx): a (data.ddq) and the contact forces
+// data.lambda_c (m, the contacts' rows in order, world axes; a 6d one [f; n], n about the frame
+// origin) with J a + J-dot v = 0 and M a + b = tau + J^T lambda. On double, contact rows that
+// are dependent at q throw NumericError.
+template <class Scalar>
+const Vector<Scalar>& forward_dynamics_contact(const Model& model, Data<Scalar>& data,
+                                               const Vector<Scalar>& q, const Vector<Scalar>& v,
+                                               const Vector<Scalar>& tau,
+                                               const std::vector<Contact>& contacts);
+
+// Impulse dynamics at an impact (restitution 0): v_plus (data.v_plus) and the impulses
+// data.lambda_c with J v_plus = 0 and M (v_plus - v) = J^T impulse.
+template <class Scalar>
+const Vector<Scalar>& impulse_dynamics(const Model& model, Data<Scalar>& data,
+                                       const Vector<Scalar>& q, const Vector<Scalar>& v,
+                                       const std::vector<Contact>& contacts);
+
+// Wrenches at frames as f_ext: column j of f_frames (6 x k) is the wrench [f; n] at frame
+// frames[j], world axes, n about the frame origin; the result (data.f_ext_of_frames, 6 x nb)
+// holds each body's sum of them in its frame about its origin. Runs forward_kinematics(q).
+template <class Scalar>
+const Vector<Scalar>& body_wrenches_of_frame_wrenches(const Model& model, Data<Scalar>& data,
+                                                      const Vector<Scalar>& q,
+                                                      const std::vector<int>& frames,
+                                                      const Vector<Scalar>& f_frames);
+
 }  // namespace casadyn
 
 #include "casadyn/algorithms/instantiate.hpp"

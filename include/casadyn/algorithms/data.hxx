@@ -36,6 +36,7 @@ Data<Scalar>::Data(const Model& model) {
   Jw.resize(nv), dJw.resize(nv);
   ov.resize(nb), oa.resize(nb), oF.resize(nb), oYcrb.resize(nb), doYcrb.resize(nb);
   oJ.resize(nv), dVdq.resize(nv), dAdq.resize(nv), dAdv.resize(nv);
+  oa_kinematic.resize(nb), oYcrb_dot.resize(nb);
   tau.assign(nv, Scalar(0.0)), ddq.assign(nv, Scalar(0.0)), bias.assign(nv, Scalar(0.0));
   // M and C (nv x nv) are sized by their first use (crba, coriolis_matrix): a 20 000-dof
   // chain's 3 GB each must not come with every Data, e.g. for inverse dynamics alone.

@@ -36,7 +36,37 @@
                                                    const Vector<Scalar>&, const Vector<Scalar>&);  \
   EXTERN template Transform<Scalar> frame_pose(const Model&, const Data<Scalar>&, int);            \
   EXTERN template const Vector<Scalar>& frame_jacobian(const Model&, Data<Scalar>&,                \
-                                                       const Vector<Scalar>&, int, JacobianFrame);
+                                                       const Vector<Scalar>&, int, JacobianFrame); \
+  EXTERN template void forward_kinematics(const Model&, Data<Scalar>&, const Vector<Scalar>&,      \
+                                          const Vector<Scalar>&);                                  \
+  EXTERN template void forward_kinematics(const Model&, Data<Scalar>&, const Vector<Scalar>&,      \
+                                          const Vector<Scalar>&, const Vector<Scalar>&);           \
+  EXTERN template Motion<Scalar> frame_velocity(const Model&, const Data<Scalar>&, int,            \
+                                                JacobianFrame);                                    \
+  EXTERN template Motion<Scalar> frame_classical_acceleration(const Model&, const Data<Scalar>&,   \
+                                                              int, JacobianFrame);                 \
+  EXTERN template const Vector<Scalar>& frame_jacobian_time_variation(                             \
+      const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&, int,              \
+      JacobianFrame);                                                                              \
+  EXTERN template Vec3<Scalar> center_of_mass_velocity(                                            \
+      const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&);                  \
+  EXTERN template const Vector<Scalar>& center_of_mass_jacobian(const Model&, Data<Scalar>&,       \
+                                                                const Vector<Scalar>&);            \
+  EXTERN template Force<Scalar> centroidal_momentum(const Model&, Data<Scalar>&,                   \
+                                                    const Vector<Scalar>&, const Vector<Scalar>&); \
+  EXTERN template const Vector<Scalar>& centroidal_momentum_matrix(const Model&, Data<Scalar>&,    \
+                                                                   const Vector<Scalar>&);         \
+  EXTERN template const Vector<Scalar>& centroidal_momentum_matrix_dot(                            \
+      const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&);                  \
+  EXTERN template const Vector<Scalar>& body_wrenches_of_frame_wrenches(                           \
+      const Model&, Data<Scalar>&, const Vector<Scalar>&, const std::vector<int>&,                 \
+      const Vector<Scalar>&);                                                                      \
+  EXTERN template const Vector<Scalar>& forward_dynamics_contact(                                  \
+      const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&,                   \
+      const Vector<Scalar>&, const std::vector<Contact>&);                                         \
+  EXTERN template const Vector<Scalar>& impulse_dynamics(                                          \
+      const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&,                   \
+      const std::vector<Contact>&);
 
 namespace casadyn {
 CASADYN_ALGORITHMS(extern, double)

@@ -37,13 +37,46 @@ enum class FunctionKind {
   pose,
   jacobian,
   jacobian_local,
+  velocity,
+  velocity_local,
+  acceleration,
+  acceleration_local,
+  jacobian_dot,
+  jacobian_dot_local,
+  center_of_mass_velocity,
+  center_of_mass_jacobian,
+  centroidal_momentum,
+  centroidal_momentum_matrix,
+  centroidal_momentum_matrix_dot,
+  inverse_dynamics_fext_frames,
+  forward_dynamics_fext_frames,
+  forward_dynamics_contact,
+  impulse_dynamics,
 };
 
-// A size in terms of the model: a constant, or nq, nv, nb.
+// The function options (docs/design.md "Function catalogue"): what some functions take
+// besides the model, the same for every function of a run.
+struct FunctionOptions {
+  // The frames (indices in Model::frames) of f_frames' columns, in order (--fext-frames).
+  std::vector<int> fext_frames;
+  // The contacts of forward_dynamics_contact and impulse_dynamics, in order (--contacts).
+  std::vector<Contact> contacts;
+  int contact_rows() const;  // m: 3 per 3d contact, 6 per 6d one
+};
+
+// Throws std::invalid_argument where the contacts' rows are dependent for the model (two 6d
+// contacts on one body, a contact on a link fixed to the world, ...): J M^-1 J^T is singular
+// at a generic configuration.
+void check_contacts(const Model& model, const std::vector<Contact>& contacts);
+
+struct FunctionOptions;
+
+// A size in terms of the model: a constant, or nq, nv, nb, the number of fext frames, the
+// contact rows.
 struct Dim {
-  enum Of { constant, nq, nv, nb } of = constant;
+  enum Of { constant, nq, nv, nb, fext_frames, contact_rows } of = constant;
   int value = 1;  // for constant
-  int resolve(const Model& model) const;
+  int resolve(const Model& model, const FunctionOptions& options = {}) const;
 };
 
 // An input or output of a catalogue function, its shape in the model's terms.
@@ -101,8 +134,13 @@ std::vector<FunctionName> default_dynamics_functions();
 // output per (output, input) pair, outputs outer, named d<out>_d<in>, rows = the output's
 // entries, columns = the input's entries; in the tangent form nv for a configuration (columns
 // for q, q0, q1, rows for q_next).
-std::vector<Argument> inputs(const Model& model, const FunctionName& f);
-std::vector<Argument> outputs(const Model& model, const FunctionName& f);
+std::vector<Argument> inputs(const Model& model, const FunctionName& f,
+                             const FunctionOptions& options = {});
+std::vector<Argument> outputs(const Model& model, const FunctionName& f,
+                              const FunctionOptions& options = {});
+
+// Throws std::invalid_argument where f needs an option that `options` lacks (the fext frames).
+void check_options(const FunctionName& f, const FunctionOptions& options);
 
 // Evaluates the base function (f.derivative is ignored): `in` holds the inputs in catalogue
 // order, each column-major of its size; `out` receives the outputs likewise (resized; on double
@@ -111,10 +149,12 @@ std::vector<Argument> outputs(const Model& model, const FunctionName& f);
 // model is singular.
 template <class Scalar>
 void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
-              const std::vector<Vector<Scalar>>& in, std::vector<Vector<Scalar>>& out);
+              const std::vector<Vector<Scalar>>& in, std::vector<Vector<Scalar>>& out,
+              const FunctionOptions& options = {});
 
 extern template void evaluate(const Model&, Data<double>&, const FunctionName&,
-                              const std::vector<Vector<double>>&, std::vector<Vector<double>>&);
+                              const std::vector<Vector<double>>&, std::vector<Vector<double>>&,
+                              const FunctionOptions&);
 
 // Whether a kind has analytical derivatives (catalogue/derivatives.hxx): inverse and forward
 // dynamics (and _fext), coriolis, gravity. Others are differentiated by CasADi's AD.

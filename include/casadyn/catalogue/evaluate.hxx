@@ -21,13 +21,27 @@ void assign_pose(const Transform<Scalar>& X, Vector<Scalar>& T) {
   T[15] = Scalar(1.0);
 }
 
+// [linear; angular]
+template <class Scalar>
+void assign_motion(const Motion<Scalar>& m, Vector<Scalar>& y) {
+  y.assign({m.lin[0], m.lin[1], m.lin[2], m.ang[0], m.ang[1], m.ang[2]});
+}
+
+// The unsuffixed frame kinds are in world axes (LOCAL_WORLD_ALIGNED), the _local ones in the
+// frame's.
+inline JacobianFrame axes_of(bool world) {
+  return world ? JacobianFrame::world : JacobianFrame::local;
+}
+
 }  // namespace detail
 
 template <class Scalar>
 void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
-              const std::vector<Vector<Scalar>>& in, std::vector<Vector<Scalar>>& out) {
+              const std::vector<Vector<Scalar>>& in, std::vector<Vector<Scalar>>& out,
+              const FunctionOptions& options) {
   const FunctionSpec& s = f.spec();
   detail::check_size("inputs", in.size(), int(s.inputs.size()));
+  check_options(f, options);
   if (s.needs_forward_dynamics) model.require_forward_dynamics();
   out.resize(s.outputs.size());
   Vector<Scalar>& y = out[0];
@@ -86,6 +100,60 @@ void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
       y = frame_jacobian(model, data, in[0], f.frame, axes);
       break;
     }
+    case K::velocity:
+    case K::velocity_local:
+      forward_kinematics(model, data, in[0], in[1]);
+      detail::assign_motion(
+          frame_velocity(model, data, f.frame, detail::axes_of(f.kind == K::velocity)), y);
+      break;
+    case K::acceleration:
+    case K::acceleration_local:
+      forward_kinematics(model, data, in[0], in[1], in[2]);
+      detail::assign_motion(frame_classical_acceleration(
+                                model, data, f.frame, detail::axes_of(f.kind == K::acceleration)),
+                            y);
+      break;
+    case K::jacobian_dot:
+    case K::jacobian_dot_local:
+      y = frame_jacobian_time_variation(model, data, in[0], in[1], f.frame,
+                                        detail::axes_of(f.kind == K::jacobian_dot));
+      break;
+    case K::center_of_mass_velocity: {
+      const Vec3<Scalar> vcom = center_of_mass_velocity(model, data, in[0], in[1]);
+      y.assign({vcom[0], vcom[1], vcom[2]});
+      break;
+    }
+    case K::center_of_mass_jacobian:
+      y = center_of_mass_jacobian(model, data, in[0]);
+      break;
+    case K::centroidal_momentum: {
+      const Force<Scalar> h = centroidal_momentum(model, data, in[0], in[1]);
+      y.assign({h.lin[0], h.lin[1], h.lin[2], h.ang[0], h.ang[1], h.ang[2]});
+      break;
+    }
+    case K::centroidal_momentum_matrix:
+      y = centroidal_momentum_matrix(model, data, in[0]);
+      break;
+    case K::centroidal_momentum_matrix_dot:
+      y = centroidal_momentum_matrix_dot(model, data, in[0], in[1]);
+      break;
+    case K::inverse_dynamics_fext_frames:
+    case K::forward_dynamics_fext_frames: {
+      const Vector<Scalar>& f_bodies =
+          body_wrenches_of_frame_wrenches(model, data, in[0], options.fext_frames, in[3]);
+      y = f.kind == K::inverse_dynamics_fext_frames
+              ? rnea(model, data, in[0], in[1], in[2], &f_bodies)
+              : aba(model, data, in[0], in[1], in[2], &f_bodies);
+      break;
+    }
+    case K::forward_dynamics_contact:
+      y = forward_dynamics_contact(model, data, in[0], in[1], in[2], options.contacts);
+      out[1] = data.lambda_c;
+      break;
+    case K::impulse_dynamics:
+      y = impulse_dynamics(model, data, in[0], in[1], options.contacts);
+      out[1] = data.lambda_c;
+      break;
   }
 }
 

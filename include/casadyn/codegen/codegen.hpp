@@ -32,6 +32,10 @@ struct GenerateOptions {
   // Link names whose pose_/jacobian_/jacobian_local_ functions are added. Empty: the leaf
   // links where `functions` is empty, none otherwise.
   std::vector<std::string> frames;
+  // Function options: the links of f_frames' wrenches (*_fext_frames; --fext-frames).
+  std::vector<std::string> fext_frames;
+  // The contacts LINK:3d / LINK:6d of forward_dynamics_contact, impulse_dynamics (--contacts).
+  std::vector<std::string> contacts;
   bool derivatives = false;  // also <name>_derivatives for every function
   bool compile = true;       // lib<robot>.so, loaded back and checked
   bool cse = true;           // CasADi's common subexpression elimination on every function
@@ -101,8 +105,13 @@ GenerateResult generate(const Model& model, const GenerateOptions& options,
                         const GenerateProgress& progress = {});
 
 // The functions generate() would build for these options (before the size limits). Throws
-// FunctionNameError for an unknown or ambiguous function name or an unknown link.
+// FunctionNameError for an unknown or ambiguous function name, an unknown link, or a function
+// whose options are missing (a *_fext_frames function without fext_frames).
 std::vector<FunctionName> generate_functions(const Model& model, const GenerateOptions& options);
+
+// The function options of a run: fext_frames as frame indices, the contacts parsed. Throws
+// FunctionNameError for an unknown link, a bad contact or rank-deficient contacts.
+FunctionOptions function_options(const Model& model, const GenerateOptions& options);
 
 // SHA-256 of a byte string, lowercase hex.
 std::string sha256_hex(const std::string& bytes);

@@ -13,7 +13,7 @@ namespace casadyn {
 CASADYN_ALGORITHMS(extern, casadi::SX)
 extern template void evaluate(const Model&, Data<casadi::SX>&, const FunctionName&,
                               const std::vector<Vector<casadi::SX>>&,
-                              std::vector<Vector<casadi::SX>>&);
+                              std::vector<Vector<casadi::SX>>&, const FunctionOptions&);
 extern template void evaluate_derivatives(const Model&, Data<casadi::SX>&, const FunctionName&,
                                           const std::vector<Vector<casadi::SX>>&,
                                           std::vector<Vector<casadi::SX>>&);

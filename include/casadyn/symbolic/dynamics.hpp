@@ -25,6 +25,7 @@ enum class DerivativesMethod { analytical, ad };
 struct SymbolicOptions {
   bool cse = true;  // CasADi's common subexpression elimination on every function
   DerivativesMethod derivatives = DerivativesMethod::analytical;
+  FunctionOptions functions;  // the function options of every function built (fext frames)
 };
 
 class SymbolicDynamics {
@@ -54,6 +55,7 @@ class SymbolicDynamics {
  private:
   struct Expressions;
   static std::vector<std::vector<casadi::SX>> add_inputs(const Model& m, const FunctionName& f,
+                                                         const FunctionOptions& options,
                                                          Expressions& e);
   static void add_outputs(const std::vector<Argument>& outs,
                           const std::vector<std::vector<casadi::SX>>& out, Expressions& e);

@@ -1,0 +1,153 @@
+// Forward kinematics to second order and the frame quantities built on it: frame velocities,
+// classical accelerations and Jacobian time variations (Pinocchio's getFrameVelocity,
+// getFrameClassicalAcceleration, getFrameJacobianTimeVariation), in world axes at the frame
+// origin (LOCAL_WORLD_ALIGNED) or in the frame's axes (LOCAL). Everything is computed in the
+// world frame, where a joint axis moves as d/dt oJ = ov x oJ (S is constant in the child frame
+// for every joint kind, model/jcalc.hxx).
+#pragma once
+
+#include "casadyn/algorithms/algorithms.hpp"
+#include "casadyn/algorithms/checks.hpp"
+#include "casadyn/algorithms/kinematics.hxx"
+
+namespace casadyn {
+
+namespace detail {
+
+// a may be null: velocities only.
+template <class Scalar>
+void forward_kinematics(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
+                        const Vector<Scalar>& v, const Vector<Scalar>* a) {
+  casadyn::forward_kinematics(model, data, q);
+  detail::check_size("v", v.size(), model.nv);
+  if (a) detail::check_size("a", a->size(), model.nv);
+  for (int i = 0; i < model.nb(); ++i) {
+    const JointModel& joint = model.bodies[i].joint;
+    const int parent = model.bodies[i].parent;
+    // ov_i = ov_parent + oJ vJ, oJ = 0X_i S
+    Motion<Scalar>& ov = data.ov[i] = parent < 0 ? Motion<Scalar>() : data.ov[parent];
+    for (int k = 0; k < joint.nv; ++k) {
+      const int c = joint.idx_v + k;
+      data.oJ[c] = data.X_world_body[i].act(data.S[i][k]);
+      ov += v[c] * data.oJ[c];
+    }
+    if (!a) continue;
+    // oa_i = oa_parent + oJ aJ + (ov_i x oJ) vJ
+    Motion<Scalar>& oa = data.oa_kinematic[i] =
+        parent < 0 ? Motion<Scalar>() : data.oa_kinematic[parent];
+    for (int k = 0; k < joint.nv; ++k) {
+      const int c = joint.idx_v + k;
+      oa += (*a)[c] * data.oJ[c] + v[c] * cross_motion(ov, data.oJ[c]);
+    }
+  }
+}
+
+// A 3-vector pair in world axes, in the frame's axes where asked.
+template <class Scalar>
+Motion<Scalar> in_axes(const Motion<Scalar>& m, const Mat3<Scalar>& R_world_frame,
+                       JacobianFrame axes) {
+  if (axes == JacobianFrame::world) return m;
+  return {R_world_frame.transpose_times(m.lin), R_world_frame.transpose_times(m.ang)};
+}
+
+// The velocity of the frame origin p and the angular velocity, world axes.
+template <class Scalar>
+Motion<Scalar> point_velocity(const Motion<Scalar>& ov, const Vec3<Scalar>& p) {
+  return {ov.lin + cross(ov.ang, p), ov.ang};
+}
+
+}  // namespace detail
+
+template <class Scalar>
+void forward_kinematics(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
+                        const Vector<Scalar>& v) {
+  detail::forward_kinematics(model, data, q, v, static_cast<const Vector<Scalar>*>(nullptr));
+}
+
+template <class Scalar>
+void forward_kinematics(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
+                        const Vector<Scalar>& v, const Vector<Scalar>& a) {
+  detail::forward_kinematics(model, data, q, v, &a);
+}
+
+template <class Scalar>
+Motion<Scalar> frame_velocity(const Model& model, const Data<Scalar>& data, int frame,
+                              JacobianFrame axes) {
+  const int body = model.frames.at(frame).body;
+  if (body < 0) return {};
+  const Transform<Scalar> X = frame_pose(model, data, frame);
+  return detail::in_axes(detail::point_velocity(data.ov[body], X.p), X.R, axes);
+}
+
+template <class Scalar>
+Motion<Scalar> frame_classical_acceleration(const Model& model, const Data<Scalar>& data,
+                                            int frame, JacobianFrame axes) {
+  const int body = model.frames.at(frame).body;
+  if (body < 0) return {};
+  const Transform<Scalar> X = frame_pose(model, data, frame);
+  const Motion<Scalar>& ov = data.ov[body];
+  const Motion<Scalar>& oa = data.oa_kinematic[body];
+  // d/dt (ov.lin + ov.ang x p) = oa.lin + oa.ang x p + ov.ang x pdot
+  const Vec3<Scalar> pdot = ov.lin + cross(ov.ang, X.p);
+  const Motion<Scalar> classical{oa.lin + cross(oa.ang, X.p) + cross(ov.ang, pdot), oa.ang};
+  return detail::in_axes(classical, X.R, axes);
+}
+
+template <class Scalar>
+const Vector<Scalar>& frame_jacobian_time_variation(const Model& model, Data<Scalar>& data,
+                                                    const Vector<Scalar>& q,
+                                                    const Vector<Scalar>& v, int frame,
+                                                    JacobianFrame axes) {
+  forward_kinematics(model, data, q, v);
+  data.dJ.assign(std::size_t(6) * model.nv, Scalar(0.0));
+  const int body = model.frames.at(frame).body;
+  if (body < 0) return data.dJ;
+  const Transform<Scalar> X = frame_pose(model, data, frame);
+  const Vec3<Scalar>& p = X.p;
+  const Vec3<Scalar>& w = data.ov[body].ang;      // the frame's angular velocity
+  const Vec3<Scalar> pdot = data.ov[body].lin + cross(w, p);
+  for (int j = body; j >= 0; j = model.bodies[j].parent) {
+    const JointModel& joint = model.bodies[j].joint;
+    for (int k = 0; k < joint.nv; ++k) {
+      const int c = joint.idx_v + k;
+      const Motion<Scalar>& s = data.oJ[c];
+      const Motion<Scalar> ds = cross_motion(data.ov[j], s);  // d/dt oJ = ov_j x oJ
+      // the world-axes column [s.lin + s.ang x p; s.ang] and its rate
+      const Motion<Scalar> J{s.lin + cross(s.ang, p), s.ang};
+      Motion<Scalar> dJ{ds.lin + cross(ds.ang, p) + cross(s.ang, pdot), ds.ang};
+      // frame axes: d/dt (R^T x) = R^T (dx/dt - w x x)
+      if (axes == JacobianFrame::local)
+        dJ = detail::in_axes(Motion<Scalar>{dJ.lin - cross(w, J.lin), dJ.ang - cross(w, J.ang)},
+                             X.R, axes);
+      Scalar* column = data.dJ.data() + 6 * c;
+      for (int r = 0; r < 6; ++r) column[r] = dJ[r];
+    }
+  }
+  return data.dJ;
+}
+
+template <class Scalar>
+const Vector<Scalar>& body_wrenches_of_frame_wrenches(const Model& model, Data<Scalar>& data,
+                                                      const Vector<Scalar>& q,
+                                                      const std::vector<int>& frames,
+                                                      const Vector<Scalar>& f_frames) {
+  detail::check_size("f_frames", f_frames.size(), 6 * int(frames.size()));
+  forward_kinematics(model, data, q);
+  data.f_ext_of_frames.assign(std::size_t(6) * model.nb(), Scalar(0.0));
+  for (std::size_t j = 0; j < frames.size(); ++j) {
+    const int body = model.frames.at(frames[j]).body;
+    if (body < 0) continue;  // on a link fixed to the world: no joint feels it
+    const Scalar* w = f_frames.data() + 6 * j;
+    // [f; n] at the frame origin p, world axes: about the world origin n + p x f, then in the
+    // body's frame about its origin
+    const Vec3<Scalar> f{w[0], w[1], w[2]};
+    const Vec3<Scalar> n = Vec3<Scalar>{w[3], w[4], w[5]} + cross(frame_pose(model, data,
+                                                                             frames[j]).p, f);
+    const Force<Scalar> f_body = data.X_world_body[body].act_inv(Force<Scalar>{f, n});
+    Scalar* column = data.f_ext_of_frames.data() + 6 * body;
+    for (int r = 0; r < 6; ++r) column[r] = column[r] + f_body[r];
+  }
+  return data.f_ext_of_frames;
+}
+
+}  // namespace casadyn
