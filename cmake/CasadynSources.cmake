@@ -4,6 +4,7 @@
 # source file is added to this list.
 get_filename_component(_casadyn_root "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
 set(CASADYN_CORE_SOURCES
+  ${_casadyn_root}/src/algorithms/base_parameters.cpp
   ${_casadyn_root}/src/algorithms/instantiate.cpp
   ${_casadyn_root}/src/catalogue/catalogue.cpp
   ${_casadyn_root}/src/catalogue/instantiate.cpp

@@ -77,9 +77,14 @@ ALL_CHAINS = list(range(1, 61))
 # What pinocchio_results compares, from casadyn's catalogue: every frame-less function but
 # integrate and difference (tests/peers/test_pinocchio_configuration.py compares those), and
 # every frame kind.
+# The functions of inertial parameters (pi, theta inputs) and the base regressor are compared
+# in tests/peers/test_pinocchio_regressor.py.
+PARAMETER_FUNCTIONS = ("base_regressor", "pseudo_inertia", "inertial_parameters_from_log_cholesky")
+
+
 def pinocchio_functions() -> list[str]:
     return [k for k, e in catalogue().items()
-            if not e["per_frame"] and k not in ("integrate", "difference")]
+            if not e["per_frame"] and k not in ("integrate", "difference", *PARAMETER_FUNCTIONS)]
 
 
 def frame_kinds() -> list[str]:
@@ -449,7 +454,44 @@ class PinocchioRobot:
             return np.array(pin.computePotentialEnergy(m, d, q))
         if function == "center_of_mass":
             return pin.centerOfMass(m, d, q, False).copy()
+        if function == "regressor":
+            Y = pin.computeJointTorqueRegressor(m, d, q, v, self.v(s["a"]))
+            return self.parameter_cols(np.asarray(Y)[self.v_map])
+        if function == "kinetic_energy_regressor":
+            return self.parameter_cols(pin.computeKineticEnergyRegressor(m, d, q, v))
+        if function == "potential_energy_regressor":
+            return self.parameter_cols(pin.computePotentialEnergyRegressor(m, d, q))
         raise KeyError(function)
+
+    # --- inertial parameters: 10 per body (casadyn's bodies order, link frame) against 10 per
+    # Pinocchio joint (its joint frame: the link frame but for planar joints, see
+    # _align_planar_joints, where Pinocchio's parameters are those re-expressed by R0^T)
+    def parameter_map(self, b: int) -> np.ndarray:
+        """T (10 x 10) with Pinocchio's block of body b = T casadyn's."""
+        jid = self.body_joint[b]
+        if jid not in self.link_in_joint:
+            return np.eye(10)
+        R = self.link_in_joint[jid].rotation
+        T = np.zeros((10, 10))
+        for k in range(10):
+            e = np.zeros(10)
+            e[k] = 1.0
+            I = np.array([[e[4], e[5], e[7]], [e[5], e[6], e[8]], [e[7], e[8], e[9]]])
+            h, RIR = R @ e[1:4], R @ I @ R.T
+            T[:, k] = [e[0], *h, RIR[0, 0], RIR[0, 1], RIR[1, 1], RIR[0, 2], RIR[1, 2], RIR[2, 2]]
+        return T
+
+    def parameter_cols(self, Y_pin) -> np.ndarray:
+        """A Pinocchio regressor (k x 10 (njoints - 1)) in casadyn's parameter layout."""
+        Y_pin = np.asarray(Y_pin).reshape(-1, 10 * (self.model.njoints - 1))
+        return np.hstack([Y_pin[:, 10 * (jid - 1):10 * jid] @ self.parameter_map(b)
+                          for b, jid in enumerate(self.body_joint)])
+
+    def inertial_parameters(self) -> np.ndarray:
+        """The model's pi in casadyn's layout, from Pinocchio's inertias."""
+        return np.concatenate([
+            np.linalg.solve(self.parameter_map(b), self.model.inertias[jid].toDynamicParameters())
+            for b, jid in enumerate(self.body_joint)])
 
     def tau(self, s: dict) -> np.ndarray:
         """A plausible torque for forward dynamics: Pinocchio's ID at the sample's a."""

@@ -2,16 +2,19 @@
 
 #include <stdexcept>
 
+#include "casadyn/algorithms/base_parameters.hpp"
+
 namespace casadyn {
 
 namespace {
 
 constexpr Dim k1{Dim::constant, 1}, k3{Dim::constant, 3}, k4{Dim::constant, 4},
-    k6{Dim::constant, 6}, kNq{Dim::nq, 0}, kNv{Dim::nv, 0}, kNb{Dim::nb, 0};
+    k6{Dim::constant, 6}, kNq{Dim::nq, 0}, kNv{Dim::nv, 0}, kNb{Dim::nb, 0}, k4Nb{Dim::per_body, 4},
+    k10Nb{Dim::per_body, 10}, kBase{Dim::base, 0};
 
 // The arguments that several functions share (a and tau are inputs of some, outputs of others).
 const ArgumentSpec q{"q", kNq, k1, true}, v{"v", kNv, k1}, a{"a", kNv, k1}, tau{"tau", kNv, k1},
-    f_ext{"f_ext", k6, kNb};
+    f_ext{"f_ext", k6, kNb}, pi{"pi", k10Nb, k1};
 
 }  // namespace
 
@@ -25,6 +28,10 @@ int Dim::resolve(const Model& model) const {
       return model.nv;
     case nb:
       return model.nb();
+    case per_body:
+      return value * model.nb();
+    case base:
+      return model.nb() > kBaseParameterMaxBodies ? 0 : base_parameters(model).count;
   }
   return value;
 }
@@ -74,6 +81,30 @@ const std::vector<FunctionSpec>& catalogue() {
       {K::pose, "pose", true, {q}, {{"T", k4, k4}}, false, true},
       {K::jacobian, "jacobian", true, {q}, {{"J", k6, kNv}}, false, true},
       {K::jacobian_local, "jacobian_local", true, {q}, {{"J", k6, kNv}}, false, true},
+      {K::regressor, "regressor", false, {q, v, a}, {{"Y", kNv, k10Nb}}, false, false},
+      {K::kinetic_energy_regressor,
+       "kinetic_energy_regressor",
+       false,
+       {q, v},
+       {{"Y", k1, k10Nb}},
+       false,
+       false},
+      {K::potential_energy_regressor,
+       "potential_energy_regressor",
+       false,
+       {q},
+       {{"Y", k1, k10Nb}},
+       false,
+       false},
+      {K::base_regressor, "base_regressor", false, {q, v, a}, {{"Y_b", kNv, kBase}}, false, false},
+      {K::pseudo_inertia, "pseudo_inertia", false, {pi}, {{"J", k4, k4Nb}}, false, false},
+      {K::inertial_parameters_from_log_cholesky,
+       "inertial_parameters_from_log_cholesky",
+       false,
+       {{"theta", k10Nb, k1}},
+       {pi},
+       false,
+       false},
   };
   return table;
 }

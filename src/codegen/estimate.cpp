@@ -117,6 +117,19 @@ double estimate(const Model& model, const TreeSize& t, const FunctionName& name,
       ratio = name.kind == K::pose ? 0.55 : name.kind == K::jacobian ? 1.0 : 1.3;
       break;
     }
+    // The regressors: 10 forces carried from each body to each ancestor.
+    case K::regressor:
+    case K::base_regressor:
+      f = 140 * t.nv + 400 * t.sum_depth, inputs = 3 * coupling, ratio = 0.5;
+      break;
+    case K::kinetic_energy_regressor:
+    case K::potential_energy_regressor:
+      f = 60 * t.nv, inputs = 1, ratio = 1;
+      break;
+    case K::pseudo_inertia:
+    case K::inertial_parameters_from_log_cholesky:
+      f = 40 * t.nb, inputs = 1, ratio = 1;
+      break;
   }
   if (name.derivative == DerivativeForm::none) return f;
   if (analytical && has_analytical_derivatives(model, name)) return analytical_estimate(t, name, f);

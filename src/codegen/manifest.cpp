@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "casadyn/algorithms/base_parameters.hpp"
 #include "casadyn/catalogue/names.hpp"
 
 namespace casadyn {
@@ -43,6 +44,27 @@ Json io_json(const casadi::Function& f, bool inputs) {
                     {"cols", sp.size2()}});
   }
   return list;
+}
+
+// {count, tolerance, samples, smallest_kept, largest_dropped, columns, matrix (count rows of
+// 10 nb)}, or null for a model too large for them.
+Json base_parameters_json(const Model& model) {
+  if (model.nb() > kBaseParameterMaxBodies) return nullptr;
+  const BaseParameters& base = base_parameters(model);
+  Json matrix = Json::array();
+  for (int r = 0; r < base.count; ++r) {
+    Json row = Json::array();
+    for (int c = 0; c < base.parameters; ++c)
+      row.push_back(plain(base.matrix[std::size_t(r) * std::size_t(base.parameters) + c]));
+    matrix.push_back(std::move(row));
+  }
+  return {{"count", base.count},
+          {"tolerance", base.tolerance},
+          {"samples", base.samples},
+          {"smallest_kept", base.smallest_kept},
+          {"largest_dropped", base.largest_dropped},
+          {"columns", base.columns},
+          {"matrix", std::move(matrix)}};
 }
 
 }  // namespace
@@ -114,7 +136,9 @@ Json model_manifest(const Model& model) {
           {"joints", std::move(joints)},
           {"bodies", std::move(bodies)},
           {"frames", std::move(frames)},
-          {"warnings", std::move(warnings)}};
+          {"warnings", std::move(warnings)},
+          {"inertial_parameters", inertial_parameters(model)},
+          {"base_parameters", base_parameters_json(model)}};
 }
 
 }  // namespace casadyn

@@ -4,3 +4,4 @@ casadyn_add_test(test_closed_forms SOURCES test_closed_forms.cpp LIBS casadyn_co
 casadyn_add_test(test_identities SOURCES test_identities.cpp LIBS casadyn_core)
 casadyn_add_test(test_edges SOURCES test_edges.cpp LIBS casadyn)
 casadyn_add_test(test_configuration SOURCES test_configuration.cpp LIBS casadyn_core)
+casadyn_add_test(test_regressor SOURCES test_regressor.cpp LIBS casadyn_core)

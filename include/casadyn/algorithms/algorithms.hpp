@@ -106,6 +106,22 @@ template <class Scalar>
 const Vector<Scalar>& frame_jacobian(const Model& model, Data<Scalar>& data,
                                      const Vector<Scalar>& q, int frame, JacobianFrame axes);
 
+// The inertial-parameter regressors (algorithms/regressor.hxx), pi as inertial_parameters():
+// tau = Y pi (nv x 10 nb), T = Y_T pi and U = Y_U pi (1 x 10 nb); data.Y, column-major.
+template <class Scalar>
+const Vector<Scalar>& joint_torque_regressor(const Model& model, Data<Scalar>& data,
+                                             const Vector<Scalar>& q, const Vector<Scalar>& v,
+                                             const Vector<Scalar>& a);
+template <class Scalar>
+const Vector<Scalar>& kinetic_energy_regressor(const Model& model, Data<Scalar>& data,
+                                               const Vector<Scalar>& q, const Vector<Scalar>& v);
+template <class Scalar>
+const Vector<Scalar>& potential_energy_regressor(const Model& model, Data<Scalar>& data,
+                                                 const Vector<Scalar>& q);
+
+// The model's (the URDF's) inertial parameters pi, 10 per body in Model::bodies order.
+std::vector<double> inertial_parameters(const Model& model);
+
 }  // namespace casadyn
 
 #include "casadyn/algorithms/instantiate.hpp"

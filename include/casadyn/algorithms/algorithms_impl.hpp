@@ -9,5 +9,6 @@
 #include "casadyn/algorithms/data.hxx"
 #include "casadyn/algorithms/energy.hxx"
 #include "casadyn/algorithms/kinematics.hxx"
+#include "casadyn/algorithms/regressor.hxx"
 #include "casadyn/algorithms/rnea.hxx"
 #include "casadyn/algorithms/rnea_derivatives.hxx"

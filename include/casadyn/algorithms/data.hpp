@@ -63,6 +63,7 @@ struct Data {
   std::vector<Scalar> q_next;  // integrate: nq
   std::vector<Scalar> dv;      // difference: nv
   std::vector<Scalar> dtau_dq, dtau_dv;  // rnea_derivatives: nv x nv (tangent space)
+  std::vector<Scalar> Y;  // the regressors: nv x 10 nb or 1 x 10 nb (sized by their first use)
 };
 
 }  // namespace casadyn

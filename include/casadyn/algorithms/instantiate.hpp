@@ -36,7 +36,14 @@
                                                    const Vector<Scalar>&, const Vector<Scalar>&);  \
   EXTERN template Transform<Scalar> frame_pose(const Model&, const Data<Scalar>&, int);            \
   EXTERN template const Vector<Scalar>& frame_jacobian(const Model&, Data<Scalar>&,                \
-                                                       const Vector<Scalar>&, int, JacobianFrame);
+                                                       const Vector<Scalar>&, int, JacobianFrame); \
+  EXTERN template const Vector<Scalar>& joint_torque_regressor(                                    \
+      const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&,                   \
+      const Vector<Scalar>&);                                                                      \
+  EXTERN template const Vector<Scalar>& kinetic_energy_regressor(                                  \
+      const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&);                  \
+  EXTERN template const Vector<Scalar>& potential_energy_regressor(const Model&, Data<Scalar>&,    \
+                                                                   const Vector<Scalar>&);
 
 namespace casadyn {
 CASADYN_ALGORITHMS(extern, double)

@@ -37,12 +37,20 @@ enum class FunctionKind {
   pose,
   jacobian,
   jacobian_local,
+  // system identification (algorithms/regressor.hxx, inertial_parameters.hxx, base_parameters.hpp)
+  regressor,
+  kinetic_energy_regressor,
+  potential_energy_regressor,
+  base_regressor,
+  pseudo_inertia,
+  inertial_parameters_from_log_cholesky,
 };
 
-// A size in terms of the model: a constant, or nq, nv, nb.
+// A size in terms of the model: a constant, or nq, nv, nb, value x nb (per_body), or the
+// number of base parameters (0 where the model is too large for them, base_parameters.hpp).
 struct Dim {
-  enum Of { constant, nq, nv, nb } of = constant;
-  int value = 1;  // for constant
+  enum Of { constant, nq, nv, nb, per_body, base } of = constant;
+  int value = 1;  // for constant and per_body
   int resolve(const Model& model) const;
 };
 

@@ -3,8 +3,12 @@
 // casadi::SX in src/symbolic/instantiate_sx.cpp.
 #pragma once
 
+#include <algorithm>
+
 #include "casadyn/algorithms/algorithms_impl.hpp"
+#include "casadyn/algorithms/base_parameters.hpp"
 #include "casadyn/algorithms/checks.hpp"
+#include "casadyn/algorithms/inertial_parameters.hxx"
 #include "casadyn/catalogue/catalogue.hpp"
 
 namespace casadyn {
@@ -19,6 +23,34 @@ void assign_pose(const Transform<Scalar>& X, Vector<Scalar>& T) {
     T[std::size_t(12 + r)] = X.p[r];
   }
   T[15] = Scalar(1.0);
+}
+
+// The columns of the regressor that the base parameters keep: tau = Y_b pi_b.
+template <class Scalar>
+void base_regressor(const Model& model, Data<Scalar>& data, const std::vector<Vector<Scalar>>& in,
+                    Vector<Scalar>& Y_b) {
+  const BaseParameters& base = base_parameters(model);
+  const Vector<Scalar>& Y = joint_torque_regressor(model, data, in[0], in[1], in[2]);
+  const std::size_t nv = std::size_t(model.nv);
+  Y_b.resize(nv * base.columns.size());
+  for (std::size_t k = 0; k < base.columns.size(); ++k)
+    std::copy_n(Y.begin() + std::ptrdiff_t(nv * std::size_t(base.columns[k])), nv,
+                Y_b.begin() + std::ptrdiff_t(nv * k));
+}
+
+// pseudo_inertia (pi -> 4 x 4 nb) and inertial_parameters_from_log_cholesky (theta -> pi), body
+// by body.
+template <class Scalar>
+void per_body_parameters(const Model& model, FunctionKind kind, const Vector<Scalar>& x,
+                         Vector<Scalar>& y) {
+  const bool pseudo = kind == FunctionKind::pseudo_inertia;
+  check_size(pseudo ? "pi" : "theta", x.size(), 10 * model.nb());
+  const std::size_t per = pseudo ? 16 : 10;
+  y.resize(per * std::size_t(model.nb()));
+  for (std::size_t i = 0; i < std::size_t(model.nb()); ++i) {
+    if (pseudo) pseudo_inertia(x.data() + 10 * i, y.data() + per * i);
+    else parameters_of_log_cholesky(x.data() + 10 * i, y.data() + per * i);
+  }
 }
 
 }  // namespace detail
@@ -86,6 +118,22 @@ void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
       y = frame_jacobian(model, data, in[0], f.frame, axes);
       break;
     }
+    case K::regressor:
+      y = joint_torque_regressor(model, data, in[0], in[1], in[2]);
+      break;
+    case K::kinetic_energy_regressor:
+      y = kinetic_energy_regressor(model, data, in[0], in[1]);
+      break;
+    case K::potential_energy_regressor:
+      y = potential_energy_regressor(model, data, in[0]);
+      break;
+    case K::base_regressor:
+      detail::base_regressor(model, data, in, y);
+      break;
+    case K::pseudo_inertia:
+    case K::inertial_parameters_from_log_cholesky:
+      detail::per_body_parameters(model, f.kind, in[0], y);
+      break;
   }
 }
 

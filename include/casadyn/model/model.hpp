@@ -4,6 +4,7 @@
 // Immutable after construction; the mutable scratch space is algorithms' Data.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +32,8 @@ struct Frame {
   Transform<double> X_body_frame;
   int parent = -1;  // the frame of the parent link in the URDF tree, -1 for the root link
 };
+
+struct BaseParameters;  // algorithms/base_parameters.hpp
 
 struct ModelOptions {
   bool floating_base = false;  // a floating joint "root_joint" between the world and the root
@@ -60,6 +63,9 @@ class Model {
   std::vector<Frame> frames;               // one per URDF link, in file order
   Inertia<double> world_inertia;           // links fixed to the world (no effect on the dynamics)
   std::vector<urdf::Diagnostic> warnings;  // the reader's and the model's
+  // base_parameters(model)'s result, computed on first use (a cache: the model's meaning
+  // does not change)
+  mutable std::shared_ptr<const BaseParameters> base_parameters_cache;
 
   int nb() const { return static_cast<int>(bodies.size()); }
   // -1 where there is none

@@ -1,5 +1,5 @@
-// What the algorithms need of a scalar beyond + - * /: sin, cos, and the run-time checks that
-// only make sense on numbers. The CasADi adapter (symbolic/casadi_scalar.hpp) specialises it.
+// What the algorithms need of a scalar beyond + - * /: sin, cos, exp, sqrt, and the run-time checks
+// that only make sense on numbers. The CasADi adapter (symbolic/casadi_scalar.hpp) specialises it.
 #pragma once
 
 #include <cmath>
@@ -26,6 +26,10 @@ struct ScalarTraits {
   static Scalar cos(const Scalar& x) {
     using std::cos;
     return cos(x);
+  }
+  static Scalar exp(const Scalar& x) {
+    using std::exp;
+    return exp(x);
   }
   static Scalar sqrt(const Scalar& x) {
     using std::sqrt;
