@@ -24,6 +24,7 @@ struct GenerateCliOptions {
   long long max_instructions = GenerateOptions().max_instructions;
   std::string derivatives_method = "analytical";
   bool floating = false, derivatives = false, no_compile = false, no_cse = false;
+  bool symbolic_parameters = false;
 };
 
 std::vector<std::string> split_list(const std::string& list) {
@@ -70,6 +71,7 @@ int run_generate(const GenerateCliOptions& o) {
   options.cse = !o.no_cse;
   options.derivatives_method =
       o.derivatives_method == "ad" ? DerivativesMethod::ad : DerivativesMethod::analytical;
+  options.symbolic_parameters = o.symbolic_parameters;
   if (!o.cflags.empty()) options.policy = CompilePolicy::exactly(o.cflags);
   options.prefix = o.prefix;
   options.max_instructions = o.max_instructions;
@@ -116,6 +118,9 @@ Command add_generate(CLI::App& app) {
                   "analytical (where a function has them, else AD) or ad (CasADi's AD everywhere)")
       ->check(CLI::IsMember({"analytical", "ad"}))
       ->capture_default_str();
+  cmd->add_flag("--symbolic-parameters", o->symbolic_parameters,
+                "The inertial parameters pi (manifest inertial_parameters) as the last input of "
+                "every function that depends on inertia");
   cmd->add_flag("--no-compile", o->no_compile, "Write the C code, do not compile it");
   cmd->add_flag("--no-cse", o->no_cse,
                 "Skip common subexpression elimination (for comparing expression sizes)");

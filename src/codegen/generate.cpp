@@ -141,6 +141,7 @@ class Generator {
     SymbolicOptions symbolic;
     symbolic.cse = options_.cse;
     symbolic.derivatives = options_.derivatives_method;
+    symbolic.symbolic_parameters = options_.symbolic_parameters;
     const SymbolicDynamics dynamics(model_, symbolic);
     long long total_instructions = 0;  // of the functions kept so far
     for (std::size_t i = 0; i < functions_.size(); ++i) {
@@ -309,6 +310,7 @@ class Generator {
     manifest["library"] = options_.compile ? Json(library_) : Json(nullptr);
     manifest["cflags"] = options_.policy.cflags;
     manifest["cse"] = options_.cse;
+    manifest["symbolic_parameters"] = options_.symbolic_parameters;
     manifest["prefix"] = options_.prefix;
     manifest["casadi_version"] = casadi_version();
     manifest["compiler"] = compiler_;

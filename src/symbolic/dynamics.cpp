@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "casadyn/algorithms/inertial_parameters.hxx"
 #include "casadyn/model/jcalc.hxx"
 #include "casadyn/symbolic/casadi_scalar.hpp"
 
@@ -23,6 +24,27 @@ SX matrix(const std::vector<SX>& column_major, casadi_int rows, casadi_int cols)
 
 }  // namespace
 
+bool depends_on_inertia(FunctionKind kind) {
+  using K = FunctionKind;
+  switch (kind) {
+    case K::inverse_dynamics:
+    case K::inverse_dynamics_fext:
+    case K::forward_dynamics:
+    case K::forward_dynamics_fext:
+    case K::forward_dynamics_crba:
+    case K::mass_matrix:
+    case K::coriolis:
+    case K::gravity:
+    case K::coriolis_matrix:
+    case K::kinetic_energy:
+    case K::potential_energy:
+    case K::center_of_mass:
+      return true;
+    default:
+      return false;
+  }
+}
+
 struct SymbolicDynamics::Expressions {
   std::vector<std::string> in_names, out_names;
   std::vector<SX> in, out;
@@ -38,6 +60,7 @@ SymbolicDynamics::Expressions SymbolicDynamics::build(const FunctionName& f,
   Expressions e;
   const std::vector<std::vector<SX>> in = add_inputs(m, f, e);
   Data<SX> data(m);
+  add_parameters(f, e, data);
   std::vector<std::vector<SX>> out;
   evaluate(m, data, f.base(), in, out);
   if (f.kind == FunctionKind::gravity) {
@@ -49,7 +72,7 @@ SymbolicDynamics::Expressions SymbolicDynamics::build(const FunctionName& f,
     const SX& q = e.in[0];
     auto size = [&](const std::vector<SX>& g) {
       const SX x = SX::vertcat(g);
-      return casadi::Function("g", {q}, {for_derivatives ? SX::jacobian(x, q) : x}).n_nodes();
+      return casadi::Function("g", e.in, {for_derivatives ? SX::jacobian(x, q) : x}).n_nodes();
     };
     if (size(by_rnea[0]) < size(out[0])) out[0] = by_rnea[0];
   }
@@ -70,6 +93,7 @@ SymbolicDynamics::Expressions SymbolicDynamics::derivatives(const FunctionName& 
     if (inverse_dynamics && base.in_names[i] == "a") {
       // dtau/da = M: CRBA builds it in about half the nodes of differentiating RNEA
       Data<SX> data(model_);
+      add_parameters(f, d, data);
       d.out.push_back(matrix(crba(model_, data, elements(base.in[0])), model_.nv, model_.nv));
     } else {
       d.out.push_back(SX::densify(SX::jacobian(out, SX::vec(base.in[i]))));
@@ -90,6 +114,9 @@ SymbolicDynamics::Expressions SymbolicDynamics::forward_dynamics_derivatives_by_
   const SX& v = fd.in[1];
   const SX a = SX::sym("a", m.nv);
   Data<SX> data(m);
+  Expressions d;
+  d.in_names = fd.in_names, d.in = fd.in;
+  add_parameters(f, d, data);
   const std::vector<SX> qe = elements(q), ve = elements(v), ae = elements(a);
   std::vector<SX> fe;
   if (fext) fe = elements(fd.in[3]);
@@ -106,8 +133,6 @@ SymbolicDynamics::Expressions SymbolicDynamics::forward_dynamics_derivatives_by_
     }
     return SX::horzcat(columns);
   };
-  Expressions d;
-  d.in_names = fd.in_names, d.in = fd.in;
   for (std::size_t i = 0; i < fd.in.size(); ++i) {
     d.out_names.push_back("da_d" + fd.in_names[i]);
     if (fd.in_names[i] == "tau") {
@@ -141,6 +166,17 @@ void SymbolicDynamics::add_outputs(const std::vector<Argument>& outs,
   }
 }
 
+void SymbolicDynamics::add_parameters(const FunctionName& f, Expressions& e, Data<SX>& data) const {
+  if (!options_.symbolic_parameters || !depends_on_inertia(f.kind)) return;
+  if (e.in_names.empty() || e.in_names.back() != "pi") {
+    e.in_names.push_back("pi");
+    e.in.push_back(SX::sym("pi", 10 * model_.nb()));
+  }
+  const std::vector<SX> pi = elements(e.in.back());
+  for (int i = 0; i < model_.nb(); ++i)
+    data.I[std::size_t(i)] = inertia_of_parameters(pi.data() + 10 * i);
+}
+
 SymbolicDynamics::Expressions SymbolicDynamics::analytical_derivatives(
     const FunctionName& f) const {
   const Model& m = model_;
@@ -169,7 +205,9 @@ std::pair<casadi::Function, std::string> SymbolicDynamics::derivative_function(
   casadi::Function best;
   std::string method;
   if (options_.derivatives == DerivativesMethod::analytical &&
-      has_analytical_derivatives(model_, f)) {  // tangent already (or raw = tangent)
+      has_analytical_derivatives(model_, f) &&
+      !(options_.symbolic_parameters &&
+        depends_on_inertia(f.kind))) {  // tangent already (or raw = tangent)
     best = make(analytical_derivatives(f), false), method = "analytical";
     // AD is tried too where that is cheap: on small functions it is sometimes smaller (UR5's
     // gravity: 170 nodes against 409), on large ones never in the robots measured
@@ -207,7 +245,9 @@ void SymbolicDynamics::to_tangent(const FunctionName& f, Expressions& d) const {
     }
     return B;
   };
-  const std::vector<Argument> ins = inputs(m, f.base()), outs = outputs(m, f.base());
+  std::vector<Argument> ins = inputs(m, f.base());
+  const std::vector<Argument> outs = outputs(m, f.base());
+  if (d.in.size() > ins.size()) ins.push_back({"pi", 10 * m.nb(), 1});  // symbolic parameters
   for (std::size_t k = 0; k < d.out.size(); ++k) {  // outputs outer, inputs inner
     const std::size_t o = k / ins.size(), i = k % ins.size();
     if (ins[i].configuration) d.out[k] = SX::mtimes(d.out[k], blocks(d.in[i], false));

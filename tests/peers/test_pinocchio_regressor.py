@@ -181,3 +181,38 @@ def test_the_regressor_comparison_detects_swapped_columns():
     inertia = theirs.copy()
     inertia[:, [15, 16]] = theirs[:, [16, 15]]
     assert not c.compare("", "", "", [ours], [inertia]).ok(10 * TOL)
+
+
+SYMBOLIC = ["inverse_dynamics", "forward_dynamics", "mass_matrix", "coriolis", "gravity",
+            "kinetic_energy", "potential_energy"]
+
+
+@pytest.mark.parametrize("name", ["ur5", "anymal_floating", "mixed_joints"])
+def test_symbolic_parameters_equal_pinocchio_with_those_inertias(name, tmp_path, casadyn):
+    """`generate --symbolic-parameters`: at random physically consistent pi (log-Cholesky theta
+    in [-1, 1]), each function equals Pinocchio's with its inertias set to pi."""
+    robot = c.robot_by_name(name)
+    casadyn.ok("generate", robot.path, *(["--floating"] if robot.floating else []), "--out",
+               tmp_path, "--no-compile", "--symbolic-parameters", "--functions",
+               ",".join(SYMBOLIC + ["inertial_parameters_from_log_cholesky"]), timeout=600)
+    manifest = json.loads((tmp_path / "manifest.json").read_text())
+    assert manifest["symbolic_parameters"] is True
+    functions = {fn: ca.Function.load(str(tmp_path / f"{fn}.casadi")) for fn in SYMBOLIC}
+    to_pi = ca.Function.load(str(tmp_path / "inertial_parameters_from_log_cholesky.casadi"))
+    pr = c.PinocchioRobot(robot)
+    rng = np.random.default_rng(146)
+    samples = c.make_samples(pr.info, 3, seed=147, tau=True)
+    for s in samples:
+        pi = np.array(to_pi(rng.uniform(-1, 1, 10 * len(pr.body_joint)))).ravel()
+        for b, jid in enumerate(pr.body_joint):
+            pr.model.inertias[jid] = pr.pin.Inertia.FromDynamicParameters(
+                pr.parameter_map(b) @ pi[10 * b:10 * b + 10])
+        pr.data = pr.model.createData()
+        for fn in SYMBOLIC:
+            f = functions[fn]
+            assert f.name_in()[-1] == "pi"
+            ours = call(f, {**c.inputs_of(fn, s), "pi": pi})[c.output_of(fn)]
+            theirs = pr.evaluate(fn, s)
+            r = c.compare(robot.name, fn, "pinocchio", [ours.reshape(np.shape(theirs))],
+                          [theirs])
+            assert r.ok(1e-9 if fn == "forward_dynamics" else TOL), str(r)

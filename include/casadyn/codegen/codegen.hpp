@@ -37,6 +37,8 @@ struct GenerateOptions {
   bool cse = true;           // CasADi's common subexpression elimination on every function
   // analytical derivatives where a function has them (manifest functions[].method)
   DerivativesMethod derivatives_method = DerivativesMethod::analytical;
+  // pi as the last input of every function that depends on inertia (SymbolicOptions)
+  bool symbolic_parameters = false;
   CompilePolicy policy;  // the flags of each function (codegen/compile_policy.hpp)
   // In the default set (`functions` empty), derivatives of matrix outputs (mass_matrix,
   // coriolis_matrix) bigger than this many instructions are left out, with a message.

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "casadyn/algorithms/algorithms.hpp"
 #include "casadyn/catalogue/names.hpp"
 #include "casadyn/model/model.hpp"
 
@@ -25,7 +26,15 @@ enum class DerivativesMethod { analytical, ad };
 struct SymbolicOptions {
   bool cse = true;  // CasADi's common subexpression elimination on every function
   DerivativesMethod derivatives = DerivativesMethod::analytical;
+  // The inertial parameters pi (10 nb, algorithms/inertial_parameters.hxx) as the last input
+  // of every function that depends on inertia (takes_parameters); their derivatives are then
+  // CasADi's AD, with an output d<out>_dpi.
+  bool symbolic_parameters = false;
 };
+
+// Whether a kind depends on the inertias: the dynamics, the energies and the centre of mass
+// (not kinematics, integrate, difference, the regressors or the parameter functions).
+bool depends_on_inertia(FunctionKind kind);
 
 class SymbolicDynamics {
  public:
@@ -62,6 +71,9 @@ class SymbolicDynamics {
   Expressions derivatives(const FunctionName& f) const;
   Expressions forward_dynamics_derivatives_by_id(const FunctionName& f) const;
   Expressions analytical_derivatives(const FunctionName& f) const;
+  // With symbolic parameters and f depending on inertia: pi appended to e's inputs (the first
+  // call) and data's inertias made of it.
+  void add_parameters(const FunctionName& f, Expressions& e, Data<casadi::SX>& data) const;
   // The raw configuration columns and rows of a derivative mapped into the tangent space.
   void to_tangent(const FunctionName& f, Expressions& d) const;
 
