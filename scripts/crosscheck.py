@@ -456,7 +456,7 @@ class PinocchioRobot:
             return pin.centerOfMass(m, d, q, False).copy()
         if function == "regressor":
             Y = pin.computeJointTorqueRegressor(m, d, q, v, self.v(s["a"]))
-            return self.parameter_cols(np.asarray(Y)[self.v_map])
+            return self.parameter_cols(np.asarray(Y).reshape(m.nv, -1)[self.v_map])  # nv = 1: 1-D
         if function == "kinetic_energy_regressor":
             return self.parameter_cols(pin.computeKineticEnergyRegressor(m, d, q, v))
         if function == "potential_energy_regressor":

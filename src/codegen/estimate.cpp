@@ -117,14 +117,15 @@ double estimate(const Model& model, const TreeSize& t, const FunctionName& name,
       ratio = name.kind == K::pose ? 0.55 : name.kind == K::jacobian ? 1.0 : 1.3;
       break;
     }
-    // The regressors: 10 forces carried from each body to each ancestor.
+    // The regressors: 10 forces carried from each body to each ancestor. Fitted on the 30-DOF
+    // chain (128 k instructions; UR5 2.1 k, Talos floating 31.5 k: there 3x over).
     case K::regressor:
     case K::base_regressor:
-      f = 140 * t.nv + 400 * t.sum_depth, inputs = 3 * coupling, ratio = 0.5;
+      f = 50 * t.nv + 280 * t.sum_depth, inputs = 3 * coupling, ratio = 0.5;
       break;
     case K::kinetic_energy_regressor:
     case K::potential_energy_regressor:
-      f = 60 * t.nv, inputs = 1, ratio = 1;
+      f = 125 * t.nv, inputs = 1, ratio = 1;
       break;
     case K::pseudo_inertia:
     case K::inertial_parameters_from_log_cholesky:

@@ -29,8 +29,8 @@ import crosscheck as c  # scripts/crosscheck.py, on sys.path by tests/conftest.p
 TOL = 1e-10
 REGRESSORS = ["regressor", "kinetic_energy_regressor", "potential_energy_regressor"]
 ALL = REGRESSORS + ["base_regressor", "pseudo_inertia", "inertial_parameters_from_log_cholesky"]
-NUMERIC = ["ur5", "panda", "ur5_mod", "double_pendulum", "mixed_joints", "solo12_floating",
-           "anymal_floating", "talos_floating"]
+NUMERIC = ["ur5", "panda", "ur5_mod", "double_pendulum", "chain_1dof", "mixed_joints",
+           "solo12_floating", "anymal_floating", "talos_floating"]
 GENERATED = ["ur5", "anymal_floating", "mixed_joints"]
 N_SAMPLES = 5
 

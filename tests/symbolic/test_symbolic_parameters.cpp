@@ -43,8 +43,8 @@ TEST_P(SymbolicParameters, AtTheUrdfParametersEqualTheFunctionsWithout) {
       }
       std::vector<DM> args;
       for (const Argument& arg : inputs(model, f))
-        args.push_back(DM::reshape(
-            DM(arg.configuration ? s.q() : s.vector(arg.numel())), arg.rows, arg.cols));
+        args.push_back(
+            DM::reshape(DM(arg.configuration ? s.q() : s.vector(arg.numel())), arg.rows, arg.cols));
       const std::vector<DM> want = a(args);
       if (takes) args.push_back(DM(pi));
       const std::vector<DM> got = b(args);
