@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "casadyn/algorithms/base_parameters.hpp"
 #include "casadyn/algorithms/contact.hxx"
 
 namespace casadyn {
@@ -11,12 +12,13 @@ namespace {
 
 constexpr Dim k1{Dim::constant, 1}, k3{Dim::constant, 3}, k4{Dim::constant, 4},
     k6{Dim::constant, 6}, kNq{Dim::nq, 0}, kNv{Dim::nv, 0}, kNb{Dim::nb, 0},
-    kNf{Dim::fext_frames, 0}, kNc{Dim::contact_rows, 0};
+    kNf{Dim::fext_frames, 0}, kNc{Dim::contact_rows, 0}, k4Nb{Dim::per_body, 4},
+    k10Nb{Dim::per_body, 10}, kBase{Dim::base, 0};
 
 // The arguments that several functions share (a and tau are inputs of some, outputs of others).
 const ArgumentSpec q{"q", kNq, k1, true}, v{"v", kNv, k1}, a{"a", kNv, k1}, tau{"tau", kNv, k1},
     f_ext{"f_ext", k6, kNb}, twist{"twist", k6, k1}, acceleration{"acceleration", k6, k1},
-    f_frames{"f_frames", k6, kNf};
+    f_frames{"f_frames", k6, kNf}, pi{"pi", k10Nb, k1};
 
 }  // namespace
 
@@ -34,6 +36,10 @@ int Dim::resolve(const Model& model, const FunctionOptions& options) const {
       return int(options.fext_frames.size());
     case contact_rows:
       return options.contact_rows();
+    case per_body:
+      return value * model.nb();
+    case base:
+      return model.nb() > kBaseParameterMaxBodies ? 0 : base_parameters(model).count;
   }
   return value;
 }
@@ -146,6 +152,30 @@ const std::vector<FunctionSpec>& catalogue() {
        {q, v},
        {{"v_plus", kNv, k1}, {"impulse", kNc, k1}},
        true,
+       false},
+      {K::regressor, "regressor", false, {q, v, a}, {{"Y", kNv, k10Nb}}, false, false},
+      {K::kinetic_energy_regressor,
+       "kinetic_energy_regressor",
+       false,
+       {q, v},
+       {{"Y", k1, k10Nb}},
+       false,
+       false},
+      {K::potential_energy_regressor,
+       "potential_energy_regressor",
+       false,
+       {q},
+       {{"Y", k1, k10Nb}},
+       false,
+       false},
+      {K::base_regressor, "base_regressor", false, {q, v, a}, {{"Y_b", kNv, kBase}}, false, false},
+      {K::pseudo_inertia, "pseudo_inertia", false, {pi}, {{"J", k4, k4Nb}}, false, false},
+      {K::inertial_parameters_from_log_cholesky,
+       "inertial_parameters_from_log_cholesky",
+       false,
+       {{"theta", k10Nb, k1}},
+       {pi},
+       false,
        false},
   };
   return table;

@@ -142,6 +142,7 @@ class Generator {
     symbolic.cse = options_.cse;
     symbolic.functions = function_options(model_, options_);
     symbolic.derivatives = options_.derivatives_method;
+    symbolic.symbolic_parameters = options_.symbolic_parameters;
     const SymbolicDynamics dynamics(model_, symbolic);
     long long total_instructions = 0;  // of the functions kept so far
     for (std::size_t i = 0; i < functions_.size(); ++i) {
@@ -310,6 +311,7 @@ class Generator {
     manifest["library"] = options_.compile ? Json(library_) : Json(nullptr);
     manifest["cflags"] = options_.policy.cflags;
     manifest["cse"] = options_.cse;
+    manifest["symbolic_parameters"] = options_.symbolic_parameters;
     manifest["prefix"] = options_.prefix;
     manifest["fext_frames"] = options_.fext_frames;
     manifest["contacts"] = options_.contacts;

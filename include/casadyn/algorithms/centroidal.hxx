@@ -60,8 +60,7 @@ Inertia<Scalar> composite_world_inertias(const Model& model, Data<Scalar>& data,
 // The world momentum of the moving bodies, about the world origin, and their total inertia
 // (after forward_kinematics(q, v)).
 template <class Scalar>
-Force<Scalar> world_momentum(const Model& model, const Data<Scalar>& data,
-                             Inertia<Scalar>& total) {
+Force<Scalar> world_momentum(const Model& model, const Data<Scalar>& data, Inertia<Scalar>& total) {
   Force<Scalar> h;
   total = Inertia<Scalar>();
   for (int i = 0; i < model.nb(); ++i) {

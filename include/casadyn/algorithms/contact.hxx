@@ -97,8 +97,7 @@ template <class Scalar>
 void add_contact_motion(const Data<Scalar>& data, const Vector<Scalar>& lambda, Vector<Scalar>& x) {
   const std::size_t nv = x.size();
   for (std::size_t r = 0; r < lambda.size(); ++r)
-    for (std::size_t col = 0; col < nv; ++col)
-      x[col] = x[col] + data.Yc[r * nv + col] * lambda[r];
+    for (std::size_t col = 0; col < nv; ++col) x[col] = x[col] + data.Yc[r * nv + col] * lambda[r];
 }
 
 // J x (m)

@@ -80,8 +80,8 @@ Motion<Scalar> frame_velocity(const Model& model, const Data<Scalar>& data, int 
 }
 
 template <class Scalar>
-Motion<Scalar> frame_classical_acceleration(const Model& model, const Data<Scalar>& data,
-                                            int frame, JacobianFrame axes) {
+Motion<Scalar> frame_classical_acceleration(const Model& model, const Data<Scalar>& data, int frame,
+                                            JacobianFrame axes) {
   const int body = model.frames.at(frame).body;
   if (body < 0) return {};
   const Transform<Scalar> X = frame_pose(model, data, frame);
@@ -104,7 +104,7 @@ const Vector<Scalar>& frame_jacobian_time_variation(const Model& model, Data<Sca
   if (body < 0) return data.dJ;
   const Transform<Scalar> X = frame_pose(model, data, frame);
   const Vec3<Scalar>& p = X.p;
-  const Vec3<Scalar>& w = data.ov[body].ang;      // the frame's angular velocity
+  const Vec3<Scalar>& w = data.ov[body].ang;  // the frame's angular velocity
   const Vec3<Scalar> pdot = data.ov[body].lin + cross(w, p);
   for (int j = body; j >= 0; j = model.bodies[j].parent) {
     const JointModel& joint = model.bodies[j].joint;
@@ -141,8 +141,8 @@ const Vector<Scalar>& body_wrenches_of_frame_wrenches(const Model& model, Data<S
     // [f; n] at the frame origin p, world axes: about the world origin n + p x f, then in the
     // body's frame about its origin
     const Vec3<Scalar> f{w[0], w[1], w[2]};
-    const Vec3<Scalar> n = Vec3<Scalar>{w[3], w[4], w[5]} + cross(frame_pose(model, data,
-                                                                             frames[j]).p, f);
+    const Vec3<Scalar> n =
+        Vec3<Scalar>{w[3], w[4], w[5]} + cross(frame_pose(model, data, frames[j]).p, f);
     const Force<Scalar> f_body = data.X_world_body[body].act_inv(Force<Scalar>{f, n});
     Scalar* column = data.f_ext_of_frames.data() + 6 * body;
     for (int r = 0; r < 6; ++r) column[r] = column[r] + f_body[r];

@@ -66,7 +66,14 @@
       const Vector<Scalar>&, const std::vector<Contact>&);                                         \
   EXTERN template const Vector<Scalar>& impulse_dynamics(                                          \
       const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&,                   \
-      const std::vector<Contact>&);
+      const std::vector<Contact>&);                                                                \
+  EXTERN template const Vector<Scalar>& joint_torque_regressor(                                    \
+      const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&,                   \
+      const Vector<Scalar>&);                                                                      \
+  EXTERN template const Vector<Scalar>& kinetic_energy_regressor(                                  \
+      const Model&, Data<Scalar>&, const Vector<Scalar>&, const Vector<Scalar>&);                  \
+  EXTERN template const Vector<Scalar>& potential_energy_regressor(const Model&, Data<Scalar>&,    \
+                                                                   const Vector<Scalar>&);
 
 namespace casadyn {
 CASADYN_ALGORITHMS(extern, double)

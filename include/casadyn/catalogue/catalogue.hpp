@@ -52,6 +52,13 @@ enum class FunctionKind {
   forward_dynamics_fext_frames,
   forward_dynamics_contact,
   impulse_dynamics,
+  // system identification (algorithms/regressor.hxx, inertial_parameters.hxx, base_parameters.hpp)
+  regressor,
+  kinetic_energy_regressor,
+  potential_energy_regressor,
+  base_regressor,
+  pseudo_inertia,
+  inertial_parameters_from_log_cholesky,
 };
 
 // The function options (docs/design.md "Function catalogue"): what some functions take
@@ -69,13 +76,12 @@ struct FunctionOptions {
 // at a generic configuration.
 void check_contacts(const Model& model, const std::vector<Contact>& contacts);
 
-struct FunctionOptions;
-
-// A size in terms of the model: a constant, or nq, nv, nb, the number of fext frames, the
-// contact rows.
+// A size in terms of the model: a constant, nq, nv, nb, the number of fext frames, the
+// contact rows, value x nb (per_body), or the number of base parameters (0 where the model
+// is too large for them, base_parameters.hpp).
 struct Dim {
-  enum Of { constant, nq, nv, nb, fext_frames, contact_rows } of = constant;
-  int value = 1;  // for constant
+  enum Of { constant, nq, nv, nb, fext_frames, contact_rows, per_body, base } of = constant;
+  int value = 1;  // for constant and per_body
   int resolve(const Model& model, const FunctionOptions& options = {}) const;
 };
 
