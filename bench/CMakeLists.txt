@@ -3,6 +3,8 @@
 #                             and runs the workers below and scripts/bench_*.py
 #   casadyn-bench-pinocchio   links Pinocchio only (its tinyxml2 v11 never meets casadyn_core's v9)
 #   casadyn-bench-kdl         links KDL and kdl_parser only
+#   casadyn-bench-pinocchio-casadi  Pinocchio's algorithms on casadi::SX, saved as .casadi
+#                             (Pinocchio and CasADi only; scripts/bench_pinocchio_casadi.py)
 # Each worker prints its results as JSON on stdout; casadyn-bench merges them.
 include(${PROJECT_SOURCE_DIR}/cmake/CasadynPeers.cmake)
 
@@ -26,6 +28,24 @@ if(TARGET pinocchio::pinocchio)
   target_link_libraries(casadyn_bench_pinocchio PRIVATE pinocchio::pinocchio)
   casadyn_system_dependencies(pinocchio::pinocchio)
   casadyn_strict_warnings(casadyn_bench_pinocchio)
+
+  # Pinocchio's templates on casadi::SX (pinocchio_casadi/): one translation unit per algorithm,
+  # compiled at -O0 (the program only builds expressions once; at -O1 the SX instantiations take
+  # minutes of GCC time). The URDF parser on double comes from libpinocchio.
+  option(CASADYN_BENCH_PINOCCHIO_CASADI
+    "Build casadyn-bench-pinocchio-casadi (Pinocchio's algorithms on casadi::SX)" ON)
+  if(CASADYN_BENCH_PINOCCHIO_CASADI)
+    set(_pc_sources main.cpp rnea.cpp aba.cpp crba.cpp rnea_derivatives.cpp aba_derivatives.cpp)
+    list(TRANSFORM _pc_sources PREPEND pinocchio_casadi/)
+    add_executable(casadyn_bench_pinocchio_casadi ${_pc_sources})
+    set_target_properties(casadyn_bench_pinocchio_casadi PROPERTIES
+      OUTPUT_NAME casadyn-bench-pinocchio-casadi RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+      BUILD_RPATH "${CASADYN_CMEEL_PREFIX}/lib;${CASADYN_CMEEL_PREFIX}/lib64;${CASADI_LIBRARY_DIR}")
+    target_link_libraries(casadyn_bench_pinocchio_casadi PRIVATE pinocchio::pinocchio
+      casadi::casadi)
+    target_compile_options(casadyn_bench_pinocchio_casadi PRIVATE -O0 -g0)
+    casadyn_strict_warnings(casadyn_bench_pinocchio_casadi)
+  endif()
 else()
   message(WARNING "casadyn: Pinocchio's C++ library not found under ${CASADYN_CMEEL_PREFIX}; "
     "casadyn-bench-pinocchio is not built (run ./setup.sh)")

@@ -1,6 +1,7 @@
 // casadyn-bench: times the dynamics functions of one robot in casadyn (compiled generated C,
 // the numeric templates on double, CasADi's virtual machine) beside the peers (Pinocchio and
-// KDL through their worker executables, PyBullet, urdf2casadi and adam through Python scripts), and
+// KDL through their worker executables, PyBullet, urdf2casadi, adam and Pinocchio on CasADi
+// (pinocchio-casadi) through Python scripts), and
 // prints a table of median ns per call with the speed-up over Pinocchio. How it measures, and
 // the results of a full run: docs/benchmarks/README.md (scripts/run_benchmarks.py).
 //
@@ -63,9 +64,16 @@ std::vector<std::string> default_functions(bool derivatives) {
   return names;
 }
 
-const std::vector<std::string> kLibraries = {
-    "casadyn-compiled", "casadyn-numeric",         "casadyn-casadi-vm",    "pinocchio",    "kdl",
-    "pybullet",         "casadyn-compiled-python", "urdf2casadi-compiled", "adam-compiled"};
+const std::vector<std::string> kLibraries = {"casadyn-compiled",
+                                             "casadyn-numeric",
+                                             "casadyn-casadi-vm",
+                                             "pinocchio",
+                                             "kdl",
+                                             "pybullet",
+                                             "casadyn-compiled-python",
+                                             "urdf2casadi-compiled",
+                                             "adam-compiled",
+                                             "pinocchio-casadi"};
 
 std::vector<std::string> split(const std::string& list) {
   std::vector<std::string> out;
@@ -579,7 +587,21 @@ int main(int argc, char** argv) {
                        quote((out_dir / "adam").string()),
                    "adam-compiled", results, versions, skipped);
     }
-
+    // Pinocchio's templates on casadi::SX (build/casadyn-bench-pinocchio-casadi makes the
+    // .casadi files, the script checks them against Pinocchio and has --time-casadi time them)
+    const fs::path pinocchio_casadi = bin_dir / "casadyn-bench-pinocchio-casadi";
+    if (uses("pinocchio-casadi")) {
+      if (!fs::exists(pinocchio_casadi))
+        skipped["pinocchio-casadi"] =
+            "no casadyn-bench-pinocchio-casadi (configure with "
+            "-DCASADYN_BENCH_PINOCCHIO_CASADI=ON)";
+      else
+        run_worker(quote(python) + " " + quote(scripts + "bench_pinocchio_casadi.py") +
+                       worker_args + " --generator " + quote(pinocchio_casadi.string()) +
+                       " --bench " + quote((bin_dir / "casadyn-bench").string()) + " --work " +
+                       quote((out_dir / "pinocchio-casadi").string()),
+                   "pinocchio-casadi", results, versions, skipped);
+    }
     if (!quiet) {
       print_table(model.name, floating, results);
       for (auto it = skipped.begin(); it != skipped.end(); ++it)

@@ -2,14 +2,15 @@
 """Instructions per call (valgrind --tool=callgrind), stable where wall time is noisy: casadyn
 compiled (casadyn-bench) beside Pinocchio (casadyn-bench-pinocchio) on one robot, and with
 --adam adam's functions (scripts/bench_adam.py in .venv-adam, compiled by casadyn-bench
---time-casadi with casadyn's flags).
+--time-casadi with casadyn's flags); --peers pinocchio-casadi adds Pinocchio's algorithms on
+casadi::SX (scripts/bench_pinocchio_casadi.py), compiled likewise.
 
 Each program runs twice under callgrind with the same samples and 1 and 1 + K timed passes;
 the difference of the two totals over K * samples calls is the per-call count (set-up, URDF
 parsing and sampling cancel out).
 
     .venv/bin/python scripts/bench_callgrind.py URDF [--floating] [--functions LIST]
-        [--generated LIST] [--samples 20] [--extra 5] [--markdown] [--adam]
+        [--generated LIST] [--samples 20] [--extra 5] [--markdown] [--adam] [--peers LIST]
 """
 import argparse
 import os
@@ -52,6 +53,8 @@ def main():
     ap.add_argument("--extra", type=int, default=5)
     ap.add_argument("--markdown", action="store_true")
     ap.add_argument("--adam", action="store_true", help="adam's compiled functions too")
+    ap.add_argument("--peers", default="",
+                    help="also these, comma-separated: " + ",".join(PEERS))
     args = ap.parse_args()
     fl = ["--floating"] if args.floating else []
     args.urdf = os.path.abspath(args.urdf)  # the path is part of casadyn-bench's cache key
@@ -60,24 +63,26 @@ def main():
     subprocess.run([os.path.join(BUILD, "casadyn-bench"), args.urdf, "--quiet", "--samples", "1",
                     "--repeats", "1", "--libraries", "casadyn-compiled"] + gen + fl, check=True,
                    capture_output=True)
+    peers = (["adam"] if args.adam else []) + [x for x in args.peers.split(",") if x]
     rows = []
     for f in args.functions.split(","):
         c = per_call([os.path.join(BUILD, "casadyn-bench"), args.urdf, "--quiet", "--only", f,
                       "--libraries", "casadyn-compiled"] + gen + fl, args.samples, args.extra)
         p = per_call([os.path.join(BUILD, "casadyn-bench-pinocchio"), args.urdf, "--functions", f]
                      + fl, args.samples, args.extra)
-        a = adam_per_call(args, f, fl) if args.adam else None
-        rows.append((f, c, p, a))
+        others = {peer: PEERS[peer](args, f, fl) for peer in peers}
+        rows.append((f, c, p, others))
         if not args.markdown:
             print("%-32s casadyn-compiled %10.0f  pinocchio %10.0f  ratio %.2f" % (f, c, p, p / c)
-                  + ("" if a is None else "  adam %10.0f  ratio %.2f" % (a, a / c)), flush=True)
+                  + "".join("  %s %s" % (peer, "-" if a is None else "%.0f ratio %.2f" % (a, a / c))
+                            for peer, a in others.items()), flush=True)
     if args.markdown:
-        adam_head = (" adam compiled | adam / casadyn |", "---:|---:|") if args.adam else ("", "")
         print("| function | casadyn compiled (instructions/call) | Pinocchio | Pinocchio / casadyn |"
-              + adam_head[0])
-        print("|---|---:|---:|---:|" + adam_head[1])
-        for f, c, p, a in rows:
-            cells = "" if not args.adam else (" - | - |" if a is None else " %.0f | %.2f |" % (a, a / c))
+              + "".join(" %s | %s / casadyn |" % (peer, peer) for peer in peers))
+        print("|---|---:|---:|---:|" + "---:|---:|" * len(peers))
+        for f, c, p, others in rows:
+            cells = "".join(" - | - |" if a is None else " %.0f | %.2f |" % (a, a / c)
+                            for a in others.values())
             print("| `%s` | %.0f | %.0f | %.2f |" % (f, c, p, p / c) + cells)
 
 
@@ -92,6 +97,24 @@ def adam_per_call(args, function, fl):
         return None
     return per_call([os.path.join(BUILD, "casadyn-bench"), "--time-casadi", work, "--library",
                      "adam-compiled", args.urdf] + fl, args.samples, args.extra)
+
+
+
+def pinocchio_casadi_per_call(args, function, fl):
+    """Pinocchio's algorithm on casadi::SX compiled with casadyn's flags, or None where it is not
+    offered or differs from Pinocchio's numeric values."""
+    work = tempfile.mkdtemp(prefix="pinocchio-casadi-callgrind-")
+    r = subprocess.run([os.path.join(ROOT, ".venv", "bin", "python"),
+                        os.path.join(ROOT, "scripts", "bench_pinocchio_casadi.py"), args.urdf,
+                        "--save-only", "--work", work, "--functions", function] + fl,
+                       capture_output=True, text=True)
+    if r.returncode != 0 or not any(n.endswith(".casadi") for n in os.listdir(work)):
+        return None
+    return per_call([os.path.join(BUILD, "casadyn-bench"), "--time-casadi", work, "--library",
+                     "pinocchio-casadi", args.urdf] + fl, args.samples, args.extra)
+
+
+PEERS = {"adam": adam_per_call, "pinocchio-casadi": pinocchio_casadi_per_call}
 
 
 if __name__ == "__main__":

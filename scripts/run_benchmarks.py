@@ -53,11 +53,13 @@ SWEEP_LABELS = {"gravity": "G", "coriolis": "C", "mass_matrix": "M", "inverse_dy
                 "forward_dynamics": "FD (ABA)"}
 KEY_N = [1, 2, 4, 8, 15, 30, 60]
 LIBRARIES = ["casadyn-compiled", "casadyn-numeric", "casadyn-casadi-vm", "pinocchio", "kdl",
-             "pybullet", "casadyn-compiled-python", "urdf2casadi-compiled", "adam-compiled"]
+             "pybullet", "casadyn-compiled-python", "urdf2casadi-compiled", "adam-compiled",
+             "pinocchio-casadi"]
 COLORS = {"casadyn-compiled": "#1f77b4", "casadyn-numeric": "#aec7e8",
           "casadyn-casadi-vm": "#9edae5", "pinocchio": "#d62728", "kdl": "#2ca02c",
           "pybullet": "#ff7f0e", "casadyn-compiled-python": "#17becf",
-          "urdf2casadi-compiled": "#9467bd", "adam-compiled": "#8c564b"}
+          "urdf2casadi-compiled": "#9467bd", "adam-compiled": "#8c564b",
+          "pinocchio-casadi": "#e377c2"}
 SHORT = {"inverse_dynamics": "ID", "forward_dynamics": "FD (ABA)", "forward_dynamics_crba": "FD (CRBA)",
          "mass_matrix": "M", "gravity": "G", "coriolis": "C", "coriolis_matrix": "C matrix"}
 
@@ -425,7 +427,13 @@ def render(out, command):
               "casadyn's inputs (H built from q's quaternion), checked against Pinocchio, compiled "
               "and called like urdf2casadi's: M, C v, g, ABA (floating base only), CoM (floating "
               "base only). Where adam fails on a robot, the error is in `skipped`. Instruction "
-              "counts and sizes: [peers.md](peers.md).\n")
+              "counts and sizes: [peers.md](peers.md).")
+    md.append("- `pinocchio-casadi` (worker `scripts/bench_pinocchio_casadi.py` with "
+              "`build/casadyn-bench-pinocchio-casadi`): Pinocchio's own `rnea`, `aba`, `crba`, "
+              "`computeRNEADerivatives`, `computeABADerivatives` instantiated on `casadi::SX` "
+              "(Pinocchio's free flyer: casadyn's q and v), CSE on, checked against Pinocchio's "
+              "numeric values, compiled and called like urdf2casadi's. A function that differs "
+              "from Pinocchio is in `skipped`, untimed. Sizes: [peers.md](peers.md).\n")
     md.append("Accuracy against the peers (the paper's Table I) is in "
               "[../accuracy.md](../accuracy.md); operation counts beside urdf2casadi (Tables II "
               "and IV) in [../expression_size.md](../expression_size.md).\n")
