@@ -299,10 +299,12 @@ void run_worker(const std::string& command, const std::string& label,
 // Returns (function name, symbol).
 std::vector<std::pair<std::string, std::string>> compile_casadi_dir(
     const fs::path& dir, json& cflags, const std::string& flags_override) {
-  const casadyn::CompilePolicy policy = flags_override.empty()
-                                            ? casadyn::CompilePolicy()
-                                            : casadyn::CompilePolicy::exactly(flags_override);
-  const std::string compiler = casadyn::GenerateOptions().compiler;
+  casadyn::CompilePolicy policy = flags_override.empty()
+                                      ? casadyn::CompilePolicy()
+                                      : casadyn::CompilePolicy::exactly(flags_override);
+  const std::string compiler = casadyn::default_c_compiler();
+  int status = 0;
+  policy.clang = casadyn::is_clang(first_line(run(compiler + " --version 2>/dev/null", &status)));
   std::vector<std::pair<std::string, std::string>> functions;
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir))
@@ -580,7 +582,8 @@ int main(int argc, char** argv) {
           {"load_average_at_end", load_average()},
           {"compiler", std::string(CASADYN_CXX_COMPILER) + " " + __VERSION__},
           {"cxx_flags", CASADYN_CXX_FLAGS},
-          {"generated_code_compiler", first_line(run("cc --version 2>/dev/null", &status))},
+          {"generated_code_compiler",
+           first_line(run(casadyn::default_c_compiler() + " --version 2>/dev/null", &status))},
           {"generated_code_cflags", generated_cflags},
           {"library_versions", versions},
           {"skipped", skipped}};

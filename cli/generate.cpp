@@ -1,5 +1,5 @@
 // `casadyn generate URDF --out DIR [--floating] [--functions LIST] [--frames LIST]
-// [--derivatives] [--no-compile] [--cflags FLAGS] [--prefix P]
+// [--derivatives] [--no-compile] [--dense] [--cc COMPILER] [--cflags FLAGS] [--prefix P]
 // [--max-instructions N]`: manifest.json, <robot>.c,
 // <robot>.h, lib<robot>.so and <function>.casadi in DIR (docs/design.md "Command line").
 #include <algorithm>
@@ -20,10 +20,10 @@ namespace {
 
 struct GenerateCliOptions {
   std::string urdf, out, functions, frames, prefix;
-  std::string cflags;
+  std::string cflags, compiler;
   long long max_instructions = GenerateOptions().max_instructions;
   std::string derivatives_method = "analytical";
-  bool floating = false, derivatives = false, no_compile = false, no_cse = false;
+  bool floating = false, derivatives = false, no_compile = false, no_cse = false, dense = false;
 };
 
 std::vector<std::string> split_list(const std::string& list) {
@@ -68,6 +68,8 @@ int run_generate(const GenerateCliOptions& o) {
   options.derivatives = o.derivatives;
   options.compile = !o.no_compile;
   options.cse = !o.no_cse;
+  options.dense = o.dense;
+  options.compiler = o.compiler;
   options.derivatives_method =
       o.derivatives_method == "ad" ? DerivativesMethod::ad : DerivativesMethod::analytical;
   if (!o.cflags.empty()) options.policy = CompilePolicy::exactly(o.cflags);
@@ -119,6 +121,12 @@ Command add_generate(CLI::App& app) {
   cmd->add_flag("--no-compile", o->no_compile, "Write the C code, do not compile it");
   cmd->add_flag("--no-cse", o->no_cse,
                 "Skip common subexpression elimination (for comparing expression sizes)");
+  cmd->add_flag("--dense", o->dense,
+                "Store every entry of every output (default: matrix outputs store their "
+                "structural nonzeros, CCS)");
+  cmd->add_option("--cc", o->compiler,
+                  "C compiler command (default: clang where it is on PATH, else cc)")
+      ->allow_extra_args(false);
   cmd->add_option("--cflags", o->cflags,
                   "C compiler flags for every function (default: -O3, -O1/-O0 for large ones)")
       ->allow_extra_args(false);

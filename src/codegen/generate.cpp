@@ -74,7 +74,7 @@ class Generator {
  public:
   Generator(const Model& model, const GenerateOptions& options, const GenerateProgress& progress)
       : model_(model),
-        options_(options),
+        options_(resolved(options)),
         progress_(progress),
         names_(model),
         robot_(robot_identifier(model.name)),
@@ -90,6 +90,7 @@ class Generator {
     const std::string urdf_file = !model_.urdf_file.empty() ? model_.urdf_file : options_.urdf_path;
     urdf_sha256_ = sha256_hex(urdf_file.empty() ? std::string() : codegen::read_file(urdf_file));
     compiler_ = options_.compile ? codegen::compiler_version(options_.compiler, scratch_.path) : "";
+    policy_.clang = is_clang(compiler_);
     std::vector<std::string> plain_names;
     for (const FunctionName& f : functions_) plain_names.push_back(names_.plain(f));
     const std::string key =
@@ -141,6 +142,7 @@ class Generator {
     SymbolicOptions symbolic;
     symbolic.cse = options_.cse;
     symbolic.derivatives = options_.derivatives_method;
+    symbolic.dense = options_.dense;
     const SymbolicDynamics dynamics(model_, symbolic);
     long long total_instructions = 0;  // of the functions kept so far
     for (std::size_t i = 0; i < functions_.size(); ++i) {
@@ -177,7 +179,7 @@ class Generator {
             codegen::limit_message("at least " + std::to_string(total_instructions),
                                    options_.max_instructions) +
             " (counted after building " + plain + ")");
-      const std::string cflags = function_cflags(f, options_.policy);
+      const std::string cflags = function_cflags(f, policy_);
       if (options_.compile) compile_unit(plain, f, cflags);
       built_.push_back({plain, names_.spelled(name), method, f, cflags, estimates_[i]});
     }
@@ -309,16 +311,24 @@ class Generator {
     manifest["library"] = options_.compile ? Json(library_) : Json(nullptr);
     manifest["cflags"] = options_.policy.cflags;
     manifest["cse"] = options_.cse;
+    manifest["dense"] = options_.dense;
     manifest["prefix"] = options_.prefix;
     manifest["casadi_version"] = casadi_version();
     manifest["compiler"] = compiler_;
+    manifest["compiler_command"] = options_.compile ? options_.compiler : "";
     manifest["left_out"] = result_.left_out;
     codegen::write_atomically(dir, "manifest.json", manifest.dump(2) + "\n");
     result_.files.push_back("manifest.json");
   }
 
+  // The options with the compiler command resolved (default_c_compiler()).
+  static GenerateOptions resolved(GenerateOptions options) {
+    if (options.compiler.empty()) options.compiler = default_c_compiler();
+    return options;
+  }
+
   const Model& model_;
-  const GenerateOptions& options_;
+  const GenerateOptions options_;
   const GenerateProgress& progress_;
   const FunctionNames names_;
   const std::string robot_, library_;
@@ -331,6 +341,7 @@ class Generator {
   std::vector<FunctionName> functions_;
   std::vector<double> estimates_;
   std::string urdf_sha256_, compiler_;
+  CompilePolicy policy_ = options_.policy;  // with the compiler's rules (CompilePolicy::clang)
   std::vector<Built> built_;
   std::vector<std::string> symbols_;
   Clock::time_point t_compile_;

@@ -38,9 +38,15 @@ Json io_json(const casadi::Function& f, bool inputs) {
   const casadi_int n = inputs ? f.n_in() : f.n_out();
   for (casadi_int i = 0; i < n; ++i) {
     const casadi::Sparsity& sp = inputs ? f.sparsity_in(i) : f.sparsity_out(i);
-    list.push_back({{"name", inputs ? f.name_in(i) : f.name_out(i)},
-                    {"rows", sp.size1()},
-                    {"cols", sp.size2()}});
+    Json entry = {{"name", inputs ? f.name_in(i) : f.name_out(i)},
+                  {"rows", sp.size1()},
+                  {"cols", sp.size2()}};
+    if (!inputs) {  // the stored entries, compressed column storage (docs/design.md "Sparsity")
+      entry["nnz"] = sp.nnz();
+      entry["colind"] = sp.get_colind();
+      entry["row"] = sp.get_row();
+    }
+    list.push_back(std::move(entry));
   }
   return list;
 }

@@ -36,6 +36,26 @@ int run_command(const std::string& command, const fs::path& log, std::string* ou
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
+}  // namespace casadyn::codegen
+
+namespace casadyn {
+
+std::string default_c_compiler() {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    const codegen::fs::path clang = codegen::fs::path(dir.empty() ? "." : dir) / "clang";
+    std::error_code ec;
+    if (codegen::fs::is_regular_file(clang, ec) && ::access(clang.c_str(), X_OK) == 0)
+      return "clang";
+  }
+  return "cc";
+}
+
+}  // namespace casadyn
+
+namespace casadyn::codegen {
+
 std::string compiler_version(const std::string& compiler, const fs::path& scratch) {
   std::string out;
   if (run_command(compiler + " --version", scratch / "cc-version.log", &out) != 0)

@@ -162,8 +162,7 @@ std::pair<casadi::Function, std::string> SymbolicDynamics::derivative_function(
     const FunctionName& f, const std::string& name) const {
   auto make = [&](Expressions e, bool tangent) {
     if (tangent) to_tangent(f, e);
-    const std::vector<SX> out = options_.cse ? SX::cse(e.out) : e.out;
-    return casadi::Function(name, e.in, out, e.in_names, e.out_names);
+    return make_function(f, name, e);
   };
   const bool tangent = f.derivative == DerivativeForm::tangent;
   casadi::Function best;
@@ -228,12 +227,25 @@ casadi::Function SymbolicDynamics::function(const FunctionName& f,
 
 casadi::Function SymbolicDynamics::function_as(const FunctionName& f,
                                                const std::string& name) const {
-  if (f.derivative == DerivativeForm::none) {
-    const Expressions e = build(f);
-    const std::vector<SX> out = options_.cse ? SX::cse(e.out) : e.out;
-    return casadi::Function(name, e.in, out, e.in_names, e.out_names);
-  }
+  if (f.derivative == DerivativeForm::none) return make_function(f, name, build(f));
   return derivative_function(f, name).first;
+}
+
+// The outputs as stored (docs/design.md "Sparsity"): a matrix output (Argument::matrix, which
+// every derivative output is) keeps only its structural nonzeros, dropping every entry that is
+// the constant 0 (CasADi's SX folds 0 * x, x - x and the like into it, so that is zero for
+// every input); vectors and scalars, and every output with SymbolicOptions::dense, are dense.
+// An entry that is zero only at some inputs stays.
+casadi::Function SymbolicDynamics::make_function(const FunctionName& f, const std::string& name,
+                                                 const Expressions& e) const {
+  const std::vector<Argument> outs = outputs(model_, f);
+  std::vector<SX> out(e.out.size());
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const bool sparse = !options_.dense && outs.at(k).shape == Argument::matrix;
+    out[k] = sparse ? SX::sparsify(e.out[k]) : SX::densify(e.out[k]);
+  }
+  if (options_.cse) out = SX::cse(out);
+  return casadi::Function(name, e.in, out, e.in_names, e.out_names);
 }
 
 }  // namespace casadyn

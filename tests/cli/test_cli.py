@@ -318,4 +318,4 @@ def test_help_and_version(casadyn):
     assert casadyn("--help").returncode == 0
     assert casadyn("eval", "--help").returncode == 0
     r = casadyn("--version")
-    assert r.returncode == 0 and r.stdout.strip() == "0.1.0"
+    assert r.returncode == 0 and r.stdout.strip() == "0.2.0"

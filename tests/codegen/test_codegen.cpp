@@ -164,7 +164,7 @@ const Generated& mixed() {
 
 // Every compiled function equals the numeric path; every compiled derivative equals the
 // saved symbolic one and central differences of the compiled function.
-void check_against_numeric(const Generated& g, unsigned seed) {
+void check_against_numeric(const Generated& g, unsigned seed, int at_least = 20) {
   const fs::path so = g.dir / g.manifest.at("library").get<std::string>();
   test::Sampler s(g.model, seed);
   int checked = 0;
@@ -224,7 +224,39 @@ void check_against_numeric(const Generated& g, unsigned seed) {
     }
     ++checked;
   }
-  EXPECT_GE(checked, 20);
+  EXPECT_GE(checked, at_least);
+}
+
+// Every output's nnz, colind and row in the manifest are its CCS pattern in the library and
+// the .casadi file; matrix outputs (and only those) are sparse, vectors and scalars dense.
+void check_manifest_patterns(const Generated& g) {
+  EXPECT_EQ(g.manifest.at("casadyn_version"), "0.2.0");
+  EXPECT_FALSE(g.manifest.at("dense").get<bool>());
+  const fs::path so = g.dir / "libur5.so";
+  long long stored = 0, entries = 0;
+  for (const nlohmann::json& entry : g.manifest.at("functions")) {
+    const std::string symbol = entry.at("symbol");
+    const casadi::Function compiled = casadi::external(symbol, so.string());
+    const casadi::Function saved = casadi::Function::load((g.dir / (symbol + ".casadi")).string());
+    const std::vector<Argument> outs =
+        outputs(g.model, FunctionNames(g.model).parse(entry.at("name").get<std::string>()));
+    ASSERT_EQ(entry.at("outputs").size(), outs.size()) << symbol;
+    for (std::size_t o = 0; o < outs.size(); ++o) {
+      const nlohmann::json& out = entry.at("outputs").at(o);
+      const casadi::Sparsity sp = compiled.sparsity_out(casadi_int(o));
+      EXPECT_EQ(sp, saved.sparsity_out(casadi_int(o))) << symbol;
+      EXPECT_EQ(out.at("rows").get<casadi_int>(), sp.size1());
+      EXPECT_EQ(out.at("cols").get<casadi_int>(), sp.size2());
+      EXPECT_EQ(out.at("nnz").get<casadi_int>(), sp.nnz()) << symbol;
+      EXPECT_EQ(out.at("colind").get<std::vector<casadi_int>>(), sp.get_colind()) << symbol;
+      EXPECT_EQ(out.at("row").get<std::vector<casadi_int>>(), sp.get_row()) << symbol;
+      if (outs[o].shape != Argument::matrix) {
+        EXPECT_TRUE(sp.is_dense()) << symbol;
+      }
+      stored += sp.nnz(), entries += sp.numel();
+    }
+  }
+  EXPECT_LT(stored, entries);  // the UR5's derivatives have structural zeros
 }
 
 TEST(Codegen, Ur5CompiledFunctionsEqualTheNumericPath) {
@@ -241,6 +273,7 @@ TEST(Codegen, Ur5CompiledFunctionsEqualTheNumericPath) {
                         "inverse_dynamics_derivatives.casadi", "pose_tool0.casadi"})
     EXPECT_TRUE(fs::exists(g.dir / f)) << f;
   check_against_numeric(g, 3);
+  check_manifest_patterns(g);
 }
 
 TEST(Codegen, FloatingMixedJointTreeEqualsTheNumericPath) {
@@ -249,29 +282,102 @@ TEST(Codegen, FloatingMixedJointTreeEqualsTheNumericPath) {
   check_against_numeric(g, 5);
 }
 
-TEST(Codegen, PlainCProgramCallsTheGeneratedApi) {
-  const Generated& g = ur5();
-  const fs::path exe = g.dir.parent_path() / "plain_c";
+// tests/codegen/plain_c_main.c built for one function of g's library and run on x: its
+// outputs as it prints them (dense, column-major, read from CCS through <symbol>_sparsity_out).
+std::vector<double> run_plain_c(const Generated& g, const std::string& symbol,
+                                const std::vector<double>& x) {
+  const fs::path exe = g.dir.parent_path() / ("plain_c_" + symbol);
   int status = 0;
   const std::string build =
-      "cc -std=c99 -Wall -Wextra -Werror -DROBOT_HEADER='\"ur5.h\"' -I" + g.dir.string() + " " +
-      test::source_path("tests/codegen/plain_c_main.c") + " -L" + g.dir.string() +
-      " -lur5 -Wl,-rpath," + g.dir.string() + " -lm -o " + exe.string();
+      "cc -std=c99 -Wall -Wextra -Werror -DROBOT_HEADER='\"ur5.h\"' -DFN=" + symbol + " -I" +
+      g.dir.string() + " " + test::source_path("tests/codegen/plain_c_main.c") + " -L" +
+      g.dir.string() + " -lur5 -Wl,-rpath," + g.dir.string() + " -lm -o " + exe.string();
   const std::string build_out = run(build, &status);
-  ASSERT_EQ(status, 0) << build << "\n" << build_out;
-  test::Sampler s(g.model, 9);
-  const std::vector<double> q = s.q(), v = s.v(), a = s.a();
+  EXPECT_EQ(status, 0) << build << "\n" << build_out;
   std::ostringstream command;
   command.precision(17);
   command << exe.string();
-  for (const auto* x : {&q, &v, &a})
-    for (double e : *x) command << ' ' << e;
+  for (double e : x) command << ' ' << e;
   std::istringstream out(run(command.str(), &status));
-  ASSERT_EQ(status, 0);
-  std::vector<double> tau;
-  for (double t; out >> t;) tau.push_back(t);
+  EXPECT_EQ(status, 0) << command.str();
+  std::vector<double> values;
+  for (double t; out >> t;) values.push_back(t);
+  return values;
+}
+
+const nlohmann::json& manifest_entry(const Generated& g, const std::string& name) {
+  for (const nlohmann::json& f : g.manifest.at("functions"))
+    if (f.at("name") == name) return f;
+  throw std::invalid_argument(name);
+}
+
+TEST(Codegen, PlainCProgramCallsTheGeneratedApi) {
+  const Generated& g = ur5();
+  test::Sampler s(g.model, 9);
+  const std::vector<double> q = s.q(), v = s.v(), a = s.a();
+  std::vector<double> qva = q;
+  qva.insert(qva.end(), v.begin(), v.end());
+  qva.insert(qva.end(), a.begin(), a.end());
   Data<double> d(g.model);
-  expect_close(tau, rnea(g.model, d, q, v, a), 1e-10, "plain C inverse_dynamics");
+  expect_close(run_plain_c(g, "inverse_dynamics", qva), rnea(g.model, d, q, v, a), 1e-10,
+               "plain C inverse_dynamics");
+
+  // A sparse output: the world Jacobian's first column has the constant axis (0, 0, 1), and
+  // the C program reads its CCS through jacobian_tool0_sparsity_out.
+  const nlohmann::json& jacobian = manifest_entry(g, "jacobian_tool0").at("outputs").at(0);
+  EXPECT_LT(jacobian.at("nnz").get<int>(), 36);
+  const int tool0 = FunctionNames(g.model).parse("jacobian_tool0").frame;
+  expect_close(run_plain_c(g, "jacobian_tool0", q),
+               frame_jacobian(g.model, d, q, tool0, JacobianFrame::world), 1e-10,
+               "plain C jacobian_tool0");
+
+  // dM/dq: the first joint moves nothing M depends on (its columns are not stored)
+  const nlohmann::json& dM = manifest_entry(g, "mass_matrix_derivatives").at("outputs").at(0);
+  EXPECT_LT(dM.at("nnz").get<int>(), 36 * 5);
+  const casadi::Function external =
+      casadi::external("mass_matrix_derivatives", (g.dir / "libur5.so").string());
+  expect_close(run_plain_c(g, "mass_matrix_derivatives", q),
+               dense(external(std::vector<casadi::DM>{casadi::DM(q)}).at(0)), 1e-15,
+               "plain C mass_matrix_derivatives");
+}
+
+// The library compiled by clang and by cc (GCC) equals the numeric path; the compiler is
+// recorded; --dense stores every entry, and its values are the sparse ones densified.
+TEST(Codegen, BothCompilersAndDenseGiveTheSameFunctions) {
+  ASSERT_EQ(default_c_compiler(), "clang") << "setup.sh installs clang";
+  GenerateOptions o;
+  o.functions = {"inverse_dynamics",
+                 "mass_matrix",
+                 "coriolis_matrix",
+                 "jacobian_tilt_link",
+                 "forward_dynamics_derivatives",
+                 "mass_matrix_derivatives"};
+  std::map<std::string, Generated> by;
+  for (const char* compiler : {"clang", "cc"}) {
+    o.compiler = compiler;
+    const Generated& g = by[compiler] = generate_into("models/paper/pantilt.urdf", false,
+                                                      fresh_dir(std::string("cc_") + compiler), o);
+    EXPECT_EQ(g.manifest.at("compiler_command"), compiler);
+    check_against_numeric(g, 4, 6);
+  }
+  EXPECT_NE(by["clang"].manifest.at("compiler").get<std::string>().find("clang"),
+            std::string::npos);
+  EXPECT_EQ(by["cc"].manifest.at("compiler").get<std::string>().find("clang"), std::string::npos);
+  o.compiler = "";  // the default
+  o.dense = true;
+  const Generated dense_g =
+      generate_into("models/paper/pantilt.urdf", false, fresh_dir("dense"), o);
+  EXPECT_EQ(dense_g.manifest.at("compiler_command"), "clang");
+  EXPECT_TRUE(dense_g.manifest.at("dense").get<bool>());
+  check_against_numeric(dense_g, 4, 6);
+  long long sparse_stored = 0;
+  for (const nlohmann::json& entry : dense_g.manifest.at("functions"))
+    for (const nlohmann::json& out : entry.at("outputs"))
+      EXPECT_EQ(out.at("nnz").get<int>(), out.at("rows").get<int>() * out.at("cols").get<int>())
+          << entry.at("name");
+  for (const nlohmann::json& entry : by["clang"].manifest.at("functions"))
+    for (const nlohmann::json& out : entry.at("outputs")) sparse_stored += out.at("nnz").get<int>();
+  EXPECT_LT(sparse_stored, 2 + 4 + 4 + 12 + 3 * 4 + 8);  // pantilt: 2 DOF, all entries
 }
 
 TEST(Codegen, SameInputGivesByteIdenticalOutputAndLeavesOtherFilesAlone) {

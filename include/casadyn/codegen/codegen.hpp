@@ -35,6 +35,9 @@ struct GenerateOptions {
   bool derivatives = false;  // also <name>_derivatives for every function
   bool compile = true;       // lib<robot>.so, loaded back and checked
   bool cse = true;           // CasADi's common subexpression elimination on every function
+  // Every output dense; otherwise matrix outputs store their structural nonzeros in CCS order
+  // (SymbolicOptions::dense, docs/design.md "Sparsity").
+  bool dense = false;
   // analytical derivatives where a function has them (manifest functions[].method)
   DerivativesMethod derivatives_method = DerivativesMethod::analytical;
   CompilePolicy policy;  // the flags of each function (codegen/compile_policy.hpp)
@@ -51,7 +54,8 @@ struct GenerateOptions {
   // The URDF path as given (manifest "urdf"). The content hashed is that of model.urdf_file
   // (this path where the model has none).
   std::string urdf_path;
-  std::string compiler = "cc";
+  // The C compiler command (run through the shell); empty: default_c_compiler().
+  std::string compiler;
   int jobs = 0;                    // parallel compiler processes; 0: the hardware threads
   unsigned seed = 20240531;        // the random point of the check
   double check_tolerance = 1e-10;  // |compiled - symbolic| <= tol (1 + |symbolic|inf)
@@ -103,6 +107,11 @@ GenerateResult generate(const Model& model, const GenerateOptions& options,
 // The functions generate() would build for these options (before the size limits). Throws
 // FunctionNameError for an unknown or ambiguous function name or an unknown link.
 std::vector<FunctionName> generate_functions(const Model& model, const GenerateOptions& options);
+
+// The default C compiler: "clang" where an executable clang is on PATH (setup.sh installs it),
+// else "cc". Clang compiles CasADi's long straight-line functions far faster than GCC at the
+// same -O level (docs/benchmarks/compilers.md).
+std::string default_c_compiler();
 
 // SHA-256 of a byte string, lowercase hex.
 std::string sha256_hex(const std::string& bytes);

@@ -10,17 +10,26 @@ namespace casadyn {
 
 struct CompilePolicy {
   std::string cflags = "-O3";
-  // Where true (the default flags), a function with more than o1_above instructions is
+  // Where true (the default flags), large functions get a lower -O level than cflags' (below),
+  // by the compiler's rules (`clang`).
+  bool lower_optimisation_for_large = true;
+  // GCC (and any compiler but clang): a function with more than o1_above instructions is
   // compiled with -O1 instead of the -O level of cflags, and one with more than o0_above with
   // -O0: GCC's optimisers grow faster than linearly on CasADi's long straight-line code.
   // (-O0 code runs up to 10x slower: Talos floating forward_dynamics_derivatives, 166 556
   // instructions, 618 us at -O0 and 71 us at -O1, which GCC 12 compiles in 18 s of CPU.)
-  bool lower_optimisation_for_large = true;
   // Also -O0 for a function writing more than o0_outputs_above output entries: CasADi guards
   // every output store with its own branch, and GCC's -O1 takes minutes on 50 000 of them
-  // (Talos mass_matrix_derivatives: 56 316 entries, over 80 s of CPU at -O1, 8.5 s at -O0;
-  // its 32 frame-Jacobian derivatives have 8 892 entries each).
+  // (Talos mass_matrix_derivatives dense: 56 316 entries, over 80 s of CPU at -O1, 8.5 s at
+  // -O0).
   long o1_above = 10000, o0_above = 400000, o0_outputs_above = 5000;
+  // Clang (generate sets `clang` from the compiler's --version): -O2 over clang_o2_above
+  // instructions, -O0 over clang_o0_above. Clang 14 takes about 0.5 ms per instruction at -O1
+  // and -O2 alike, about linear in the function's size (Talos inverse_dynamics_derivatives,
+  // 57 140 instructions: 29 s at -O2, 29 s at -O1, GCC 12 -O1 7 s), so -O1 would save nothing;
+  // -O3 adds nothing measurable to -O2 on this code (docs/benchmarks/compilers.md).
+  bool clang = false;
+  long clang_o2_above = 10000, clang_o0_above = 400000;
 
   // Exactly these flags for every function (the CLI's --cflags).
   static CompilePolicy exactly(const std::string& flags) {
@@ -30,6 +39,9 @@ struct CompilePolicy {
     return p;
   }
 };
+
+// Whether the first line of a compiler's --version names clang.
+bool is_clang(const std::string& compiler_version);
 
 // The flags `f` is compiled with under `policy`.
 std::string function_cflags(const casadi::Function& f, const CompilePolicy& policy);

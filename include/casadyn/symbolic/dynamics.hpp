@@ -25,6 +25,10 @@ enum class DerivativesMethod { analytical, ad };
 struct SymbolicOptions {
   bool cse = true;  // CasADi's common subexpression elimination on every function
   DerivativesMethod derivatives = DerivativesMethod::analytical;
+  // Every output dense. Otherwise a matrix output (Argument::matrix: M, C, J, every derivative)
+  // stores only its structural nonzeros, the entries that are not the constant 0 (docs/design.md
+  // "Sparsity"); vectors and scalars are always dense.
+  bool dense = false;
 };
 
 class SymbolicDynamics {
@@ -64,6 +68,9 @@ class SymbolicDynamics {
   Expressions analytical_derivatives(const FunctionName& f) const;
   // The raw configuration columns and rows of a derivative mapped into the tangent space.
   void to_tangent(const FunctionName& f, Expressions& d) const;
+  // The casadi::Function of e's outputs as stored (sparse or dense), after CSE.
+  casadi::Function make_function(const FunctionName& f, const std::string& name,
+                                 const Expressions& e) const;
 
   Model model_;
   FunctionNames names_;
