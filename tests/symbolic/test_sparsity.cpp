@@ -77,16 +77,13 @@ TEST_P(Sparsity, EverySparseOutputEqualsItsDenseCounterpart) {
   EXPECT_LT(stored, entries);  // every robot here has structural zeros somewhere
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, Sparsity,
-                         ::testing::Values(
-                             test::RobotCase{"pantilt",
-                                             test::source_path("models/paper/pantilt.urdf")},
-                             test::RobotCase{"ur5_mod",
-                                             test::source_path("models/paper/ur5_mod.urdf")},
-                             test::RobotCase{"mixed_joints_floating",
-                                             test::source_path("tests/models/mixed_joints.urdf"),
-                                             true}),
-                         [](const auto& info) { return info.param.label; });
+INSTANTIATE_TEST_SUITE_P(
+    Robots, Sparsity,
+    ::testing::Values(test::RobotCase{"pantilt", test::source_path("models/paper/pantilt.urdf")},
+                      test::RobotCase{"ur5_mod", test::source_path("models/paper/ur5_mod.urdf")},
+                      test::RobotCase{"mixed_joints_floating",
+                                      test::source_path("tests/models/mixed_joints.urdf"), true}),
+    [](const auto& info) { return info.param.label; });
 
 // Joint dofs i and j couple in M (CRBA: M_ij = S_i^T I^c_j S_j with j's body in the subtree of
 // i's, or the other way round) only where one body is an ancestor of the other, or the same:

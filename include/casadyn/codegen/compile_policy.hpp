@@ -24,10 +24,11 @@ struct CompilePolicy {
   // -O0).
   long o1_above = 10000, o0_above = 400000, o0_outputs_above = 5000;
   // Clang (generate sets `clang` from the compiler's --version): -O2 over clang_o2_above
-  // instructions, -O0 over clang_o0_above. Clang 14 takes about 0.5 ms per instruction at -O1
-  // and -O2 alike, about linear in the function's size (Talos inverse_dynamics_derivatives,
-  // 57 140 instructions: 29 s at -O2, 29 s at -O1, GCC 12 -O1 7 s), so -O1 would save nothing;
-  // -O3 adds nothing measurable to -O2 on this code (docs/benchmarks/compilers.md).
+  // instructions, -O0 over clang_o0_above. Clang 14 is faster than GCC up to ~25 000
+  // instructions (UR5 coriolis_matrix_derivatives, 26 325: 3 s at -O2, GCC -O1 5 s) and
+  // superlinear above, at -O1 and -O2 alike (Talos inverse_dynamics_derivatives, 57 140: 29 s
+  // at -O2 and at -O1, GCC -O1 7 s), so -O1 would save nothing; -O3 gives the same code as -O2
+  // here (docs/benchmarks/compilers.md).
   bool clang = false;
   long clang_o2_above = 10000, clang_o0_above = 400000;
 
