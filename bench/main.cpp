@@ -303,8 +303,9 @@ std::vector<std::pair<std::string, std::string>> compile_casadi_dir(
                                       ? casadyn::CompilePolicy()
                                       : casadyn::CompilePolicy::exactly(flags_override);
   const std::string compiler = casadyn::default_c_compiler();
-  int status = 0;
-  policy.clang = casadyn::is_clang(first_line(run(compiler + " --version 2>/dev/null", &status)));
+  int version_status = 0;
+  policy.clang =
+      casadyn::is_clang(first_line(run(compiler + " --version 2>/dev/null", &version_status)));
   std::vector<std::pair<std::string, std::string>> functions;
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir))
