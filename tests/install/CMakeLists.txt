@@ -4,7 +4,7 @@
 cmake_minimum_required(VERSION 3.22)
 project(casadyn_install_consumer LANGUAGES CXX)
 
-find_package(casadyn 0.1 CONFIG REQUIRED)
+find_package(casadyn 0.2 CONFIG REQUIRED)
 
 # Layers 1-4 only: no CasADi needed.
 add_executable(consumer_core main_core.cpp)
