@@ -39,6 +39,9 @@ struct GenerateOptions {
   bool derivatives = false;  // also <name>_derivatives for every function
   bool compile = true;       // lib<robot>.so, loaded back and checked
   bool cse = true;           // CasADi's common subexpression elimination on every function
+  // Every output dense; otherwise matrix outputs store their structural nonzeros in CCS order
+  // (SymbolicOptions::dense, docs/design.md "Sparsity").
+  bool dense = false;
   // analytical derivatives where a function has them (manifest functions[].method)
   DerivativesMethod derivatives_method = DerivativesMethod::analytical;
   // pi as the last input of every function that depends on inertia (SymbolicOptions)
@@ -57,7 +60,8 @@ struct GenerateOptions {
   // The URDF path as given (manifest "urdf"). The content hashed is that of model.urdf_file
   // (this path where the model has none).
   std::string urdf_path;
-  std::string compiler = "cc";
+  // The C compiler command (run through the shell); empty: default_c_compiler().
+  std::string compiler;
   int jobs = 0;                    // parallel compiler processes; 0: the hardware threads
   unsigned seed = 20240531;        // the random point of the check
   double check_tolerance = 1e-10;  // |compiled - symbolic| <= tol (1 + |symbolic|inf)
@@ -114,6 +118,11 @@ std::vector<FunctionName> generate_functions(const Model& model, const GenerateO
 // The function options of a run: fext_frames as frame indices, the contacts parsed. Throws
 // FunctionNameError for an unknown link, a bad contact or rank-deficient contacts.
 FunctionOptions function_options(const Model& model, const GenerateOptions& options);
+
+// The default C compiler: "cc" (GCC here). Measured against clang 14 (docs/benchmarks/
+// compilers.md): GCC at its levels compiles the large functions faster and runs the small ones
+// in fewer instructions; --cc clang selects clang, with its own levels (CompilePolicy).
+std::string default_c_compiler();
 
 // SHA-256 of a byte string, lowercase hex.
 std::string sha256_hex(const std::string& bytes);

@@ -31,6 +31,10 @@ struct SymbolicOptions {
   // of every function that depends on inertia (takes_parameters); their derivatives are then
   // CasADi's AD, with an output d<out>_dpi.
   bool symbolic_parameters = false;
+  // Every output dense. Otherwise a matrix output (Argument::matrix: M, C, J, every derivative)
+  // stores only its structural nonzeros, the entries that are not the constant 0 (docs/design.md
+  // "Sparsity"); vectors and scalars are always dense.
+  bool dense = false;
 };
 
 // Whether a kind depends on the inertias: the dynamics, the energies and the centre of mass
@@ -78,6 +82,9 @@ class SymbolicDynamics {
   void add_parameters(const FunctionName& f, Expressions& e, Data<casadi::SX>& data) const;
   // The raw configuration columns and rows of a derivative mapped into the tangent space.
   void to_tangent(const FunctionName& f, Expressions& d) const;
+  // The casadi::Function of e's outputs as stored (sparse or dense), after CSE.
+  casadi::Function make_function(const FunctionName& f, const std::string& name,
+                                 const Expressions& e) const;
 
   Model model_;
   FunctionNames names_;
