@@ -3,6 +3,8 @@
 // without parameters, and its derivatives (CasADi's AD then) equal the analytical ones (those of
 // inverse dynamics and gravity here). Against
 // Pinocchio at other pi: tests/peers/test_pinocchio_regressor.py.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "casadyn/symbolic/dynamics.hpp"
@@ -27,6 +29,15 @@ TEST_P(SymbolicParameters, AtTheUrdfParametersEqualTheFunctionsWithout) {
   for (const FunctionSpec& spec : catalogue()) {
     if (spec.per_frame) continue;
     if (spec.needs_forward_dynamics && !model.singular_joints().empty()) continue;
+    // the functions of --fext-frames and --contacts need those options: not covered here
+    const auto by_option = [](const ArgumentSpec& arg) {
+      for (const Dim& d : {arg.rows, arg.cols})
+        if (d.of == Dim::fext_frames || d.of == Dim::contact_rows) return true;
+      return false;
+    };
+    if (std::any_of(spec.inputs.begin(), spec.inputs.end(), by_option) ||
+        std::any_of(spec.outputs.begin(), spec.outputs.end(), by_option))
+      continue;
     for (DerivativeForm form : {DerivativeForm::none, DerivativeForm::tangent}) {
       // derivatives: of inverse dynamics and gravity, analytical without pi, AD with it (FD's
       // AD derivatives take tens of seconds on the floating tree)

@@ -37,7 +37,8 @@ struct SymbolicOptions {
   bool dense = false;
 };
 
-// Whether a kind depends on the inertias: the dynamics, the energies and the centre of mass
+// Whether a kind depends on the inertias: the dynamics (with wrenches at frames and contacts),
+// the energies, the centre of mass and the centroidal functions
 // (not kinematics, integrate, difference, the regressors or the parameter functions).
 bool depends_on_inertia(FunctionKind kind);
 
