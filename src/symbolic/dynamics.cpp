@@ -290,10 +290,13 @@ casadi::Function SymbolicDynamics::function_as(const FunctionName& f,
 // An entry that is zero only at some inputs stays.
 casadi::Function SymbolicDynamics::make_function(const FunctionName& f, const std::string& name,
                                                  const Expressions& e) const {
-  const std::vector<Argument> outs = outputs(model_, f);
+  // every derivative output is a matrix (with symbolic parameters there are more of them than
+  // the catalogue's outputs: d<out>_dpi)
+  const bool derivative = f.derivative != DerivativeForm::none;
+  const std::vector<Argument> outs = outputs(model_, f.base(), options_.functions);
   std::vector<SX> out(e.out.size());
   for (std::size_t k = 0; k < out.size(); ++k) {
-    const bool sparse = !options_.dense && outs.at(k).shape == Argument::matrix;
+    const bool sparse = !options_.dense && (derivative || outs.at(k).shape == Argument::matrix);
     out[k] = sparse ? SX::sparsify(e.out[k]) : SX::densify(e.out[k]);
   }
   if (options_.cse) out = SX::cse(out);

@@ -367,7 +367,7 @@ TEST(Codegen, BothCompilersAndDenseGiveTheSameFunctions) {
   o.dense = true;
   const Generated dense_g =
       generate_into("models/paper/pantilt.urdf", false, fresh_dir("dense"), o);
-  EXPECT_EQ(dense_g.manifest.at("compiler_command"), "clang");
+  EXPECT_EQ(dense_g.manifest.at("compiler_command"), "cc");
   EXPECT_TRUE(dense_g.manifest.at("dense").get<bool>());
   check_against_numeric(dense_g, 4, 6);
   long long sparse_stored = 0;
