@@ -34,4 +34,6 @@ else()
 endif()
 
 # --- Python: tests/peers/test_*.py against Pinocchio's bindings and PyBullet. ---
-casadyn_add_pytest(peers_pytest ${CMAKE_CURRENT_SOURCE_DIR} TIMEOUT 300)
+# 160 s here under load (issues 13, 14 added the legged and regressor cross-checks); the limit
+# catches a hang, not a slow machine
+casadyn_add_pytest(peers_pytest ${CMAKE_CURRENT_SOURCE_DIR} TIMEOUT 900)
