@@ -26,6 +26,57 @@ def _options(floating_base: bool, gravity: Optional[Sequence[float]]) -> Any:
     return options
 
 
+def _contact_spec(c: Any) -> str:
+    """'LINK:3d' / 'LINK:6d' as given, or (link, dim) with dim 3, 6, '3d' or '6d'."""
+    if isinstance(c, str):
+        return c
+    if isinstance(c, (tuple, list)) and len(c) == 2 and isinstance(c[0], str):
+        dim = c[1]
+        if isinstance(dim, (int, np.integer)) and not isinstance(dim, bool):
+            dim = f"{int(dim)}d"
+        if isinstance(dim, str):
+            return f"{c[0]}:{dim}"
+    raise ValueError(f"a contact is 'LINK:3d', 'LINK:6d' or (link, 3|6), not {c!r}")
+
+
+def _names(value: Any, what: str) -> list:
+    """None -> [], a str -> its comma-separated items (as the CLI's lists), else a list."""
+    if value is None:
+        return []
+    if isinstance(value, str):
+        return [x for x in value.split(",")]
+    if not isinstance(value, (list, tuple)):
+        raise ValueError(f"{what} is a list (or a comma-separated str), not "
+                         f"{type(value).__name__}")
+    return list(value)
+
+
+def _call_options(contacts: Any, fext_frames: Any, symbolic_parameters: bool,
+                  payloads: Any = None, symbolic_gravity: bool = False) -> tuple:
+    """The function options as a hashable key (fext_frames, contacts, symbolic_parameters);
+    parsed and checked by the library (casadyn::function_options), as the CLI's."""
+    if payloads:
+        raise NotImplementedError("payloads (--payload FRAME) are not implemented in the "
+                                  "library yet (issue 14)")
+    if symbolic_gravity:
+        raise NotImplementedError("symbolic_gravity (--symbolic-gravity) is not implemented "
+                                  "in the library yet (issue 14)")
+    frames = _names(fext_frames, "fext_frames")
+    for f in frames:
+        if not isinstance(f, str):
+            raise ValueError(f"fext_frames holds link names (str), not {f!r}")
+    specs = [_contact_spec(c) for c in _names(contacts, "contacts")]
+    return tuple(frames), tuple(specs), bool(symbolic_parameters)
+
+
+def _core_options(key: tuple) -> Any:
+    options = _casadyn.CallOptions()
+    options.fext_frames = list(key[0])
+    options.contacts = list(key[1])
+    options.symbolic_parameters = key[2]
+    return options
+
+
 class GeneratedFunctions(dict):
     """What Robot.generate returns: a dict of the plain function name (no prefix) -> the
     generated casadi.Function (casadi.external on lib<robot>.so, or the .casadi file loaded
@@ -60,7 +111,19 @@ class Robot:
     Attributes: name, nq, nv, nb (moving bodies), floating_base, gravity, joints, bodies, frames
     (lists of dicts with the fields of manifest.json), warnings (list of str), urdf (the path, or
     None for a model read from text), catalogue (the catalogue for this model, as
-    `casadyn info --json` gives it).
+    `casadyn info --json` gives it), inertial_parameters (the URDF's pi) and base_parameters
+    (manifest.json's, for system identification).
+
+    Function options (keywords of function, evaluate, describe and generate; the CLI's
+    `--contacts`, `--fext-frames`, `--symbolic-parameters`, parsed and checked by the same
+    library code): `contacts` ['LINK:3d', 'LINK:6d', ...] (or (link, 3|6) pairs, or one
+    comma-separated str) for forward_dynamics_contact and impulse_dynamics; `fext_frames`
+    [link, ...] (or a comma-separated str), the links of the wrenches f_frames of
+    *_fext_frames; `symbolic_parameters` pi (10 nb, Pinocchio's dynamicParameters layout) as
+    the last input of every function that depends on inertia (derivatives then also have
+    d<out>_dpi). `payloads` and `symbolic_gravity` raise NotImplementedError (issue 14).
+    Unknown links, bad or rank-deficient contact sets, and a function without the options it
+    needs raise ValueError.
     """
 
     def __init__(self, path: PathLike, floating_base: bool = False,
@@ -147,6 +210,27 @@ class Robot:
         return self._manifest["warnings"]
 
     @property
+    def inertial_parameters(self) -> np.ndarray:
+        """The URDF's inertial parameters pi, (10 nb,): per moving body (bodies order)
+        [m, m cx, m cy, m cz, Ixx, Ixy, Iyy, Ixz, Iyz, Izz] in the body frame about its origin
+        (Pinocchio's dynamicParameters); tau = regressor(q, v, a) @ pi."""
+        return np.array(self._manifest["inertial_parameters"], dtype=np.float64)
+
+    @property
+    def base_parameters(self) -> Optional[dict]:
+        """The base (identifiable) parameters, manifest.json's `base_parameters`: a dict with
+        count, tolerance, samples, smallest_kept, largest_dropped, columns (the indices in pi
+        of the independent columns) and matrix K ((count, 10 nb) numpy array, pi_b = K pi,
+        tau = base_regressor(q, v, a) @ pi_b). None for a model too large for them."""
+        base = self._manifest.get("base_parameters")
+        if base is None:
+            return None
+        out = dict(base)
+        out["matrix"] = np.array(base["matrix"], dtype=np.float64).reshape(
+            base["count"], 10 * self.nb)
+        return out
+
+    @property
     def catalogue(self) -> list:
         """The catalogue for this model (`casadyn info --json`'s "catalogue"): per kind its
         name, per_frame, inputs and outputs (name, rows, cols), needs_forward_dynamics,
@@ -160,15 +244,25 @@ class Robot:
         return f"<casadyn.Robot {self.name!r}: nq={self.nq}, nv={self.nv}, nb={self.nb}{base}>"
 
     # ------------------------------------------------------------------ names
-    def describe(self, name: str) -> dict:
-        """The function `name` (any spelling): a dict with name (the plain name), spelling
-        (KIND:FRAME[:derivatives]), inputs and outputs (each: name, rows, cols, shape 'scalar',
-        'vector' or 'matrix', configuration), per_frame, derivative, and analytical (whether
-        the numeric path runs the library's double code; else CasADi's virtual machine).
-        Raises ValueError for an unknown or ambiguous name."""
-        info = self._described.get(name)
+    def describe(self, name: str, *, contacts: Any = None, fext_frames: Any = None,
+                 symbolic_parameters: bool = False, payloads: Any = None,
+                 symbolic_gravity: bool = False) -> dict:
+        """The function `name` (any spelling) with these function options (the class's text):
+        a dict with name (the plain name), spelling (KIND:FRAME[:derivatives]), inputs and
+        outputs (each: name, rows, cols, shape 'scalar', 'vector' or 'matrix', configuration),
+        per_frame, derivative, and analytical (whether the numeric path runs the library's
+        double code; else CasADi's virtual machine). The sizes follow the options (f_frames:
+        (6, len(fext_frames)); lambda: the contact rows; pi: (10 nb,)).
+        Raises ValueError for an unknown or ambiguous name or bad options."""
+        key = (name, _call_options(contacts, fext_frames, symbolic_parameters, payloads,
+                                   symbolic_gravity))
+        return self._describe(*key)
+
+    def _describe(self, name: str, options: tuple) -> dict:
+        key = (name, options)
+        info = self._described.get(key)
         if info is None:
-            info = self._described[name] = self._core.describe(name)
+            info = self._described[key] = self._core.describe(name, _core_options(options))
         return info
 
     def function_names(self, derivatives: bool = False) -> list:
@@ -178,18 +272,28 @@ class Robot:
         return list(self._core.function_names(bool(derivatives)))
 
     # ------------------------------------------------------------------ symbolic
-    def function(self, name: str, dense: bool = False, prefix: str = "") -> casadi.Function:
+    def function(self, name: str, dense: bool = False, prefix: str = "", *,
+                 contacts: Any = None, fext_frames: Any = None,
+                 symbolic_parameters: bool = False, payloads: Any = None,
+                 symbolic_gravity: bool = False) -> casadi.Function:
         """The catalogue function `name` as a casadi.Function (SX), with the catalogue's input
         and output names (`robot.function("forward_dynamics")`: a = f(q, v, tau)); its name is
         `prefix` + the plain name. It crosses from C++ by CasADi's serialisation.
 
         dense: every output as a dense matrix (today every catalogue output already is).
-        Raises ValueError for an unknown or ambiguous name, ModelError for forward dynamics of
-        a structurally singular model."""
-        key = (name, prefix)
+        contacts, fext_frames, symbolic_parameters: the function options (the class's text;
+        `robot.function("forward_dynamics_contact", contacts=["FL_FOOT:3d"])`: a, lambda =
+        f(q, v, tau); symbolic_parameters=True: pi the last input). payloads and
+        symbolic_gravity raise NotImplementedError (issue 14).
+        Raises ValueError for an unknown or ambiguous name or bad options, ModelError for
+        forward dynamics of a structurally singular model."""
+        options = _call_options(contacts, fext_frames, symbolic_parameters, payloads,
+                                symbolic_gravity)
+        key = (name, prefix, options)
         text = self._serialized.get(key)
         if text is None:
-            text = self._serialized[key] = self._core.serialized_function(name, prefix)
+            text = self._serialized[key] = self._core.serialized_function(
+                name, prefix, _core_options(options))
         f = casadi.Function.deserialize(text)
         if dense and not all(f.sparsity_out(i).is_dense() for i in range(f.n_out())):
             args = [casadi.SX.sym(f.name_in(i), f.sparsity_in(i)) for i in range(f.n_in())]
@@ -198,7 +302,9 @@ class Robot:
         return f
 
     # ------------------------------------------------------------------ numeric
-    def evaluate(self, name: str, *inputs: Any) -> Any:
+    def evaluate(self, name: str, *inputs: Any, contacts: Any = None, fext_frames: Any = None,
+                 symbolic_parameters: bool = False, payloads: Any = None,
+                 symbolic_gravity: bool = False) -> Any:
         """Evaluates the catalogue function `name` (any spelling, derivatives included) on
         numbers, through the library's double path (the analytical code; a derivative without
         analytical form through the symbolic function on CasADi's virtual machine).
@@ -211,11 +317,17 @@ class Robot:
         cols)), a scalar a float (or (N,)); one output returned as such, several as a tuple in
         the catalogue's order.
 
-        Raises ValueError for an unknown name or a wrong number of inputs, ragged batches or
-        shapes; ModelError for forward dynamics of a structurally singular model;
+        contacts, fext_frames, symbolic_parameters (keywords): the function options (the
+        class's text), as robot.function's; with symbolic_parameters pi is the last input and
+        the function runs on CasADi's virtual machine.
+
+        Raises ValueError for an unknown name, bad options, a wrong number of inputs, ragged
+        batches or shapes; ModelError for forward dynamics of a structurally singular model;
         NumericError where a sample makes the dynamics singular (the message names the sample).
         Values are not checked: a NaN in gives NaN out (forward dynamics: NumericError)."""
-        info = self.describe(name)
+        options = _call_options(contacts, fext_frames, symbolic_parameters, payloads,
+                                symbolic_gravity)
+        info = self._describe(name, options)
         specs = info["inputs"]
         if len(inputs) != len(specs):
             names = ", ".join(s["name"] for s in specs)
@@ -241,7 +353,7 @@ class Robot:
                                                  else f"a batch of {batch}"))
             batch = n
             arrays.append(np.ascontiguousarray(a.reshape(1 if n is None else n, s["rows"], s["cols"])))
-        outs = self._core.evaluate(name, arrays)
+        outs = self._core.evaluate(name, _core_options(options), arrays)
         results = []
         for y, s in zip(outs, info["outputs"]):
             if s["shape"] == "scalar":
@@ -330,7 +442,9 @@ class Robot:
                  compile: bool = True, cflags: Optional[str] = None,
                  prefix: Optional[str] = None, derivatives_method: str = "analytical",
                  cse: bool = True, max_instructions: int = 5_000_000,
-                 jobs: int = 0) -> GeneratedFunctions:
+                 jobs: int = 0, *, contacts: Any = None, fext_frames: Any = None,
+                 symbolic_parameters: bool = False, payloads: Any = None,
+                 symbolic_gravity: bool = False) -> GeneratedFunctions:
         """`casadyn generate` in-process (the library's casadyn::generate, not the CLI):
         writes manifest.json, <robot>.c/.h, lib<robot>.so (compile) and <symbol>.casadi into
         out_dir, with the CLI's options: functions (names, any spelling; None: the default
@@ -338,18 +452,23 @@ class Robot:
         where functions is None), derivatives (add <name>_derivatives after each),
         compile, cflags (exactly these flags for every function; None: the compile policy),
         prefix (of every C symbol), derivatives_method ('analytical' or 'ad'), cse,
-        max_instructions (0: no limit), jobs (compiler processes; 0: the hardware threads).
+        max_instructions (0: no limit), jobs (compiler processes; 0: the hardware threads);
+        the function options contacts, fext_frames (needed by the functions that take them,
+        named in functions) and symbolic_parameters (pi the last input of every function that
+        depends on inertia), as the CLI's --contacts, --fext-frames, --symbolic-parameters.
         A rerun with the same inputs is a cache hit (nothing rewritten).
 
         Returns a GeneratedFunctions: dict plain name -> casadi.Function (casadi.external on
         the library, or the .casadi file where compile=False), with .manifest, .library,
         .cached, .left_out. Raises ValueError for unknown names or options, ModelError,
         CodegenError, InstructionLimitError. Holds the GIL (CasADi is not thread-safe)."""
+        options = _call_options(contacts, fext_frames, symbolic_parameters, payloads,
+                                symbolic_gravity)
         out = Path(out_dir)
         result = self._core.generate(
             os.fspath(out), list(functions or []), list(frames or []), bool(derivatives),
             derivatives_method, bool(compile), cflags or "", cflags is not None, prefix or "",
-            bool(cse), int(max_instructions), int(jobs))
+            bool(cse), int(max_instructions), int(jobs), _core_options(options))
         manifest = json.loads((out / "manifest.json").read_text())
         library = out / manifest["library"] if manifest.get("library") else None
         generated = GeneratedFunctions()

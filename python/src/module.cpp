@@ -100,8 +100,8 @@ nb::dict argument_dict(const Argument& a) {
   return d;
 }
 
-nb::dict describe(const Robot& robot, const std::string& name) {
-  const FunctionInfo info = robot.describe(name);
+nb::dict describe(const Robot& robot, const std::string& name, const CallOptions& options) {
+  const FunctionInfo info = robot.describe(name, options);
   nb::list ins, outs;
   for (const Argument& a : info.inputs) ins.append(argument_dict(a));
   for (const Argument& a : info.outputs) outs.append(argument_dict(a));
@@ -117,8 +117,9 @@ nb::dict describe(const Robot& robot, const std::string& name) {
 }
 
 // Inputs as (n, rows, cols) C-contiguous float64 arrays; outputs likewise, allocated here.
-nb::list evaluate(const Robot& robot, const std::string& name, const std::vector<InArray>& in) {
-  const FunctionInfo info = robot.describe(name);
+nb::list evaluate(const Robot& robot, const std::string& name, const CallOptions& options,
+                  const std::vector<InArray>& in) {
+  const FunctionInfo info = robot.describe(name, options);
   std::vector<Batch> batches;
   for (const InArray& a : in)
     batches.push_back({a.data(), long(a.shape(0)), long(a.shape(1)), long(a.shape(2))});
@@ -136,9 +137,9 @@ nb::list evaluate(const Robot& robot, const std::string& name, const std::vector
   if (info.analytical) {
     // the library's double path touches no CasADi and no Python object
     nb::gil_scoped_release release;
-    robot.evaluate(name, batches, outputs);
+    robot.evaluate(name, options, batches, outputs);
   } else {
-    robot.evaluate(name, batches, outputs);
+    robot.evaluate(name, options, batches, outputs);
   }
   return result;
 }
@@ -147,8 +148,11 @@ nb::dict generate(const Robot& robot, const std::string& out_dir,
                   const std::vector<std::string>& functions, const std::vector<std::string>& frames,
                   bool derivatives, const std::string& derivatives_method, bool compile,
                   const std::string& cflags, bool cflags_given, const std::string& prefix, bool cse,
-                  long long max_instructions, int jobs) {
+                  long long max_instructions, int jobs, const CallOptions& call) {
   GenerateOptions options;
+  options.fext_frames = call.fext_frames;
+  options.contacts = call.contacts;
+  options.symbolic_parameters = call.symbolic_parameters;
   options.out_dir = out_dir;
   options.functions = functions;
   options.frames = frames;
@@ -193,6 +197,12 @@ NB_MODULE(_casadyn, m) {
       .def_rw("floating_base", &RobotOptions::floating_base)
       .def_rw("gravity", &RobotOptions::gravity);
 
+  nb::class_<CallOptions>(m, "CallOptions")
+      .def(nb::init<>())
+      .def_rw("fext_frames", &CallOptions::fext_frames)
+      .def_rw("contacts", &CallOptions::contacts)
+      .def_rw("symbolic_parameters", &CallOptions::symbolic_parameters);
+
   nb::class_<Robot>(m, "Robot")
       .def_static("from_file", &Robot::from_file, nb::arg("path"), nb::arg("options"))
       .def_static("from_string", &Robot::from_string, nb::arg("xml"), nb::arg("options"))
@@ -204,12 +214,13 @@ NB_MODULE(_casadyn, m) {
       .def_prop_ro("urdf_file", [](const Robot& r) { return r.model().urdf_file; })
       .def("manifest_json", &Robot::manifest_json)
       .def("catalogue_json", &Robot::catalogue_json)
-      .def("describe", &describe, nb::arg("name"))
+      .def("describe", &describe, nb::arg("name"), nb::arg("options"))
       .def("function_names", &Robot::function_names, nb::arg("derivatives"))
-      .def("serialized_function", &Robot::serialized_function, nb::arg("name"), nb::arg("prefix"))
-      .def("evaluate", &evaluate, nb::arg("name"), nb::arg("inputs"))
+      .def("serialized_function", &Robot::serialized_function, nb::arg("name"), nb::arg("prefix"),
+           nb::arg("options"))
+      .def("evaluate", &evaluate, nb::arg("name"), nb::arg("options"), nb::arg("inputs"))
       .def("generate", &generate, nb::arg("out_dir"), nb::arg("functions"), nb::arg("frames"),
            nb::arg("derivatives"), nb::arg("derivatives_method"), nb::arg("compile"),
            nb::arg("cflags"), nb::arg("cflags_given"), nb::arg("prefix"), nb::arg("cse"),
-           nb::arg("max_instructions"), nb::arg("jobs"));
+           nb::arg("max_instructions"), nb::arg("jobs"), nb::arg("options"));
 }

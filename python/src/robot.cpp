@@ -1,5 +1,6 @@
 #include "robot.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -73,16 +74,72 @@ std::string Robot::manifest_json() const { return model_manifest(model_).dump();
 
 std::string Robot::catalogue_json() const { return catalogue_manifest(model_).dump(); }
 
-FunctionInfo Robot::describe(const std::string& name) const {
+std::pair<FunctionName, FunctionOptions> Robot::checked(const std::string& name,
+                                                        const CallOptions& options) const {
   const FunctionName f = names_.parse(name);
+  GenerateOptions run;  // casadyn::function_options: the parsing and checks generate makes
+  run.fext_frames = options.fext_frames;
+  run.contacts = options.contacts;
+  FunctionOptions function_options = casadyn::function_options(model_, run);
+  try {
+    check_options(f, function_options);
+  } catch (const std::invalid_argument& e) {
+    throw FunctionNameError(e.what());
+  }
+  return {f, std::move(function_options)};
+}
+
+SymbolicOptions Robot::symbolic_options(const CallOptions& options,
+                                        const FunctionOptions& function_options) const {
+  SymbolicOptions out;
+  out.functions = function_options;
+  out.symbolic_parameters = options.symbolic_parameters;
+  return out;
+}
+
+FunctionInfo Robot::describe(const std::string& name, const CallOptions& options) const {
+  const auto [f, function_options] = checked(name, options);
   FunctionInfo info;
   info.plain = names_.plain(f);
   info.spelled = names_.spelled(f);
-  info.inputs = inputs(model_, f);
-  info.outputs = outputs(model_, f);
+  info.inputs = inputs(model_, f, function_options);
+  info.outputs = outputs(model_, f, function_options);
   info.per_frame = f.spec().per_frame;
   info.derivative = f.derivative != DerivativeForm::none;
   info.analytical = !info.derivative || has_analytical_derivatives(model_, f);
+  if (options.symbolic_parameters && depends_on_inertia(f.kind)) {
+    // pi is the last input; the double path takes no pi: CasADi's virtual machine
+    info.analytical = false;
+    if (!info.derivative) {
+      info.inputs.push_back({"pi", 10 * model_.nb(), 1, Argument::vector, false});
+    } else {
+      // the outputs d<out>_dpi are the symbolic function's: read its arguments
+      if (f.spec().needs_forward_dynamics) model_.require_forward_dynamics();
+      const casadi::Function g =
+          SymbolicDynamics(model_, symbolic_options(options, function_options)).function(f);
+      auto arguments = [](const std::vector<Argument>& catalogue,
+                          const std::vector<std::string>& names, auto sparsity) {
+        std::vector<Argument> out;
+        for (std::size_t k = 0; k < names.size(); ++k) {
+          auto same = [&](const Argument& a) { return a.name == names[k]; };
+          const auto it = std::find_if(catalogue.begin(), catalogue.end(), same);
+          if (it != catalogue.end()) {
+            out.push_back(*it);
+          } else {
+            const casadi::Sparsity sp = sparsity(casadi_int(k));
+            const bool vector = names[k] == "pi";
+            out.push_back({names[k], int(sp.size1()), int(sp.size2()),
+                           vector ? Argument::vector : Argument::matrix, false});
+          }
+        }
+        return out;
+      };
+      info.inputs =
+          arguments(info.inputs, g.name_in(), [&](casadi_int k) { return g.sparsity_in(k); });
+      info.outputs =
+          arguments(info.outputs, g.name_out(), [&](casadi_int k) { return g.sparsity_out(k); });
+    }
+  }
   return info;
 }
 
@@ -99,16 +156,19 @@ std::vector<std::string> Robot::function_names(bool derivatives) const {
   return out;
 }
 
-std::string Robot::serialized_function(const std::string& name, const std::string& prefix) const {
-  const FunctionName f = names_.parse(name);
+std::string Robot::serialized_function(const std::string& name, const std::string& prefix,
+                                       const CallOptions& options) const {
+  const auto [f, function_options] = checked(name, options);
   if (f.spec().needs_forward_dynamics) model_.require_forward_dynamics();
-  return SymbolicDynamics(model_).function(f, prefix).serialize();
+  return SymbolicDynamics(model_, symbolic_options(options, function_options))
+      .function(f, prefix)
+      .serialize();
 }
 
-void Robot::evaluate(const std::string& name, const std::vector<Batch>& in,
-                     const std::vector<OutputBatch>& out) const {
-  const FunctionName f = names_.parse(name);
-  const FunctionInfo info = describe(name);
+void Robot::evaluate(const std::string& name, const CallOptions& options,
+                     const std::vector<Batch>& in, const std::vector<OutputBatch>& out) const {
+  const auto [f, function_options] = checked(name, options);
+  const FunctionInfo info = describe(name, options);
   if (f.spec().needs_forward_dynamics) model_.require_forward_dynamics();
   if (in.size() != info.inputs.size())
     throw std::invalid_argument(info.plain + " takes " + std::to_string(info.inputs.size()) +
@@ -132,7 +192,8 @@ void Robot::evaluate(const std::string& name, const std::vector<Batch>& in,
   }
 
   casadi::Function symbolic;
-  if (!info.analytical) symbolic = SymbolicDynamics(model_).function(f);
+  if (!info.analytical)
+    symbolic = SymbolicDynamics(model_, symbolic_options(options, function_options)).function(f);
   Data<double> data(model_);
   std::vector<std::vector<double>> sample(in.size()), values;
   std::vector<casadi::DM> args(in.size());
@@ -155,7 +216,7 @@ void Robot::evaluate(const std::string& name, const std::vector<Batch>& in,
       } else if (info.derivative) {
         evaluate_derivatives(model_, data, f, sample, values);
       } else {
-        casadyn::evaluate(model_, data, f, sample, values);
+        casadyn::evaluate(model_, data, f, sample, values, function_options);
       }
     } catch (const NumericError& e) {
       throw NumericError(n == 1 ? std::string(e.what())

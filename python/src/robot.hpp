@@ -8,17 +8,28 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "casadyn/catalogue/names.hpp"
 #include "casadyn/codegen/codegen.hpp"
 #include "casadyn/model/model.hpp"
+#include "casadyn/symbolic/dynamics.hpp"
 
 namespace casadyn::python {
 
 struct RobotOptions {
   bool floating_base = false;
   std::array<double, 3> gravity{0.0, 0.0, -9.81};
+};
+
+// The function options of robot.function/evaluate/describe (docs/design.md "Python"): link
+// names and contact specs LINK:3d|LINK:6d as the CLI's --fext-frames and --contacts take them,
+// parsed and checked by the library's casadyn::function_options (the one parser, which generate
+// uses too); symbolic_parameters as generate's --symbolic-parameters (pi the last input).
+struct CallOptions {
+  std::vector<std::string> fext_frames, contacts;
+  bool symbolic_parameters = false;
 };
 
 // One catalogue function of a model, as Python sees it.
@@ -57,22 +68,25 @@ class Robot {
   std::string manifest_json() const;
   std::string catalogue_json() const;
 
-  // Throws FunctionNameError (std::invalid_argument) for an unknown or ambiguous name.
-  FunctionInfo describe(const std::string& name) const;
+  // Throws FunctionNameError (std::invalid_argument) for an unknown or ambiguous name, an
+  // unknown link in the options, a bad or rank-deficient contact set, or a function whose
+  // options are missing (a *_fext_frames function without fext_frames).
+  FunctionInfo describe(const std::string& name, const CallOptions& options = {}) const;
   // The frame-less functions of generate's default set, then pose_, jacobian_, jacobian_local_
   // of every link; each followed by its _derivatives where `derivatives`.
   std::vector<std::string> function_names(bool derivatives) const;
 
   // The catalogue function, serialised by casadi::Function::serialize. Throws
   // FunctionNameError or ModelError (forward dynamics of a singular model).
-  std::string serialized_function(const std::string& name, const std::string& prefix) const;
+  std::string serialized_function(const std::string& name, const std::string& prefix,
+                                  const CallOptions& options = {}) const;
 
   // Evaluates `name` on n samples: in[k] is the k-th input (each of n samples of its shape),
   // out[k] receives the k-th output. Analytical (FunctionInfo) functions use no CasADi and may
   // run without the GIL; the others call the symbolic function on CasADi's virtual machine.
   // Throws std::invalid_argument on shapes, ModelError, NumericError (a singular sample,
   // naming the sample's index).
-  void evaluate(const std::string& name, const std::vector<Batch>& in,
+  void evaluate(const std::string& name, const CallOptions& options, const std::vector<Batch>& in,
                 const std::vector<OutputBatch>& out) const;
 
   // casadyn::generate for this model (for a model read from text, the text goes to a
@@ -81,6 +95,11 @@ class Robot {
 
  private:
   Robot(Model model, std::string xml);
+  // The parsed function name and its options, checked (describe's exceptions).
+  std::pair<FunctionName, FunctionOptions> checked(const std::string& name,
+                                                   const CallOptions& options) const;
+  SymbolicOptions symbolic_options(const CallOptions& options,
+                                   const FunctionOptions& function_options) const;
   Model model_;
   FunctionNames names_;
   std::string xml_;  // the URDF text where the model was read from a string
