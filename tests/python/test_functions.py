@@ -3,7 +3,9 @@ numeric (robot.evaluate, the library's double path), against the CLI's `casadyn 
 against Pinocchio's Python bindings, on example-robot-data's UR5 and Panda and the floating
 Solo12. Every catalogue kind on every robot, frame kinds at two links; derivatives: every kind
 on the UR5 (frame kinds at one link), the analytical ones and integrate/difference on the others,
-and _derivatives_raw on the floating base.
+and _derivatives_raw on the floating base. The kinds that need a function option (contacts,
+fext_frames) are in test_options.py; pseudo_inertia and inertial_parameters_from_log_cholesky
+take random pi and theta (log-Cholesky theta in [-1, 1]).
 
 Pass: |python - cli| <= 1e-12 (1 + max |cli|) for the numeric path (the same C++ code),
 1e-9 for the symbolic function, |python - Pinocchio| <= 1e-9 (1 + max |Pinocchio|).
@@ -32,8 +34,11 @@ def case(name: str):
     robot = casadyn.Robot(r.path, floating_base=r.floating)
     pr = peers.PinocchioRobot(r)
     samples = peers.make_samples(pr.info, N, seed=11)
+    rng = np.random.default_rng(12)
     for s in samples:
         s["tau"] = pr.tau(s)
+        s["pi"] = robot.inertial_parameters * rng.uniform(0.5, 1.5, 10 * robot.nb)
+        s["theta"] = rng.uniform(-1, 1, 10 * robot.nb)
     return r, robot, pr, samples
 
 
@@ -45,9 +50,10 @@ def two_frames(robot: casadyn.Robot) -> list[str]:
 
 def functions_of(name: str) -> list[str]:
     _, robot, _, _ = case(name)
-    kinds = [e["kind"] for e in robot.catalogue]
-    plain = [k for k in kinds if not k.startswith(("pose", "jacobian"))]
-    frame_kinds = [k for k in kinds if k not in plain]
+    kinds = [e["kind"] for e in robot.catalogue if not peers.needs_function_options(e)]
+    per_frame = {e["kind"] for e in robot.catalogue if e["per_frame"]}
+    plain = [k for k in kinds if k not in per_frame]
+    frame_kinds = [k for k in kinds if k in per_frame]
     frames = two_frames(robot)
     out = plain + [f"{k}:{f}" for k in frame_kinds for f in frames]
     if name == "ur5":
@@ -112,12 +118,22 @@ def test_python_equals_the_cli(name, function):
         check(f"{name}|{function}.{out}|cli (symbolic)", [s[k] for s in symbolic], theirs, 1e-9)
 
 
-def pinocchio_value(pr, function: str, sample: dict):
+def pinocchio_value(pr, function: str, sample: dict, robot: casadyn.Robot):
     """Pinocchio's value of a catalogue function (its outputs by name for derivatives)."""
     pin, m = pr.pin, pr.model
     kind, _, rest = function.partition(":")
     if rest.endswith("derivatives"):
         return pr.derivatives(kind, sample)
+    blocks = range(robot.nb)  # pi's 10 per body (the robots have no planar joint: no map)
+    assert not pr.link_in_joint
+    if kind == "base_regressor":  # the regressor's independent columns
+        return {"Y_b": pr.evaluate("regressor", sample)[:, robot.base_parameters["columns"]]}
+    if kind == "pseudo_inertia":
+        return {"J": np.hstack([pin.PseudoInertia.FromDynamicParameters(
+            sample["pi"][10 * b:10 * b + 10]).toMatrix() for b in blocks])}
+    if kind == "inertial_parameters_from_log_cholesky":
+        return {"pi": np.concatenate([pin.LogCholeskyParameters(
+            sample["theta"][10 * b:10 * b + 10]).toDynamicParameters() for b in blocks])}
     if kind == "integrate":
         return {"q_next": pin.integrate(m, pr.q(sample["q"]), pr.v(sample["dv"]))}
     if kind == "difference":
@@ -141,7 +157,7 @@ def test_python_equals_pinocchio(name, function):
         theirs, ours_n, ours_s = [], [], []
         for s in samples:
             inputs = python_inputs(robot, function, s)
-            value = np.asarray(pinocchio_value(pr, function, s)[o["name"]])
+            value = np.asarray(pinocchio_value(pr, function, s, robot)[o["name"]])
             if o["name"] == "q_next":  # casadyn's layout into Pinocchio's (same for these robots)
                 ours_n.append(pr.q(as_tuple(robot.evaluate(function, *inputs))[k]))
                 ours_s.append(pr.q(symbolic_call(f, robot, function, inputs)[k]))
@@ -154,9 +170,11 @@ def test_python_equals_pinocchio(name, function):
 
 
 def test_every_kind_is_covered():
+    """Every kind here but those that need a function option (test_options.py)."""
     for name in ROBOTS:
         _, robot, _, _ = case(name)
         kinds = {f.split(":")[0] for f in functions_of(name)}
-        assert kinds == {e["kind"] for e in robot.catalogue}
+        assert kinds == {e["kind"] for e in robot.catalogue
+                         if not peers.needs_function_options(e)}
         compared = {f.split(":")[0] for r, f in PIN_CASES if r == name}
         assert compared == kinds  # every kind also against Pinocchio
