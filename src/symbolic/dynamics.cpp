@@ -39,6 +39,16 @@ bool depends_on_inertia(FunctionKind kind) {
     case K::kinetic_energy:
     case K::potential_energy:
     case K::center_of_mass:
+    // issue 13's kinds that take the inertias
+    case K::inverse_dynamics_fext_frames:
+    case K::forward_dynamics_fext_frames:
+    case K::forward_dynamics_contact:
+    case K::impulse_dynamics:
+    case K::center_of_mass_velocity:
+    case K::center_of_mass_jacobian:
+    case K::centroidal_momentum:
+    case K::centroidal_momentum_matrix:
+    case K::centroidal_momentum_matrix_dot:
       return true;
     default:
       return false;

@@ -1,10 +1,11 @@
 # Layer 9: the Python package casadyn (pytest), as setup.sh installed it into .venv. The
-# functions against the CLI's eval and Pinocchio, the API and its errors; and the package
+# functions against the CLI's eval and Pinocchio, the function options (contacts, fext_frames,
+# symbolic_parameters), the API and its errors; and the package
 # itself (ldd of the extension, a wheel installed into a fresh venv), apart because it builds.
 add_test(NAME python
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -c ${PROJECT_SOURCE_DIR}/tests/pytest.ini
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_functions.py ${CMAKE_CURRENT_SOURCE_DIR}/test_api.py
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_api_doc.py)
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_functions.py ${CMAKE_CURRENT_SOURCE_DIR}/test_options.py
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_api.py ${CMAKE_CURRENT_SOURCE_DIR}/test_api_doc.py)
 add_test(NAME python_package
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -c ${PROJECT_SOURCE_DIR}/tests/pytest.ini
     ${CMAKE_CURRENT_SOURCE_DIR}/test_package.py)

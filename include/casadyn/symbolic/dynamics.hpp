@@ -33,8 +33,10 @@ struct SymbolicOptions {
   bool symbolic_parameters = false;
 };
 
-// Whether a kind depends on the inertias: the dynamics, the energies and the centre of mass
-// (not kinematics, integrate, difference, the regressors or the parameter functions).
+// Whether a kind depends on the inertias: the dynamics (fext_frames and contact variants
+// included), the energies, the centre of mass and its velocity and Jacobian, the centroidal
+// momentum and its matrices (not kinematics, integrate, difference, the regressors or the
+// parameter functions).
 bool depends_on_inertia(FunctionKind kind);
 
 class SymbolicDynamics {
