@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "casadyn/catalogue/names.hpp"
+#include "casadyn/codegen/codegen.hpp"
 #include "casadyn/symbolic/dynamics.hpp"
 #include "commands.hpp"
 
@@ -193,13 +194,9 @@ int run_eval(const EvalOptions& options) {
   }
   FunctionOptions function_options;
   try {
-    for (const std::string& link : options.fext_frames)
-      function_options.fext_frames.push_back(names.frame(link));
-    function_options.contacts = names.contacts(options.contacts);
+    // the library's parser of the options (generate's and the Python package's)
+    function_options = casadyn::function_options(model, options.fext_frames, options.contacts);
     check_options(function, function_options);
-    if (function.kind == FunctionKind::forward_dynamics_contact ||
-        function.kind == FunctionKind::impulse_dynamics)
-      check_contacts(model, function_options.contacts);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }

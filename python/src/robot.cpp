@@ -77,10 +77,9 @@ std::string Robot::catalogue_json() const { return catalogue_manifest(model_).du
 std::pair<FunctionName, FunctionOptions> Robot::checked(const std::string& name,
                                                         const CallOptions& options) const {
   const FunctionName f = names_.parse(name);
-  GenerateOptions run;  // casadyn::function_options: the parsing and checks generate makes
-  run.fext_frames = options.fext_frames;
-  run.contacts = options.contacts;
-  FunctionOptions function_options = casadyn::function_options(model_, run);
+  // the library's parser of the options, as generate's and the CLI's
+  FunctionOptions function_options =
+      casadyn::function_options(model_, options.fext_frames, options.contacts);
   try {
     check_options(f, function_options);
   } catch (const std::invalid_argument& e) {

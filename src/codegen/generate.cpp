@@ -345,10 +345,15 @@ class Generator {
 }  // namespace
 
 FunctionOptions function_options(const Model& model, const GenerateOptions& options) {
+  return function_options(model, options.fext_frames, options.contacts);
+}
+
+FunctionOptions function_options(const Model& model, const std::vector<std::string>& fext_frames,
+                                 const std::vector<std::string>& contacts) {
   const FunctionNames names(model);
   FunctionOptions out;
-  for (const std::string& link : options.fext_frames) out.fext_frames.push_back(names.frame(link));
-  out.contacts = names.contacts(options.contacts);
+  for (const std::string& link : fext_frames) out.fext_frames.push_back(names.frame(link));
+  out.contacts = names.contacts(contacts);
   try {
     check_contacts(model, out.contacts);
   } catch (const std::invalid_argument& e) {

@@ -2,7 +2,8 @@
 // depends on inertia takes pi as its last input; at the URDF's pi it equals the function
 // without parameters, and its derivatives (CasADi's AD then) equal the analytical ones (those of
 // inverse dynamics and gravity here). Against
-// Pinocchio at other pi: tests/peers/test_pinocchio_regressor.py.
+// Pinocchio at other pi: tests/peers/test_pinocchio_regressor.py (and, for issue 13's kinds,
+// tests/python/test_options.py).
 #include <gtest/gtest.h>
 
 #include "casadyn/symbolic/dynamics.hpp"
@@ -19,14 +20,30 @@ class SymbolicParameters : public ::testing::TestWithParam<test::RobotCase> {};
 
 TEST_P(SymbolicParameters, AtTheUrdfParametersEqualTheFunctionsWithout) {
   const Model model = test::load(GetParam());
-  SymbolicOptions with;
+  // the function options of the kinds that take them: a wrench at the last link; a 3d contact
+  // there where the model has the joints for it (else the contact kinds are left out)
+  FunctionOptions options;
+  const int last = int(model.frames.size()) - 1;
+  options.fext_frames = {last};
+  bool contacts = model.nv >= 6;
+  try {
+    if (contacts) check_contacts(model, {Contact{last, 3}});
+  } catch (const std::invalid_argument&) {
+    contacts = false;
+  }
+  if (contacts) options.contacts = {Contact{last, 3}};
+  SymbolicOptions without, with;
+  without.functions = with.functions = options;
   with.symbolic_parameters = true;
-  const SymbolicDynamics plain(model), parametric(model, with);
+  const SymbolicDynamics plain(model, without), parametric(model, with);
   const std::vector<double> pi = inertial_parameters(model);
   test::Sampler s(model, 61);
   for (const FunctionSpec& spec : catalogue()) {
     if (spec.per_frame) continue;
     if (spec.needs_forward_dynamics && !model.singular_joints().empty()) continue;
+    if (!contacts && (spec.kind == FunctionKind::forward_dynamics_contact ||
+                      spec.kind == FunctionKind::impulse_dynamics))
+      continue;
     for (DerivativeForm form : {DerivativeForm::none, DerivativeForm::tangent}) {
       // derivatives: of inverse dynamics and gravity, analytical without pi, AD with it (FD's
       // AD derivatives take tens of seconds on the floating tree)
@@ -42,7 +59,7 @@ TEST_P(SymbolicParameters, AtTheUrdfParametersEqualTheFunctionsWithout) {
         EXPECT_EQ(b.size1_in(b.n_in() - 1), 10 * model.nb());
       }
       std::vector<DM> args;
-      for (const Argument& arg : inputs(model, f))
+      for (const Argument& arg : inputs(model, f, options))
         args.push_back(
             DM::reshape(DM(arg.configuration ? s.q() : s.vector(arg.numel())), arg.rows, arg.cols));
       const std::vector<DM> want = a(args);

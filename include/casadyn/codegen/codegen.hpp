@@ -111,8 +111,13 @@ GenerateResult generate(const Model& model, const GenerateOptions& options,
 // whose options are missing (a *_fext_frames function without fext_frames).
 std::vector<FunctionName> generate_functions(const Model& model, const GenerateOptions& options);
 
-// The function options of a run: fext_frames as frame indices, the contacts parsed. Throws
-// FunctionNameError for an unknown link, a bad contact or rank-deficient contacts.
+// The function options of a run: fext_frames (link names) as frame indices, the contacts
+// (LINK:3d, LINK:6d) parsed and checked. Throws FunctionNameError for an unknown link, a bad
+// contact or rank-deficient contacts. The one parser of these options: generate, the CLI's
+// eval and the Python package call it.
+FunctionOptions function_options(const Model& model, const std::vector<std::string>& fext_frames,
+                                 const std::vector<std::string>& contacts);
+// The same of options.fext_frames and options.contacts.
 FunctionOptions function_options(const Model& model, const GenerateOptions& options);
 
 // SHA-256 of a byte string, lowercase hex.
