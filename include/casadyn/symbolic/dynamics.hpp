@@ -37,9 +37,10 @@ struct SymbolicOptions {
   bool dense = false;
 };
 
-// Whether a kind depends on the inertias: the dynamics (with wrenches at frames and contacts),
-// the energies, the centre of mass and the centroidal functions
-// (not kinematics, integrate, difference, the regressors or the parameter functions).
+// Whether a kind depends on the inertias: the dynamics (fext_frames and contact variants
+// included), the energies, the centre of mass and its velocity and Jacobian, the centroidal
+// momentum and its matrices (not kinematics, integrate, difference, the regressors or the
+// parameter functions).
 bool depends_on_inertia(FunctionKind kind);
 
 class SymbolicDynamics {
