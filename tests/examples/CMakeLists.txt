@@ -11,3 +11,12 @@ endforeach()
 # both reach the same optimum (pytest).
 casadyn_add_pytest(example_ur5_min_torque
   ${CMAKE_CURRENT_SOURCE_DIR}/test_ur5_backends.py TIMEOUT 240)
+# The identification example on a short trajectory (--quick): it asserts its claims (the
+# noise-free base parameters to 1e-8, the consistent NLP solved, its pseudo-inertias positive
+# definite); pi and K from the CLI's manifest, the torques from Pinocchio's RNEA (independent).
+add_test(NAME example_identify_ur5
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/identify_ur5.py --quick
+          --simulator pinocchio --casadyn $<TARGET_FILE:casadyn_cli>
+          --plot ${CMAKE_CURRENT_BINARY_DIR}/identify_ur5.png)
+set_tests_properties(example_identify_ur5 PROPERTIES TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "Solve_Succeeded.*plot: " FAIL_REGULAR_EXPRESSION "Traceback|error:")
