@@ -34,9 +34,7 @@ does. With --sizes-only nothing is compiled or timed: n_nodes and n_instructions
 --save-only the checked functions are saved under --work and not timed (scripts/bench_callgrind.py
 times them under callgrind).
 """
-import json
 import os
-import subprocess
 import sys
 import warnings
 from importlib.metadata import version
@@ -196,19 +194,7 @@ def main():
     if not written or args.save_only:
         bc.emit(LIBRARY, versions, [], skipped)
         return
-    cmd = [args.bench, "--time-casadi", args.work, "--library", LIBRARY, args.urdf,
-           "--samples", str(args.samples), "--repeats", str(args.repeats), "--seed",
-           str(args.seed), "--max-seconds", str(args.max_seconds)]
-    if args.floating:
-        cmd.append("--floating")
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.stderr.write(r.stderr)
-        bc.emit(LIBRARY, versions, [], "casadyn-bench --time-casadi failed")
-        return
-    out = json.loads(r.stdout[r.stdout.index("{"):])
-    versions["adam_cflags"] = out.get("cflags", {})
-    bc.emit(LIBRARY, versions, out["results"], skipped)
+    bc.time_casadi(args, LIBRARY, versions, "adam_cflags", skipped)
 
 
 def jacobian_function(ca, f):

@@ -1,9 +1,12 @@
-"""Shared by scripts/bench_pybullet.py and scripts/bench_urdf2casadi.py (casadyn-bench's
-Python workers): their arguments (the worker arguments of casadyn-bench-pinocchio), the
-timing loop of bench/timing.hpp, and the JSON they print on stdout."""
+"""Shared by casadyn-bench's Python workers (scripts/bench_pybullet.py, bench_urdf2casadi.py,
+bench_adam.py, bench_pinocchio_casadi.py): their arguments (the worker arguments of
+casadyn-bench-pinocchio), the timing loop of bench/timing.hpp, the JSON they print on stdout,
+and the compile-and-time call of casadyn-bench --time-casadi."""
 import argparse
 import json
 import math
+import subprocess
+import sys
 import time
 
 
@@ -96,3 +99,21 @@ def emit(library, versions, results, skipped=None):
     if skipped:
         out["skipped"] = skipped
     print(json.dumps(out), flush=True)
+
+
+def time_casadi(args, library, versions, cflags_key, skipped=None):
+    """Has `casadyn-bench --time-casadi` compile every .casadi under args.work with casadyn's
+    flags and time it, then emits its results (versions[cflags_key]: the flags it used)."""
+    cmd = [args.bench, "--time-casadi", args.work, "--library", library, args.urdf,
+           "--samples", str(args.samples), "--repeats", str(args.repeats), "--seed",
+           str(args.seed), "--max-seconds", str(args.max_seconds)]
+    if args.floating:
+        cmd.append("--floating")
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.stderr.write(r.stderr)
+        emit(library, versions, [], "casadyn-bench --time-casadi failed")
+        return
+    out = json.loads(r.stdout[r.stdout.index("{"):])
+    versions[cflags_key] = out.get("cflags", {})
+    emit(library, versions, out["results"], skipped)

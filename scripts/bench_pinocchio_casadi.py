@@ -136,19 +136,7 @@ def main():
         return
     if not args.bench:
         sys.exit("bench_pinocchio_casadi.py: --bench is required unless --sizes-only/--save-only")
-    cmd = [args.bench, "--time-casadi", args.work, "--library", LIBRARY, args.urdf,
-           "--samples", str(args.samples), "--repeats", str(args.repeats), "--seed",
-           str(args.seed), "--max-seconds", str(args.max_seconds)]
-    if args.floating:
-        cmd.append("--floating")
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.stderr.write(r.stderr)
-        bc.emit(LIBRARY, versions, [], "casadyn-bench --time-casadi failed")
-        return
-    out = json.loads(r.stdout[r.stdout.index("{"):])
-    versions["pinocchio_casadi_cflags"] = out.get("cflags", {})
-    bc.emit(LIBRARY, versions, out["results"], skipped)
+    bc.time_casadi(args, LIBRARY, versions, "pinocchio_casadi_cflags", skipped)
 
 
 if __name__ == "__main__":
