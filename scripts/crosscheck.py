@@ -424,6 +424,21 @@ class PinocchioRobot:
             raise AssertionError(f"{self.robot.name}: Pinocchio has no body frame {link}")
         return fid
 
+    def contact_jacobian_and_drift(self, q, v, contacts):
+        """Pinocchio's contact rows for `contacts` [(link, "3d" | "6d"), ...] at Pinocchio's q, v:
+        J (the LOCAL_WORLD_ALIGNED frame Jacobian rows, Pinocchio's v order) and the drift
+        gamma (their classical acceleration at a = 0), as forwardDynamics(q, v, tau, J, gamma)
+        takes them."""
+        pin, m, d = self.pin, self.model, self.data
+        J = np.vstack([pin.computeFrameJacobian(m, d, q, self.frame_id(link),
+                                                pin.LOCAL_WORLD_ALIGNED)[:int(dim[0])]
+                       for link, dim in contacts])
+        pin.forwardKinematics(m, d, q, v, np.zeros(m.nv))
+        gamma = np.concatenate([pin.getFrameClassicalAcceleration(
+            m, d, self.frame_id(link), pin.LOCAL_WORLD_ALIGNED).vector[:int(dim[0])]
+            for link, dim in contacts])
+        return J, gamma
+
     # --- the catalogue, Pinocchio's way, in casadyn's layout
     def evaluate(self, function: str, s: dict, frame: str | None = None) -> np.ndarray:
         pin, m, d = self.pin, self.model, self.data

@@ -298,16 +298,7 @@ def test_contact_dynamics_match_pinocchio(name):
     imp = eval_with(robot, "impulse_dynamics", samples, ("q", "v"), *option)
     for s, o, i in zip(samples, fd, imp):
         q, v = pr.q(s["q"]), pr.v(s["v"])
-        J_pin = np.vstack([pin.computeFrameJacobian(m, d, q, pr.frame_id(link),
-                                                    pin.LOCAL_WORLD_ALIGNED)[:int(dim[0])]
-                           for link, dim in contacts])
-        gamma = []
-        pin.forwardKinematics(m, d, q, v, np.zeros(m.nv))
-        for link, dim in contacts:
-            acc = pin.getFrameClassicalAcceleration(m, d, pr.frame_id(link),
-                                                    pin.LOCAL_WORLD_ALIGNED).vector
-            gamma.append(acc[:int(dim[0])])
-        gamma = np.concatenate(gamma)
+        J_pin, gamma = pr.contact_jacobian_and_drift(q, v, contacts)
         a_ref = pr.vec(pin.forwardDynamics(m, d, q, v, pr.v(s["tau"]), J_pin, gamma))
         lambda_ref = d.lambda_c.copy()
         assert_close(o["a"], a_ref, c.TOL, f"{name} a")

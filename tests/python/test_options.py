@@ -104,13 +104,7 @@ def test_contact_functions_equal_the_cli_and_pinocchio(name):
     contacts = [spec.rsplit(":", 1) for spec in CONTACTS[name]]
     for s, o, i in zip(samples, fd, imp):
         q, v = pr.q(s["q"]), pr.v(s["v"])
-        J = np.vstack([pin.computeFrameJacobian(m, d, q, pr.frame_id(link),
-                                                pin.LOCAL_WORLD_ALIGNED)[:int(dim[0])]
-                       for link, dim in contacts])
-        pin.forwardKinematics(m, d, q, v, np.zeros(m.nv))
-        gamma = np.concatenate([pin.getFrameClassicalAcceleration(
-            m, d, pr.frame_id(link), pin.LOCAL_WORLD_ALIGNED).vector[:int(dim[0])]
-            for link, dim in contacts])
+        J, gamma = pr.contact_jacobian_and_drift(q, v, contacts)
         a_ref = pr.vec(pin.forwardDynamics(m, d, q, v, pr.v(s["tau"]), J, gamma))
         close(o["a"], a_ref, peers.TOL, f"{name} a")
         close(o["lambda"], d.lambda_c, peers.TOL, f"{name} lambda")
@@ -250,13 +244,7 @@ def test_symbolic_parameters_at_other_pi_equal_pinocchio():
     for s in samples:
         q, v = pr.q(s["q"]), pr.v(s["v"])
         close(ours("inverse_dynamics", s), pr.evaluate("inverse_dynamics", s), peers.TOL, "ID")
-        J = np.vstack([pin.computeFrameJacobian(m, d, q, pr.frame_id(link),
-                                                pin.LOCAL_WORLD_ALIGNED)[:int(dim[0])]
-                       for link, dim in contacts])
-        pin.forwardKinematics(m, d, q, v, np.zeros(m.nv))
-        gamma = np.concatenate([pin.getFrameClassicalAcceleration(
-            m, d, pr.frame_id(link), pin.LOCAL_WORLD_ALIGNED).vector[:int(dim[0])]
-            for link, dim in contacts])
+        J, gamma = pr.contact_jacobian_and_drift(q, v, contacts)
         a, lam = ours("forward_dynamics_contact", s)
         close(a, pr.vec(pin.forwardDynamics(m, d, q, v, pr.v(s["tau"]), J, gamma)), peers.TOL,
               "forward_dynamics_contact a")
