@@ -7,6 +7,8 @@
 #include <memory>
 #include <numeric>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "casadyn/algorithms/algorithms.hpp"
 #include "casadyn/algorithms/identification.hxx"
@@ -206,19 +208,35 @@ BaseParameters compute_base_parameters(const Model& model, const ParameterOption
   return base;
 }
 
-const BaseParameters& base_parameters(const Model& model) {
-  // Set once: a second thread's result is dropped, so the kept one lives as long as the model.
-  if (!std::atomic_load(&model.base_parameters_cache)) {
-    std::shared_ptr<const BaseParameters> none,
-        computed = std::make_shared<const BaseParameters>(compute_base_parameters(model));
-    std::atomic_compare_exchange_strong(&model.base_parameters_cache, &none, computed);
-  }
-  return *std::atomic_load(&model.base_parameters_cache);
-}
+// An immutable list, replaced as a whole when an entry is added (copy on write): readers never
+// lock, and an entry, once in a list, is owned by every later list, so references to it stay
+// valid as long as the model. Models ask for few option sets, so a linear search suffices.
+struct BaseParameterCache {
+  std::vector<std::pair<ParameterOptions, std::shared_ptr<const BaseParameters>>> entries;
 
-BaseParameters base_parameters(const Model& model, const ParameterOptions& options) {
-  if (options == ParameterOptions{}) return base_parameters(model);
-  return compute_base_parameters(model, options);
+  const BaseParameters* find(const ParameterOptions& options) const {
+    for (const auto& [o, base] : entries)
+      if (o == options) return base.get();
+    return nullptr;
+  }
+};
+
+const BaseParameters& base_parameters(const Model& model, const ParameterOptions& options) {
+  std::shared_ptr<const BaseParameterCache> cache = std::atomic_load(&model.base_parameters_cache);
+  if (cache)
+    if (const BaseParameters* found = cache->find(options)) return *found;
+  const auto computed =
+      std::make_shared<const BaseParameters>(compute_base_parameters(model, options));
+  for (;;) {  // another thread may have added an entry meanwhile: retry on the newer list
+    if (cache)
+      if (const BaseParameters* found = cache->find(options)) return *found;  // its result wins
+    auto next = cache ? std::make_shared<BaseParameterCache>(*cache)
+                      : std::make_shared<BaseParameterCache>();
+    next->entries.emplace_back(options, computed);
+    std::shared_ptr<const BaseParameterCache> added = next;
+    if (std::atomic_compare_exchange_strong(&model.base_parameters_cache, &cache, added))
+      return *computed;
+  }
 }
 
 }  // namespace casadyn

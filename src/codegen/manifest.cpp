@@ -57,7 +57,7 @@ Json io_json(const casadi::Function& f, bool inputs) {
 // 10 nb)}, or null for a model too large for them.
 Json base_parameters_json(const Model& model, const ParameterOptions& parameters) {
   if (model.nb() > kBaseParameterMaxBodies) return nullptr;
-  const BaseParameters base = base_parameters(model, parameters);
+  const BaseParameters& base = base_parameters(model, parameters);
   Json matrix = Json::array();
   for (int r = 0; r < base.count; ++r) {
     Json row = Json::array();

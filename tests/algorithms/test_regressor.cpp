@@ -158,5 +158,28 @@ TEST(BaseParameters, DoublePendulumCount) {
   EXPECT_EQ(base_parameters(model).count, 6);
 }
 
+// Each options set is computed once and kept with the model: a second call returns the same
+// object, equal to a fresh computation, and other options do not evict it.
+TEST(BaseParameters, KeptPerOptions) {
+  const Model model =
+      Model::from_file(test::robot_data("double_pendulum_description/urdf/double_pendulum.urdf"));
+  ParameterOptions friction;
+  friction.friction = true;
+  ParameterOptions gravity;
+  gravity.any_gravity = true;
+  const BaseParameters& first = base_parameters(model, friction);
+  const BaseParameters& plain = base_parameters(model);
+  const BaseParameters& tilted = base_parameters(model, gravity);
+  EXPECT_EQ(&base_parameters(model, friction), &first);
+  EXPECT_EQ(&base_parameters(model), &plain);
+  EXPECT_EQ(&base_parameters(model, gravity), &tilted);
+  const BaseParameters fresh = compute_base_parameters(model, friction);
+  EXPECT_EQ(first.count, fresh.count);
+  EXPECT_EQ(first.columns, fresh.columns);
+  EXPECT_EQ(first.matrix, fresh.matrix);
+  EXPECT_EQ(plain.count, 6);
+  EXPECT_GT(first.count, plain.count);  // fv, fc, Ia of two joints add base parameters
+}
+
 }  // namespace
 }  // namespace casadyn

@@ -55,9 +55,8 @@ inline constexpr int kBaseParameterMaxBodies = 100;
 // own random gravity vector of the model's magnitude.
 BaseParameters compute_base_parameters(const Model& model, const ParameterOptions& options = {});
 
-// The model's base parameters, computed on first use and kept with the model (with default
-// options; other options are computed on each call).
-const BaseParameters& base_parameters(const Model& model);
-BaseParameters base_parameters(const Model& model, const ParameterOptions& options);
+// The model's base parameters for these options, computed on first use and kept with the model
+// (one result per options asked, thread-safe; the reference lives as long as the model).
+const BaseParameters& base_parameters(const Model& model, const ParameterOptions& options = {});
 
 }  // namespace casadyn

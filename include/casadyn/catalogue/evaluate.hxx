@@ -81,7 +81,7 @@ Vector<Scalar> tau_without_friction(const Data<Scalar>& data, const Vector<Scala
 template <class Scalar>
 void base_regressor(const Model& model, Data<Scalar>& data, const std::vector<Vector<Scalar>>& in,
                     const ParameterOptions& options, Vector<Scalar>& Y_b) {
-  const BaseParameters base = base_parameters(model, options);
+  const BaseParameters& base = base_parameters(model, options);
   Vector<Scalar> Y;
   identified_regressor(model, data, FunctionKind::base_regressor, in, options, Y);
   const std::size_t nv = std::size_t(model.nv);

@@ -33,7 +33,8 @@ struct Frame {
   int parent = -1;  // the frame of the parent link in the URDF tree, -1 for the root link
 };
 
-struct BaseParameters;  // algorithms/base_parameters.hpp
+struct BaseParameters;      // algorithms/base_parameters.hpp
+struct BaseParameterCache;  // algorithms/base_parameters.cpp
 
 // A joint held at a value (--lock JOINT=VALUE): replaced by a fixed joint whose origin is
 // origin · X_J(value) (Pinocchio's buildReducedModel).
@@ -116,9 +117,9 @@ class Model {
   std::vector<urdf::Diagnostic> warnings;  // the reader's and the model's
   std::vector<LockedJoint> locked;         // ModelOptions::lock (manifest model_options)
   std::shared_ptr<const MimicMap> mimic;   // ModelOptions::mimic; null without
-  // base_parameters(model)'s result, computed on first use (a cache: the model's meaning
-  // does not change)
-  mutable std::shared_ptr<const BaseParameters> base_parameters_cache;
+  // base_parameters(model, options)'s results, each computed on first use (a cache: the
+  // model's meaning does not change); reset it after changing a copy's inertias
+  mutable std::shared_ptr<const BaseParameterCache> base_parameters_cache;
 
   int nb() const { return static_cast<int>(bodies.size()); }
   // -1 where there is none
