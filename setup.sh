@@ -6,8 +6,9 @@
 #   PYTHON            interpreter that creates .venv (default python3)
 #   CASADYN_BENCH_PINOCCHIO_CPPADCG  ON: the benchmark's Pinocchio CppADCodeGen worker with all
 #                     five functions (bench/CMakeLists.txt; about 15 min of compiler CPU, 4 GB per
-#                     compile); SMOKE: inverse_dynamics only (about 5 min), with its ctest; OFF
-#                     (the default of a first configure): none; unset: build/'s setting stays
+#                     compile); SMOKE (the default of a first configure): inverse_dynamics only
+#                     (about 5 min of compiler CPU), with its ctest; OFF: none; unset on a later
+#                     run: build/'s setting stays
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -91,7 +92,8 @@ fi
 if [ ! -f build/CMakeCache.txt ] || { [ ! -f build/Makefile ] && [ ! -f build/build.ninja ]; }; then
   echo "setup: configuring build/" >&2
   cmake -S . -B build -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-Release}" \
-    -DPython3_EXECUTABLE="$PWD/.venv/bin/python" >>"$log"
+    -DPython3_EXECUTABLE="$PWD/.venv/bin/python" \
+    -DCASADYN_BENCH_PINOCCHIO_CPPADCG="${CASADYN_BENCH_PINOCCHIO_CPPADCG:-SMOKE}" >>"$log"
 fi
 if [ -n "${CASADYN_BENCH_PINOCCHIO_CPPADCG:-}" ]; then
   echo "setup: CASADYN_BENCH_PINOCCHIO_CPPADCG=$CASADYN_BENCH_PINOCCHIO_CPPADCG" >&2
