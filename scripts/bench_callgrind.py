@@ -72,13 +72,16 @@ def main():
     fl = ["--floating"] if args.floating else []
     args.urdf = os.path.abspath(args.urdf)  # the path is part of casadyn-bench's cache key
     gen = ["--functions", args.generated] if args.generated else []
-    # Generate (or find in the cache) once, outside valgrind.
-    subprocess.run([os.path.join(BUILD, "casadyn-bench"), args.urdf, "--quiet", "--samples", "1",
-                    "--repeats", "1", "--libraries", "casadyn-compiled"] + gen + fl, check=True,
-                   capture_output=True)
-    tag = os.path.splitext(os.path.basename(args.urdf))[0] + ("-floating" if fl else "")
-    with open(os.path.join(BUILD, "bench-cache", tag, "manifest.json")) as fh:
-        n_instructions = {f["name"]: f["n_instructions"] for f in json.load(fh)["functions"]}
+    # Generate (or find in the cache) once, outside valgrind; --numeric alone needs no
+    # generated code (casadyn-bench --libraries casadyn-numeric generates nothing).
+    n_instructions = {}
+    if not args.numeric or args.per_instruction:
+        subprocess.run([os.path.join(BUILD, "casadyn-bench"), args.urdf, "--quiet", "--samples",
+                        "1", "--repeats", "1", "--libraries", "casadyn-compiled"] + gen + fl,
+                       check=True, capture_output=True)
+        tag = os.path.splitext(os.path.basename(args.urdf))[0] + ("-floating" if fl else "")
+        with open(os.path.join(BUILD, "bench-cache", tag, "manifest.json")) as fh:
+            n_instructions = {f["name"]: f["n_instructions"] for f in json.load(fh)["functions"]}
     peers = (["adam"] if args.adam else []) + [x for x in args.peers.split(",") if x]
     rows = []
     for f in args.functions.split(","):
