@@ -82,6 +82,8 @@ struct Data {
   std::vector<Scalar> q_next;            // integrate: nq
   std::vector<Scalar> dv;                // difference: nv
   std::vector<Scalar> dtau_dq, dtau_dv;  // rnea_derivatives: nv x nv (tangent space)
+  // forward-dynamics derivatives on numbers: their right-hand sides as rows, nv x (3 nv + 6 nb)
+  std::vector<Scalar> solve_rows;
   std::vector<Scalar> Y;  // the regressors: nv x 10 nb or 1 x 10 nb (sized by their first use)
 };
 

@@ -32,6 +32,109 @@ void torque_by_wrench(const Model& model, const Data<Scalar>& data, Vector<Scala
   }
 }
 
+// dtau/da = M from the composite inertias that rnea_derivatives leaves in data.oYcrb (world
+// frame), into data.M: M_rc = J_r . (Ycrb_i J_c) for c a dof of body i and r = c or a dof
+// before it on its path (Pinocchio's dFda). On numbers in place of crba, which walks the tree
+// again (its joint transforms, and each column carried up to the root).
+template <class Scalar>
+const Vector<Scalar>& mass_matrix_of_composites(const Model& model, Data<Scalar>& data) {
+  const std::size_t nv = std::size_t(model.nv);
+  data.M.assign(nv * nv, Scalar(0.0));  // allocates on the first call only
+  for (int i = 0; i < model.nb(); ++i) {
+    const JointModel& joint = model.bodies[i].joint;
+    for (int k = 0; k < joint.nv; ++k) {
+      const int c = joint.idx_v + k;
+      const Force<Scalar> P = data.oYcrb[i] * data.oJ[c];
+      for (int r = c; r >= 0; r = data.parent_dof[r])
+        data.M[std::size_t(c) * nv + r] = data.M[std::size_t(r) * nv + c] = dot(data.oJ[r], P);
+      if (!data.armature.empty())  // M + Ia, as crba
+        data.M[std::size_t(c) * (nv + 1)] += data.armature[std::size_t(c)];
+    }
+  }
+  return data.M;
+}
+
+// x <- M^-1 x for m right-hand sides at once, ltdl_solve's three sweeps with the factor of
+// ltdl_factor: the right-hand sides are the columns of `rows`, nv x m row-major, so that every
+// step of a sweep is one contiguous update of a whole row (the same operations, in the same
+// order, on each right-hand side as ltdl_solve).
+template <class Scalar>
+void ltdl_solve_rows(const Model& model, const Data<Scalar>& data, Scalar* rows, std::size_t m) {
+  const int n = model.nv;
+  const std::vector<int>& lambda = data.parent_dof;
+  auto h = [&](int r, int c) { return data.ltdl[std::size_t(c) * std::size_t(n) + r]; };
+  auto row = [&](int i) { return rows + std::size_t(i) * m; };
+  for (int i = n - 1; i >= 0; --i)  // L^-T
+    for (int j = lambda[i]; j >= 0; j = lambda[j]) {
+      const Scalar l = h(i, j);
+      const Scalar* xi = row(i);
+      Scalar* xj = row(j);
+      for (std::size_t k = 0; k < m; ++k) xj[k] = xj[k] - l * xi[k];
+    }
+  for (int i = 0; i < n; ++i) {  // D^-1
+    const Scalar d = h(i, i);
+    Scalar* xi = row(i);
+    for (std::size_t k = 0; k < m; ++k) xi[k] = xi[k] / d;
+  }
+  for (int i = 0; i < n; ++i)  // L^-1
+    for (int j = lambda[i]; j >= 0; j = lambda[j]) {
+      const Scalar l = h(i, j);
+      const Scalar* xj = row(j);
+      Scalar* xi = row(i);
+      for (std::size_t k = 0; k < m; ++k) xi[k] = xi[k] - l * xj[k];
+    }
+}
+
+// The forward-dynamics derivatives on numbers: the same values as the generic path
+// (forward_dynamics_derivative_columns, then -M^-1 of each column), with a = FD solved in
+// data.ddq and M^-1 applied to all 3 nv (+ 6 nb) columns at once by ltdl_solve_rows on
+// their transposes (data.solve_rows); nothing allocated after the first call.
+template <class Scalar>
+void forward_dynamics_derivatives_numeric(const Model& model, Data<Scalar>& data,
+                                          const FunctionName& f,
+                                          const std::vector<Vector<Scalar>>& in,
+                                          std::vector<Vector<Scalar>>& out) {
+  using K = FunctionKind;
+  check_size("inputs", in.size(), int(f.spec().inputs.size()));
+  model.require_forward_dynamics();
+  const Vector<Scalar>* f_ext = f.kind == K::forward_dynamics_fext ? &in[3] : nullptr;
+  const Vector<Scalar>&q = in[0], &v = in[1], &tau = in[2];
+  const std::size_t nv = std::size_t(model.nv);
+  crba(model, data, q);
+  ltdl_factor(model, data);
+  Vector<Scalar>& acc = data.ddq;
+  acc = detail::rnea<Scalar>(model, data, q, &v, nullptr, f_ext, data.a_gravity);
+  for (std::size_t i = 0; i < nv; ++i) acc[i] = tau[i] - acc[i];
+  ltdl_solve(model, data, acc.data());
+  detail::rnea_derivatives(model, data, q, v, acc, f_ext, data.a_gravity);
+  out.resize(f_ext ? 4 : 3);
+  if (f_ext) torque_by_wrench(model, data, out[3]);
+  // the right-hand sides' rows: [-dID/dq, -dID/dv, I, -dID/df_ext]
+  const Scalar* blocks[4] = {data.dtau_dq.data(), data.dtau_dv.data(), nullptr,
+                             f_ext ? out[3].data() : nullptr};
+  const std::size_t widths[4] = {nv, nv, nv, f_ext ? out[3].size() / nv : 0};
+  const std::size_t m = widths[0] + widths[1] + widths[2] + widths[3];
+  data.solve_rows.resize(nv * m);  // allocates on the first call only
+  for (std::size_t r = 0; r < nv; ++r) {
+    Scalar* x = data.solve_rows.data() + r * m;
+    for (std::size_t b = 0; b < 4; ++b) {
+      for (std::size_t c = 0; c < widths[b]; ++c)
+        x[c] = blocks[b] ? -blocks[b][c * nv + r] : Scalar(r == c ? 1.0 : 0.0);
+      x += widths[b];
+    }
+  }
+  ltdl_solve_rows(model, data, data.solve_rows.data(), m);
+  for (std::size_t b = 0, offset = 0; b < 4; offset += widths[b], ++b) {
+    if (widths[b] == 0) continue;
+    Vector<Scalar>& y = out[b];
+    y.resize(nv * widths[b]);
+    for (std::size_t r = 0; r < nv; ++r) {
+      const Scalar* x = data.solve_rows.data() + r * m + offset;
+      for (std::size_t c = 0; c < widths[b]; ++c) y[c * nv + r] = x[c];
+    }
+  }
+}
+
 }  // namespace detail
 
 // Forward dynamics' derivatives before M^-1 (Carpentier & Mansard 2018): the inverse-dynamics
@@ -72,11 +175,19 @@ void evaluate_derivatives(const Model& model, Data<Scalar>& data, const Function
   const Vector<Scalar>* f_ext = in.size() > 3 ? &in[3] : nullptr;
   const Vector<Scalar>* none = nullptr;
   auto zero = [&model] { return Vector<Scalar>(std::size_t(model.nv), Scalar(0.0)); };
-  out.clear();
+  constexpr bool numeric = ScalarTraits<Scalar>::is_numeric;
+  if (!numeric) out.clear();  // on numbers each case below reuses out's vectors
   switch (f.kind) {
     case K::inverse_dynamics:
     case K::inverse_dynamics_fext:
       detail::rnea_derivatives(model, data, in[0], in[1], in[2], f_ext, data.a_gravity);
+      if constexpr (numeric) {  // copied into out's vectors; M from the same pass
+        out.resize(f_ext ? 4 : 3);
+        out[0] = data.dtau_dq, out[1] = data.dtau_dv;
+        out[2] = detail::mass_matrix_of_composites(model, data);
+        if (f_ext) detail::torque_by_wrench(model, data, out[3]);
+        return;
+      }
       out = {data.dtau_dq, data.dtau_dv, crba(model, data, in[0])};
       if (f_ext) detail::torque_by_wrench(model, data, out.emplace_back());
       return;
@@ -91,6 +202,10 @@ void evaluate_derivatives(const Model& model, Data<Scalar>& data, const Function
     case K::forward_dynamics:
     case K::forward_dynamics_fext:
     case K::forward_dynamics_crba: {  // the same function as forward_dynamics
+      if constexpr (numeric) {
+        detail::forward_dynamics_derivatives_numeric(model, data, f, in, out);
+        return;
+      }
       std::vector<Vector<Scalar>> columns;
       forward_dynamics_derivative_columns(model, data, f, in, columns);
       const int nv = model.nv;
