@@ -21,7 +21,10 @@ struct Data {
   std::vector<std::array<Motion<Scalar>, 6>> S;  // motion subspace columns, body frame
   std::vector<Transform<Scalar>> X_body_frame;   // frame placements
   std::vector<int> parent_dof;  // lambda(i): the dof before i on the path to the root, or -1
-  Motion<Scalar> a_gravity;     // the world's fictitious acceleration, -g
+  // the first dof on i's path (its root's), and one past the last dof of i's subtree (i and
+  // the dofs with i on their path all lie in [i, subtree_end(i)): lambda(i) < i)
+  std::vector<int> path_first, subtree_end;
+  Motion<Scalar> a_gravity;  // the world's fictitious acceleration, -g
   // Joint parameters per v index (algorithms/identification.hxx; empty: none): armature Ia,
   // added to M's diagonal (crba) and ABA's D, and viscous fv and Coulomb fc friction, which
   // the catalogue's evaluation adds to inverse dynamics (and takes from forward dynamics' tau)

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+
 #include "casadyn/algorithms/data.hpp"
 
 namespace casadyn {
@@ -22,6 +24,14 @@ Data<Scalar>::Data(const Model& model) {
                                               model.bodies[body.parent].joint.nv - 1;
     for (int k = 1; k < body.joint.nv; ++k) parent_dof[first + k] = first + k - 1;
   }
+  path_first.resize(nv), subtree_end.resize(nv);
+  for (int i = 0; i < nv; ++i) {
+    path_first[i] = parent_dof[i] < 0 ? i : path_first[parent_dof[i]];
+    subtree_end[i] = i + 1;
+  }
+  for (int i = nv - 1; i >= 0; --i)
+    if (parent_dof[i] >= 0)
+      subtree_end[parent_dof[i]] = std::max(subtree_end[parent_dof[i]], subtree_end[i]);
   for (const Frame& frame : model.frames)
     X_body_frame.push_back(Transform<Scalar>::cast(frame.X_body_frame));
   a_gravity.lin = Scalar(-1.0) * Vec3<Scalar>::cast(model.gravity);

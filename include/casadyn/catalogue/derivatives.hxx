@@ -54,41 +54,61 @@ const Vector<Scalar>& mass_matrix_of_composites(const Model& model, Data<Scalar>
   return data.M;
 }
 
-// x <- M^-1 x for m right-hand sides at once, ltdl_solve's three sweeps with the factor of
-// ltdl_factor: the right-hand sides are the columns of `rows`, nv x m row-major, so that every
-// step of a sweep is one contiguous update of a whole row (the same operations, in the same
-// order, on each right-hand side as ltdl_solve).
+// y <- y - a x over n entries (x and y distinct rows)
 template <class Scalar>
-void ltdl_solve_rows(const Model& model, const Data<Scalar>& data, Scalar* rows, std::size_t m) {
-  const int n = model.nv;
+void subtract_scaled(Scalar* y, const Scalar* x, const Scalar& a, int n) {
+  for (int k = 0; k < n; ++k) y[k] = y[k] - a * x[k];
+}
+
+// X <- M^-1 X for the right-hand sides [-dID/dq, -dID/dv, I, -dID/df] (widths nv, nv, nv,
+// nf), ltdl_solve's three sweeps with the factor of ltdl_factor on all of them at once: the
+// right-hand sides are the columns of `rows`, nv x m row-major, so that every step of a sweep
+// is a contiguous update of part of a row. Tree-sparse: before the L^-1 sweep, row i of the
+// dID blocks is 0 outside [path_first(i), subtree_end(i)) (the dofs on i's path and in its
+// subtree) and row i of I outside [i, subtree_end(i)), so L^-T updates only those; of M^-1
+// (symmetric) L^-1 makes only the upper triangle, columns >= i of row i, which reads only the
+// rows' upper triangles. Each entry made gets ltdl_solve's operations in its order.
+template <class Scalar>
+void ltdl_solve_derivative_rows(const Model& model, const Data<Scalar>& data, Scalar* rows,
+                                int nf) {
+  const int n = model.nv, m = 3 * n + nf;
   const std::vector<int>& lambda = data.parent_dof;
   auto h = [&](int r, int c) { return data.ltdl[std::size_t(c) * std::size_t(n) + r]; };
-  auto row = [&](int i) { return rows + std::size_t(i) * m; };
-  for (int i = n - 1; i >= 0; --i)  // L^-T
+  auto row = [&](int i) { return rows + std::size_t(i) * std::size_t(m); };
+  for (int i = n - 1; i >= 0; --i) {  // L^-T
+    const int first = data.path_first[std::size_t(i)], end = data.subtree_end[std::size_t(i)];
+    const Scalar* xi = row(i);
     for (int j = lambda[i]; j >= 0; j = lambda[j]) {
       const Scalar l = h(i, j);
-      const Scalar* xi = row(i);
       Scalar* xj = row(j);
-      for (std::size_t k = 0; k < m; ++k) xj[k] = xj[k] - l * xi[k];
+      subtract_scaled(xj + first, xi + first, l, end - first);          // dID/dq
+      subtract_scaled(xj + n + first, xi + n + first, l, end - first);  // dID/dv
+      subtract_scaled(xj + 2 * n + i, xi + 2 * n + i, l, end - i);      // I
+      subtract_scaled(xj + 3 * n, xi + 3 * n, l, nf);                   // dID/df
     }
+  }
   for (int i = 0; i < n; ++i) {  // D^-1
     const Scalar d = h(i, i);
     Scalar* xi = row(i);
-    for (std::size_t k = 0; k < m; ++k) xi[k] = xi[k] / d;
+    for (int k = 0; k < m; ++k) xi[k] = xi[k] / d;
   }
-  for (int i = 0; i < n; ++i)  // L^-1
+  for (int i = 0; i < n; ++i) {  // L^-1
+    Scalar* xi = row(i);
     for (int j = lambda[i]; j >= 0; j = lambda[j]) {
       const Scalar l = h(i, j);
       const Scalar* xj = row(j);
-      Scalar* xi = row(i);
-      for (std::size_t k = 0; k < m; ++k) xi[k] = xi[k] - l * xj[k];
+      subtract_scaled(xi, xj, l, 2 * n);                          // dID/dq, dID/dv
+      subtract_scaled(xi + 2 * n + i, xj + 2 * n + i, l, n - i);  // M^-1, columns >= i
+      subtract_scaled(xi + 3 * n, xj + 3 * n, l, nf);             // dID/df
     }
+  }
 }
 
 // The forward-dynamics derivatives on numbers: the same values as the generic path
 // (forward_dynamics_derivative_columns, then -M^-1 of each column), with a = FD solved in
-// data.ddq and M^-1 applied to all 3 nv (+ 6 nb) columns at once by ltdl_solve_rows on
-// their transposes (data.solve_rows); nothing allocated after the first call.
+// data.ddq and M^-1 applied to all 3 nv (+ 6 nb) columns at once by
+// ltdl_solve_derivative_rows on their transposes (data.solve_rows); nothing allocated after
+// the first call.
 template <class Scalar>
 void forward_dynamics_derivatives_numeric(const Model& model, Data<Scalar>& data,
                                           const FunctionName& f,
@@ -110,28 +130,25 @@ void forward_dynamics_derivatives_numeric(const Model& model, Data<Scalar>& data
   out.resize(f_ext ? 4 : 3);
   if (f_ext) torque_by_wrench(model, data, out[3]);
   // the right-hand sides' rows: [-dID/dq, -dID/dv, I, -dID/df_ext]
-  const Scalar* blocks[4] = {data.dtau_dq.data(), data.dtau_dv.data(), nullptr,
-                             f_ext ? out[3].data() : nullptr};
-  const std::size_t widths[4] = {nv, nv, nv, f_ext ? out[3].size() / nv : 0};
-  const std::size_t m = widths[0] + widths[1] + widths[2] + widths[3];
+  const std::size_t nf = f_ext ? out[3].size() / nv : 0, m = 3 * nv + nf;
   data.solve_rows.resize(nv * m);  // allocates on the first call only
+  Scalar* rows = data.solve_rows.data();
   for (std::size_t r = 0; r < nv; ++r) {
-    Scalar* x = data.solve_rows.data() + r * m;
-    for (std::size_t b = 0; b < 4; ++b) {
-      for (std::size_t c = 0; c < widths[b]; ++c)
-        x[c] = blocks[b] ? -blocks[b][c * nv + r] : Scalar(r == c ? 1.0 : 0.0);
-      x += widths[b];
-    }
+    Scalar* x = rows + r * m;
+    for (std::size_t c = 0; c < nv; ++c) x[c] = -data.dtau_dq[c * nv + r];
+    for (std::size_t c = 0; c < nv; ++c) x[nv + c] = -data.dtau_dv[c * nv + r];
+    for (std::size_t c = 0; c < nv; ++c) x[2 * nv + c] = Scalar(r == c ? 1.0 : 0.0);
+    for (std::size_t c = 0; c < nf; ++c) x[3 * nv + c] = -out[3][c * nv + r];
   }
-  ltdl_solve_rows(model, data, data.solve_rows.data(), m);
-  for (std::size_t b = 0, offset = 0; b < 4; offset += widths[b], ++b) {
-    if (widths[b] == 0) continue;
-    Vector<Scalar>& y = out[b];
-    y.resize(nv * widths[b]);
-    for (std::size_t r = 0; r < nv; ++r) {
-      const Scalar* x = data.solve_rows.data() + r * m + offset;
-      for (std::size_t c = 0; c < widths[b]; ++c) y[c * nv + r] = x[c];
-    }
+  ltdl_solve_derivative_rows(model, data, rows, int(nf));
+  for (std::size_t b = 0; b < out.size(); ++b) out[b].resize(nv * (b < 3 ? nv : nf));
+  for (std::size_t r = 0; r < nv; ++r) {
+    const Scalar* x = rows + r * m;
+    for (std::size_t c = 0; c < nv; ++c) out[0][c * nv + r] = x[c];
+    for (std::size_t c = 0; c < nv; ++c) out[1][c * nv + r] = x[nv + c];
+    for (std::size_t c = r; c < nv; ++c)  // M^-1: its upper triangle, mirrored
+      out[2][c * nv + r] = out[2][r * nv + c] = x[2 * nv + c];
+    for (std::size_t c = 0; c < nf; ++c) out[3][c * nv + r] = x[3 * nv + c];
   }
 }
 
