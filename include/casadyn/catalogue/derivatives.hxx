@@ -60,14 +60,14 @@ void subtract_scaled(Scalar* y, const Scalar* x, const Scalar& a, int n) {
   for (int k = 0; k < n; ++k) y[k] = y[k] - a * x[k];
 }
 
-// X <- M^-1 X for the right-hand sides [-dID/dq, -dID/dv, I, -dID/df] (widths nv, nv, nv,
-// nf), ltdl_solve's three sweeps with the factor of ltdl_factor on all of them at once: the
-// right-hand sides are the columns of `rows`, nv x m row-major, so that every step of a sweep
-// is a contiguous update of part of a row. Tree-sparse: before the L^-1 sweep, row i of the
-// dID blocks is 0 outside [path_first(i), subtree_end(i)) (the dofs on i's path and in its
-// subtree) and row i of I outside [i, subtree_end(i)), so L^-T updates only those; of M^-1
-// (symmetric) L^-1 makes only the upper triangle, columns >= i of row i, which reads only the
-// rows' upper triangles. Each entry made gets ltdl_solve's operations in its order.
+// X <- M^-1 X for the right-hand sides -dID/dq, -dID/dv, I (nv columns each) and -dID/df (nf),
+// ltdl_solve's three sweeps with the factor of ltdl_factor on all of them at once: row r of
+// `rows` (nv x m, row-major) holds row r of the right-hand sides, the first three interleaved
+// (entry 3 c + b: column c of block b) and then dID/df's, so that every step of a sweep is a
+// contiguous update of part of a row. Tree-sparse: before the L^-1 sweep, row i of the first
+// three blocks is 0 outside columns [path_first(i), subtree_end(i)) (the dofs on i's path and
+// in its subtree), so L^-T updates only those. Each entry gets ltdl_solve's operations in its
+// order (the skipped ones subtract l * 0).
 template <class Scalar>
 void ltdl_solve_derivative_rows(const Model& model, const Data<Scalar>& data, Scalar* rows,
                                 int nf) {
@@ -76,15 +76,14 @@ void ltdl_solve_derivative_rows(const Model& model, const Data<Scalar>& data, Sc
   auto h = [&](int r, int c) { return data.ltdl[std::size_t(c) * std::size_t(n) + r]; };
   auto row = [&](int i) { return rows + std::size_t(i) * std::size_t(m); };
   for (int i = n - 1; i >= 0; --i) {  // L^-T
-    const int first = data.path_first[std::size_t(i)], end = data.subtree_end[std::size_t(i)];
+    const int first = 3 * data.path_first[std::size_t(i)];
+    const int width = 3 * data.subtree_end[std::size_t(i)] - first;
     const Scalar* xi = row(i);
     for (int j = lambda[i]; j >= 0; j = lambda[j]) {
       const Scalar l = h(i, j);
       Scalar* xj = row(j);
-      subtract_scaled(xj + first, xi + first, l, end - first);          // dID/dq
-      subtract_scaled(xj + n + first, xi + n + first, l, end - first);  // dID/dv
-      subtract_scaled(xj + 2 * n + i, xi + 2 * n + i, l, end - i);      // I
-      subtract_scaled(xj + 3 * n, xi + 3 * n, l, nf);                   // dID/df
+      subtract_scaled(xj + first, xi + first, l, width);
+      if (nf > 0) subtract_scaled(xj + 3 * n, xi + 3 * n, l, nf);
     }
   }
   for (int i = 0; i < n; ++i) {  // D^-1
@@ -92,16 +91,8 @@ void ltdl_solve_derivative_rows(const Model& model, const Data<Scalar>& data, Sc
     Scalar* xi = row(i);
     for (int k = 0; k < m; ++k) xi[k] = xi[k] / d;
   }
-  for (int i = 0; i < n; ++i) {  // L^-1
-    Scalar* xi = row(i);
-    for (int j = lambda[i]; j >= 0; j = lambda[j]) {
-      const Scalar l = h(i, j);
-      const Scalar* xj = row(j);
-      subtract_scaled(xi, xj, l, 2 * n);                          // dID/dq, dID/dv
-      subtract_scaled(xi + 2 * n + i, xj + 2 * n + i, l, n - i);  // M^-1, columns >= i
-      subtract_scaled(xi + 3 * n, xj + 3 * n, l, nf);             // dID/df
-    }
-  }
+  for (int i = 0; i < n; ++i)  // L^-1
+    for (int j = lambda[i]; j >= 0; j = lambda[j]) subtract_scaled(row(i), row(j), h(i, j), m);
 }
 
 // The forward-dynamics derivatives on numbers: the same values as the generic path
@@ -129,25 +120,28 @@ void forward_dynamics_derivatives_numeric(const Model& model, Data<Scalar>& data
   detail::rnea_derivatives(model, data, q, v, acc, f_ext, data.a_gravity);
   out.resize(f_ext ? 4 : 3);
   if (f_ext) torque_by_wrench(model, data, out[3]);
-  // the right-hand sides' rows: [-dID/dq, -dID/dv, I, -dID/df_ext]
+  // the right-hand sides' rows: -dID/dq, -dID/dv and I interleaved, then -dID/df_ext
   const std::size_t nf = f_ext ? out[3].size() / nv : 0, m = 3 * nv + nf;
   data.solve_rows.resize(nv * m);  // allocates on the first call only
   Scalar* rows = data.solve_rows.data();
   for (std::size_t r = 0; r < nv; ++r) {
     Scalar* x = rows + r * m;
-    for (std::size_t c = 0; c < nv; ++c) x[c] = -data.dtau_dq[c * nv + r];
-    for (std::size_t c = 0; c < nv; ++c) x[nv + c] = -data.dtau_dv[c * nv + r];
-    for (std::size_t c = 0; c < nv; ++c) x[2 * nv + c] = Scalar(r == c ? 1.0 : 0.0);
+    for (std::size_t c = 0; c < nv; ++c) {
+      x[3 * c] = -data.dtau_dq[c * nv + r];
+      x[3 * c + 1] = -data.dtau_dv[c * nv + r];
+      x[3 * c + 2] = Scalar(r == c ? 1.0 : 0.0);
+    }
     for (std::size_t c = 0; c < nf; ++c) x[3 * nv + c] = -out[3][c * nv + r];
   }
   ltdl_solve_derivative_rows(model, data, rows, int(nf));
   for (std::size_t b = 0; b < out.size(); ++b) out[b].resize(nv * (b < 3 ? nv : nf));
   for (std::size_t r = 0; r < nv; ++r) {
     const Scalar* x = rows + r * m;
-    for (std::size_t c = 0; c < nv; ++c) out[0][c * nv + r] = x[c];
-    for (std::size_t c = 0; c < nv; ++c) out[1][c * nv + r] = x[nv + c];
-    for (std::size_t c = r; c < nv; ++c)  // M^-1: its upper triangle, mirrored
-      out[2][c * nv + r] = out[2][r * nv + c] = x[2 * nv + c];
+    for (std::size_t c = 0; c < nv; ++c) {
+      out[0][c * nv + r] = x[3 * c];
+      out[1][c * nv + r] = x[3 * c + 1];
+      out[2][c * nv + r] = x[3 * c + 2];
+    }
     for (std::size_t c = 0; c < nf; ++c) out[3][c * nv + r] = x[3 * nv + c];
   }
 }
