@@ -139,8 +139,9 @@ void rnea_derivatives(const Model& model, Data<Scalar>& data, const Vector<Scala
       // this joint's rows against its own and its ancestors' columns: the row's axis moves
       // with the subtree, and J_r . (J_c x* F) cancels (J_c x J_r) . F
       const Force<Scalar> P = Y * J;
-      Force<Scalar> Q;                                   // J_r^T dYcrb: a row, dotted with motions
-      if constexpr (ScalarTraits<Scalar>::is_numeric) {  // its linear part is 0
+      // Q = J_r^T dYcrb: a row, dotted with motions (on numbers its linear part is 0)
+      Force<Scalar> Q;
+      if constexpr (ScalarTraits<Scalar>::is_numeric) {
         for (int e = 3; e < 6; ++e) Q[e] = dot(J, dY[std::size_t(e)]);
         for (int col = last; col >= 0; col = data.parent_dof[col]) {
           dq(c, col) = dot(data.dAdq[col], P) + dot(data.dVdq[col].ang, Q.ang);
