@@ -21,7 +21,10 @@ struct Data {
   std::vector<std::array<Motion<Scalar>, 6>> S;  // motion subspace columns, body frame
   std::vector<Transform<Scalar>> X_body_frame;   // frame placements
   std::vector<int> parent_dof;  // lambda(i): the dof before i on the path to the root, or -1
-  Motion<Scalar> a_gravity;     // the world's fictitious acceleration, -g
+  // the first dof on i's path (its root's), and one past the last dof of i's subtree (i and
+  // the dofs with i on their path all lie in [i, subtree_end(i)): lambda(i) < i)
+  std::vector<int> path_first, subtree_end;
+  Motion<Scalar> a_gravity;  // the world's fictitious acceleration, -g
   // Joint parameters per v index (algorithms/identification.hxx; empty: none): armature Ia,
   // added to M's diagonal (crba) and ABA's D, and viscous fv and Coulomb fc friction, which
   // the catalogue's evaluation adds to inverse dynamics (and takes from forward dynamics' tau)
@@ -82,6 +85,8 @@ struct Data {
   std::vector<Scalar> q_next;            // integrate: nq
   std::vector<Scalar> dv;                // difference: nv
   std::vector<Scalar> dtau_dq, dtau_dv;  // rnea_derivatives: nv x nv (tangent space)
+  // forward-dynamics derivatives on numbers: their right-hand sides as rows, nv x (3 nv + 6 nb)
+  std::vector<Scalar> solve_rows;
   std::vector<Scalar> Y;  // the regressors: nv x 10 nb or 1 x 10 nb (sized by their first use)
 };
 

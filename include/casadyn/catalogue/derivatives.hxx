@@ -32,6 +32,120 @@ void torque_by_wrench(const Model& model, const Data<Scalar>& data, Vector<Scala
   }
 }
 
+// dtau/da = M from the composite inertias that rnea_derivatives leaves in data.oYcrb (world
+// frame), into data.M: M_rc = J_r . (Ycrb_i J_c) for c a dof of body i and r = c or a dof
+// before it on its path (Pinocchio's dFda). On numbers in place of crba, which walks the tree
+// again (its joint transforms, and each column carried up to the root).
+template <class Scalar>
+const Vector<Scalar>& mass_matrix_of_composites(const Model& model, Data<Scalar>& data) {
+  const std::size_t nv = std::size_t(model.nv);
+  data.M.assign(nv * nv, Scalar(0.0));  // allocates on the first call only
+  for (int i = 0; i < model.nb(); ++i) {
+    const JointModel& joint = model.bodies[i].joint;
+    for (int k = 0; k < joint.nv; ++k) {
+      const int c = joint.idx_v + k;
+      const Force<Scalar> P = data.oYcrb[i] * data.oJ[c];
+      for (int r = c; r >= 0; r = data.parent_dof[r])
+        data.M[std::size_t(c) * nv + r] = data.M[std::size_t(r) * nv + c] = dot(data.oJ[r], P);
+      if (!data.armature.empty())  // M + Ia, as crba
+        data.M[std::size_t(c) * (nv + 1)] += data.armature[std::size_t(c)];
+    }
+  }
+  return data.M;
+}
+
+// y <- y - a x over n entries (x and y distinct rows)
+template <class Scalar>
+void subtract_scaled(Scalar* y, const Scalar* x, const Scalar& a, int n) {
+  for (int k = 0; k < n; ++k) y[k] = y[k] - a * x[k];
+}
+
+// X <- M^-1 X for the right-hand sides -dID/dq, -dID/dv, I (nv columns each) and -dID/df (nf),
+// ltdl_solve's three sweeps with the factor of ltdl_factor on all of them at once: row r of
+// `rows` (nv x m, row-major) holds row r of the right-hand sides, the first three interleaved
+// (entry 3 c + b: column c of block b) and then dID/df's, so that every step of a sweep is a
+// contiguous update of part of a row. Tree-sparse: before the L^-1 sweep, row i of the first
+// three blocks is 0 outside columns [path_first(i), subtree_end(i)) (the dofs on i's path and
+// in its subtree), so L^-T updates only those. Each entry gets ltdl_solve's operations in its
+// order (the skipped ones subtract l * 0).
+template <class Scalar>
+void ltdl_solve_derivative_rows(const Model& model, const Data<Scalar>& data, Scalar* rows,
+                                int nf) {
+  const int n = model.nv, m = 3 * n + nf;
+  const std::vector<int>& lambda = data.parent_dof;
+  auto h = [&](int r, int c) { return data.ltdl[std::size_t(c) * std::size_t(n) + r]; };
+  auto row = [&](int i) { return rows + std::size_t(i) * std::size_t(m); };
+  for (int i = n - 1; i >= 0; --i) {  // L^-T
+    const int first = 3 * data.path_first[std::size_t(i)];
+    const int width = 3 * data.subtree_end[std::size_t(i)] - first;
+    const Scalar* xi = row(i);
+    for (int j = lambda[i]; j >= 0; j = lambda[j]) {
+      const Scalar l = h(i, j);
+      Scalar* xj = row(j);
+      subtract_scaled(xj + first, xi + first, l, width);
+      if (nf > 0) subtract_scaled(xj + 3 * n, xi + 3 * n, l, nf);
+    }
+  }
+  for (int i = 0; i < n; ++i) {  // D^-1
+    const Scalar d = h(i, i);
+    Scalar* xi = row(i);
+    for (int k = 0; k < m; ++k) xi[k] = xi[k] / d;
+  }
+  for (int i = 0; i < n; ++i)  // L^-1
+    for (int j = lambda[i]; j >= 0; j = lambda[j]) subtract_scaled(row(i), row(j), h(i, j), m);
+}
+
+// The forward-dynamics derivatives on numbers: the same values as the generic path
+// (forward_dynamics_derivative_columns, then -M^-1 of each column), with a = FD solved in
+// data.ddq and M^-1 applied to all 3 nv (+ 6 nb) columns at once by
+// ltdl_solve_derivative_rows on their transposes (data.solve_rows); nothing allocated after
+// the first call.
+template <class Scalar>
+void forward_dynamics_derivatives_numeric(const Model& model, Data<Scalar>& data,
+                                          const FunctionName& f,
+                                          const std::vector<Vector<Scalar>>& in,
+                                          std::vector<Vector<Scalar>>& out) {
+  using K = FunctionKind;
+  check_size("inputs", in.size(), int(f.spec().inputs.size()));
+  model.require_forward_dynamics();
+  const Vector<Scalar>* f_ext = f.kind == K::forward_dynamics_fext ? &in[3] : nullptr;
+  const Vector<Scalar>&q = in[0], &v = in[1], &tau = in[2];
+  const std::size_t nv = std::size_t(model.nv);
+  crba(model, data, q);
+  ltdl_factor(model, data);
+  Vector<Scalar>& acc = data.ddq;
+  acc = detail::rnea<Scalar>(model, data, q, &v, nullptr, f_ext, data.a_gravity);
+  for (std::size_t i = 0; i < nv; ++i) acc[i] = tau[i] - acc[i];
+  ltdl_solve(model, data, acc.data());
+  detail::rnea_derivatives(model, data, q, v, acc, f_ext, data.a_gravity);
+  out.resize(f_ext ? 4 : 3);
+  if (f_ext) torque_by_wrench(model, data, out[3]);
+  // the right-hand sides' rows: -dID/dq, -dID/dv and I interleaved, then -dID/df_ext
+  const std::size_t nf = f_ext ? out[3].size() / nv : 0, m = 3 * nv + nf;
+  data.solve_rows.resize(nv * m);  // allocates on the first call only
+  Scalar* rows = data.solve_rows.data();
+  for (std::size_t r = 0; r < nv; ++r) {
+    Scalar* x = rows + r * m;
+    for (std::size_t c = 0; c < nv; ++c) {
+      x[3 * c] = -data.dtau_dq[c * nv + r];
+      x[3 * c + 1] = -data.dtau_dv[c * nv + r];
+      x[3 * c + 2] = Scalar(r == c ? 1.0 : 0.0);
+    }
+    for (std::size_t c = 0; c < nf; ++c) x[3 * nv + c] = -out[3][c * nv + r];
+  }
+  ltdl_solve_derivative_rows(model, data, rows, int(nf));
+  for (std::size_t b = 0; b < out.size(); ++b) out[b].resize(nv * (b < 3 ? nv : nf));
+  for (std::size_t r = 0; r < nv; ++r) {
+    const Scalar* x = rows + r * m;
+    for (std::size_t c = 0; c < nv; ++c) {
+      out[0][c * nv + r] = x[3 * c];
+      out[1][c * nv + r] = x[3 * c + 1];
+      out[2][c * nv + r] = x[3 * c + 2];
+    }
+    for (std::size_t c = 0; c < nf; ++c) out[3][c * nv + r] = x[3 * nv + c];
+  }
+}
+
 }  // namespace detail
 
 // Forward dynamics' derivatives before M^-1 (Carpentier & Mansard 2018): the inverse-dynamics
@@ -72,11 +186,19 @@ void evaluate_derivatives(const Model& model, Data<Scalar>& data, const Function
   const Vector<Scalar>* f_ext = in.size() > 3 ? &in[3] : nullptr;
   const Vector<Scalar>* none = nullptr;
   auto zero = [&model] { return Vector<Scalar>(std::size_t(model.nv), Scalar(0.0)); };
-  out.clear();
+  constexpr bool numeric = ScalarTraits<Scalar>::is_numeric;
+  if (!numeric) out.clear();  // on numbers each case below reuses out's vectors
   switch (f.kind) {
     case K::inverse_dynamics:
     case K::inverse_dynamics_fext:
       detail::rnea_derivatives(model, data, in[0], in[1], in[2], f_ext, data.a_gravity);
+      if constexpr (numeric) {  // copied into out's vectors; M from the same pass
+        out.resize(f_ext ? 4 : 3);
+        out[0] = data.dtau_dq, out[1] = data.dtau_dv;
+        out[2] = detail::mass_matrix_of_composites(model, data);
+        if (f_ext) detail::torque_by_wrench(model, data, out[3]);
+        return;
+      }
       out = {data.dtau_dq, data.dtau_dv, crba(model, data, in[0])};
       if (f_ext) detail::torque_by_wrench(model, data, out.emplace_back());
       return;
@@ -91,6 +213,10 @@ void evaluate_derivatives(const Model& model, Data<Scalar>& data, const Function
     case K::forward_dynamics:
     case K::forward_dynamics_fext:
     case K::forward_dynamics_crba: {  // the same function as forward_dynamics
+      if constexpr (numeric) {
+        detail::forward_dynamics_derivatives_numeric(model, data, f, in, out);
+        return;
+      }
       std::vector<Vector<Scalar>> columns;
       forward_dynamics_derivative_columns(model, data, f, in, columns);
       const int nv = model.nv;
