@@ -16,51 +16,40 @@ namespace detail {
 
 // The columns of d(v x* I v) + I (. x v) as a map of a motion delta: for a body of world
 // inertia I moving at v, delta -> v x* (I delta) - I (v x delta) + delta x* (I v).
-// The three linear columns are 0 (the terms cancel for delta = [a; 0]); on numbers they are
-// left 0 and the angular ones are written out: for delta = [0; b], with I v = [f; n], v = [nu; w]
-// and c the first moment, [2 b x f; (S + S^T - c nu^T - nu c^T + 2 (nu . c) E) b + b x n],
-// S = [w]x I_rot (the generic form costs about ten times the operations).
+// The three linear columns are 0 (the terms cancel for delta = [a; 0]); they are left 0 and
+// the angular ones are written out: for delta = [0; b], with I v = [f; n], v = [nu; w] and c
+// the first moment, [2 b x f; (S + S^T - c nu^T - nu c^T + 2 (nu . c) E) b + b x n],
+// S = [w]x I_rot. The generic form costs about ten times the operations on numbers, and on SX
+// its linear columns are expressions that only evaluate to 0 (CasADi does not cancel them).
 template <class Scalar>
 std::array<Force<Scalar>, 6> inertia_variation(const Inertia<Scalar>& I, const Motion<Scalar>& v) {
   const Force<Scalar> h = I * v;
   std::array<Force<Scalar>, 6> columns;
-  if constexpr (ScalarTraits<Scalar>::is_numeric) {
-    const Mat3<Scalar> R = I.I.full();
-    Mat3<Scalar> S;  // [w]x I_rot, column by column
-    for (int k = 0; k < 3; ++k) {
-      const Vec3<Scalar> s = cross(v.ang, Vec3<Scalar>(R(0, k), R(1, k), R(2, k)));
-      for (int r = 0; r < 3; ++r) S(r, k) = s[r];
-    }
-    const Vec3<Scalar>&c = I.h, &nu = v.lin;
-    const Scalar two_nu_c = Scalar(2.0) * dot(nu, c);
-    for (int k = 0; k < 3; ++k) {
-      Vec3<Scalar> b;
-      b[k] = Scalar(1.0);
-      Force<Scalar>& column = columns[std::size_t(3 + k)];
-      column.lin = Scalar(2.0) * cross(b, h.lin);
-      column.ang = cross(b, h.ang);
-      for (int r = 0; r < 3; ++r)
-        column.ang[r] = column.ang[r] + S(r, k) + S(k, r) - c[r] * nu[k] - nu[r] * c[k];
-      column.ang[k] = column.ang[k] + two_nu_c;
-    }
-    return columns;
+  const Mat3<Scalar> R = I.I.full();
+  Mat3<Scalar> S;  // [w]x I_rot, column by column
+  for (int k = 0; k < 3; ++k) {
+    const Vec3<Scalar> s = cross(v.ang, Vec3<Scalar>(R(0, k), R(1, k), R(2, k)));
+    for (int r = 0; r < 3; ++r) S(r, k) = s[r];
   }
-  for (int k = 0; k < 6; ++k) {
-    Motion<Scalar> e;
-    e[k] = Scalar(1.0);
-    columns[std::size_t(k)] = cross_force(v, I * e) - I * cross_motion(v, e) + cross_force(e, h);
+  const Vec3<Scalar>&c = I.h, &nu = v.lin;
+  const Scalar two_nu_c = Scalar(2.0) * dot(nu, c);
+  for (int k = 0; k < 3; ++k) {
+    Vec3<Scalar> b;
+    b[k] = Scalar(1.0);
+    Force<Scalar>& column = columns[std::size_t(3 + k)];
+    column.lin = Scalar(2.0) * cross(b, h.lin);
+    column.ang = cross(b, h.ang);
+    for (int r = 0; r < 3; ++r)
+      column.ang[r] = column.ang[r] + S(r, k) + S(k, r) - c[r] * nu[k] - nu[r] * c[k];
+    column.ang[k] = column.ang[k] + two_nu_c;
   }
   return columns;
 }
 
-// inertia_variation's map applied to m (on numbers its linear columns are 0: left out)
+// inertia_variation's map applied to m (its linear columns are 0: left out)
 template <class Scalar>
 Force<Scalar> apply(const std::array<Force<Scalar>, 6>& columns, const Motion<Scalar>& m) {
-  if constexpr (ScalarTraits<Scalar>::is_numeric)
-    return m.ang[0] * columns[3] + m.ang[1] * columns[4] + m.ang[2] * columns[5];
-  Force<Scalar> f = m[0] * columns[0];
-  for (int k = 1; k < 6; ++k) f += m[k] * columns[std::size_t(k)];
-  return f;
+  return m.ang[0] * columns[3] + m.ang[1] * columns[4] + m.ang[2] * columns[5];
 }
 
 }  // namespace detail
@@ -139,28 +128,19 @@ void rnea_derivatives(const Model& model, Data<Scalar>& data, const Vector<Scala
       // this joint's rows against its own and its ancestors' columns: the row's axis moves
       // with the subtree, and J_r . (J_c x* F) cancels (J_c x J_r) . F
       const Force<Scalar> P = Y * J;
-      // Q = J_r^T dYcrb: a row, dotted with motions (on numbers its linear part is 0)
+      // Q = J_r^T dYcrb: a row, dotted with motions (its linear part is 0)
       Force<Scalar> Q;
-      if constexpr (ScalarTraits<Scalar>::is_numeric) {
-        for (int e = 3; e < 6; ++e) Q[e] = dot(J, dY[std::size_t(e)]);
-        for (int col = last; col >= 0; col = data.parent_dof[col]) {
-          dq(c, col) = dot(data.dAdq[col], P) + dot(data.dVdq[col].ang, Q.ang);
-          dv(c, col) = dot(data.dAdv[col], P) + dot(data.oJ[col].ang, Q.ang);
-        }
-      } else {
-        for (int e = 0; e < 6; ++e) Q[e] = dot(J, dY[std::size_t(e)]);
-        for (int col = last; col >= 0; col = data.parent_dof[col]) {
-          dq(c, col) = dot(data.dAdq[col], P) + dot(data.dVdq[col], Q);
-          dv(c, col) = dot(data.dAdv[col], P) + dot(data.oJ[col], Q);
-        }
+      for (int e = 3; e < 6; ++e) Q[e] = dot(J, dY[std::size_t(e)]);
+      for (int col = last; col >= 0; col = data.parent_dof[col]) {
+        dq(c, col) = dot(data.dAdq[col], P) + dot(data.dVdq[col].ang, Q.ang);
+        dv(c, col) = dot(data.dAdv[col], P) + dot(data.oJ[col].ang, Q.ang);
       }
     }
     const int parent = model.bodies[i].parent;
     if (parent >= 0) {
       data.oF[parent] += F;
       data.oYcrb[parent] += Y;
-      // (on numbers the linear columns stay 0)
-      for (std::size_t e = ScalarTraits<Scalar>::is_numeric ? 3 : 0; e < 6; ++e)
+      for (std::size_t e = 3; e < 6; ++e)  // (the linear columns stay 0)
         data.doYcrb[parent][e] += dY[e];
     }
   }
