@@ -21,8 +21,9 @@ struct CompilePolicy {
   // Also -O0 for a function writing more than o0_outputs_above output entries: CasADi guards
   // every output store with its own branch, and GCC's -O1 takes minutes on 50 000 of them
   // (Talos mass_matrix_derivatives dense: 56 316 entries, over 80 s of CPU at -O1, 8.5 s at
-  // -O0).
-  long o1_above = 10000, o0_above = 400000, o0_outputs_above = 5000;
+  // -O0). Sparse, that function has 5 365 entries: GCC 12 -O1 7.8 s of CPU against 2.4 s at
+  // -O0, and its code runs 44 % fewer instructions (docs/benchmarks/compilers.md), hence 6 000.
+  long o1_above = 10000, o0_above = 400000, o0_outputs_above = 6000;
   // Clang (generate sets `clang` from the compiler's --version): -O2 over clang_o2_above
   // instructions, -O0 over clang_o0_above. Clang 14 is faster than GCC up to ~25 000
   // instructions (UR5 coriolis_matrix_derivatives, 26 325: 3 s at -O2, GCC -O1 5 s) and
