@@ -14,18 +14,27 @@ parsing and sampling cancel out).
 
     .venv/bin/python scripts/bench_callgrind.py URDF [--floating] [--functions LIST]
         [--generated LIST] [--samples 20] [--extra 5] [--markdown] [--adam] [--peers LIST]
-        [--numeric] [--per-instruction]
+        [--numeric] [--per-instruction] [--json FILE [--resume]] [--peer-timeout S]
 
 --per-instruction adds, per casadyn function, its machine instructions per CasADi instruction
 (the per-call count over the manifest's n_instructions: how far the compiled code is from
 one machine instruction per operation of the straight-line code).
+
+--json FILE writes every row (counts, n_nodes and n_instructions where known, each peer's
+generation wall time and why a cell is empty) to FILE, rewritten after each function so that a
+run cut short keeps what it measured; --resume keeps FILE's rows and measures only the functions
+it lacks (and the peers a row lacks, or had no worker for). --peer-timeout S stops a peer's generation and compile (outside valgrind: CppADCodeGen
+takes minutes on the large robots) after S seconds of wall time, its process group killed; the
+cell is then reported as timed out, with the time it ran.
 """
 import argparse
 import json
 import os
 import re
+import signal
 import subprocess
 import tempfile
+import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = os.path.join(ROOT, "build")
@@ -42,6 +51,24 @@ def total_ir(cmd):
         if r.returncode != 0 or not m:
             raise RuntimeError("callgrind failed: %s\n%s" % (" ".join(cmd), r.stderr[-2000:]))
         return int(m.group(1))
+
+
+class PeerTimeout(Exception):
+    pass
+
+
+def run_limited(cmd, timeout):
+    """subprocess.run(cmd) in its own process group, killed whole (the worker's gcc too) after
+    timeout seconds (None: no limit)."""
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         start_new_session=True)
+    try:
+        out, err = p.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGKILL)
+        p.communicate()
+        raise PeerTimeout()
+    return subprocess.CompletedProcess(cmd, p.returncode, out, err)
 
 
 def per_call(cmd, samples, extra):
@@ -68,34 +95,81 @@ def main():
                     help="casadyn's instructions per call over its manifest's n_instructions")
     ap.add_argument("--peers", default="",
                     help="also these, comma-separated: " + ",".join(PEERS))
+    ap.add_argument("--json", default="", help="write the rows to this file (after each function)")
+    ap.add_argument("--resume", action="store_true",
+                    help="keep --json's rows, measure only the functions it lacks")
+    ap.add_argument("--peer-timeout", type=float, default=None,
+                    help="wall-clock seconds for one peer's generation and compile")
     args = ap.parse_args()
     fl = ["--floating"] if args.floating else []
     args.urdf = os.path.abspath(args.urdf)  # the path is part of casadyn-bench's cache key
     gen = ["--functions", args.generated] if args.generated else []
     # Generate (or find in the cache) once, outside valgrind.
+    t0 = time.time()
     subprocess.run([os.path.join(BUILD, "casadyn-bench"), args.urdf, "--quiet", "--samples", "1",
                     "--repeats", "1", "--libraries", "casadyn-compiled"] + gen + fl, check=True,
                    capture_output=True)
+    casadyn_generate_s = time.time() - t0
     tag = os.path.splitext(os.path.basename(args.urdf))[0] + ("-floating" if fl else "")
     with open(os.path.join(BUILD, "bench-cache", tag, "manifest.json")) as fh:
-        n_instructions = {f["name"]: f["n_instructions"] for f in json.load(fh)["functions"]}
+        manifest = {f["name"]: f for f in json.load(fh)["functions"]}
+    n_instructions = {name: f["n_instructions"] for name, f in manifest.items()}
     peers = (["adam"] if args.adam else []) + [x for x in args.peers.split(",") if x]
+    doc = {"urdf": args.urdf, "robot": tag, "floating": args.floating, "samples": args.samples,
+           "extra": args.extra, "method": "callgrind Ir, (runs with 1 + extra passes - runs with 1 "
+           "pass) / (samples * extra)", "casadyn_generate_s": casadyn_generate_s, "rows": []}
+    if args.json and args.resume and os.path.exists(args.json):
+        with open(args.json) as fh:
+            doc["rows"] = json.load(fh)["rows"]
+    done = {r["function"]: r for r in doc["rows"]}
     rows = []
     for f in args.functions.split(","):
+        old = done.get(f)
         ours = "casadyn-numeric" if args.numeric else "casadyn-compiled"
-        c = per_call([os.path.join(BUILD, "casadyn-bench"), args.urdf, "--quiet", "--only", f,
-                      "--libraries", ours] + gen + fl, args.samples, args.extra)
-        p = per_call([os.path.join(BUILD, "casadyn-bench-pinocchio"), args.urdf, "--functions", f]
-                     + fl, args.samples, args.extra)
-        others = {peer: PEERS[peer](args, f, fl) for peer in peers}
-        rows.append((f, c, p, others))
+        c = old["casadyn"] if old else per_call(
+            [os.path.join(BUILD, "casadyn-bench"), args.urdf, "--quiet", "--only", f,
+             "--libraries", ours] + gen + fl, args.samples, args.extra)
+        p = old["pinocchio"] if old else per_call(
+            [os.path.join(BUILD, "casadyn-bench-pinocchio"), args.urdf, "--functions", f] + fl,
+            args.samples, args.extra)
+        others = dict(old["peers"]) if old else {}
+        m = manifest[f]
+        row = {"function": f, "casadyn": c, "pinocchio": p, "n_nodes": m.get("n_nodes"),
+               "n_instructions": m["n_instructions"], "cflags": m.get("cflags"), "peers": others}
+
+        def save():
+            if args.json:
+                doc["rows"] = [r for r in doc["rows"] if r["function"] != f] + [row]
+                with open(args.json + ".tmp", "w") as fh:
+                    json.dump(doc, fh, indent=1)
+                os.replace(args.json + ".tmp", args.json)
+        save()
+        for peer in peers:
+            t0 = time.time()
+            if peer in others and not others[peer].get("missing_worker"):
+                continue  # --resume: measured before
+            if peer == "pinocchio-cppadcg-ofast" and \
+                    (others.get("pinocchio-cppadcg") or {}).get("timed_out"):
+                others[peer] = {"instructions": None, "timed_out": True, "generate_s": None,
+                                "note": "not run: pinocchio-cppadcg's generation of the same "
+                                "function ran past the limit"}
+                continue
+            try:
+                others[peer] = PEERS[peer](args, f, fl)
+            except PeerTimeout:
+                others[peer] = {"instructions": None, "timed_out": True,
+                                "note": "generation and compile stopped after %.0f s of wall time"
+                                % (time.time() - t0)}
+            others[peer]["wall_s"] = time.time() - t0
+            save()
+        rows.append((f, c, p, {k: v["instructions"] for k, v in others.items()}))
         per_instruction = "  %d CasADi instr., %.2f per" % (n_instructions[f], c / n_instructions[f]) \
             if args.per_instruction else ""
         if not args.markdown:
             print("%-32s casadyn %10.0f  pinocchio %10.0f  ratio %.2f" % (f, c, p, p / c)
                   + per_instruction
                   + "".join("  %s %s" % (peer, "-" if a is None else "%.0f ratio %.2f" % (a, a / c))
-                            for peer, a in others.items()), flush=True)
+                            for peer, a in rows[-1][3].items()), flush=True)
     if args.markdown:
         pi = args.per_instruction
         print("| function | casadyn compiled (instructions/call) |"
@@ -111,39 +185,61 @@ def main():
                   + " %.0f | %.2f |" % (p, p / c) + cells)
 
 
-def saved_casadi_per_call(args, function, fl, python, script, library):
+def worker_note(stdout, stderr, returncode):
+    """Why a worker gave no result: its JSON's skipped, else the end of its stderr."""
+    try:
+        doc = json.loads(stdout[stdout.index("{"):])
+        if doc.get("skipped"):
+            return doc["skipped"], doc
+    except ValueError:
+        doc = None
+    return ("exit %d: %s" % (returncode, " ".join(stderr.split())[-300:])) if returncode \
+        else "no result", doc
+
+
+def saved_casadi_per_call(args, function, fl, python, script, library, sizes_key):
     """A peer script's .casadi functions (`script --save-only --work DIR`) compiled with casadyn's
-    flags by casadyn-bench --time-casadi, per call; None where the peer does not offer the
-    function on this robot or differs from Pinocchio's numeric values (the script's check)."""
+    flags by casadyn-bench --time-casadi, per call: {"instructions": count or None where the peer
+    does not offer the function on this robot or differs from Pinocchio's numeric values (the
+    script's check), "note": why, "n_nodes": the peer's, "generate_s": wall time of the script}."""
     with tempfile.TemporaryDirectory(prefix=library + "-callgrind-") as work:
-        r = subprocess.run([python, os.path.join(ROOT, "scripts", script), args.urdf,
-                            "--save-only", "--work", work, "--functions", function] + fl,
-                           capture_output=True, text=True)
+        t0 = time.time()
+        r = run_limited([python, os.path.join(ROOT, "scripts", script), args.urdf,
+                         "--save-only", "--work", work, "--functions", function] + fl,
+                        args.peer_timeout)
+        out = {"generate_s": time.time() - t0, "instructions": None, "n_nodes": None}
+        note, doc = worker_note(r.stdout, r.stderr, r.returncode)
+        sizes = ((doc or {}).get("versions") or {}).get(sizes_key) or {}
+        out["n_nodes"] = (sizes.get(function) or {}).get("n_nodes")
         if r.returncode != 0 or not any(n.endswith(".casadi") for n in os.listdir(work)):
-            return None
-        return per_call([os.path.join(BUILD, "casadyn-bench"), "--time-casadi", work, "--library",
-                         library, args.urdf] + fl, args.samples, args.extra)
+            out["note"] = note if note != "no result" else "not offered"
+            return out
+        out["instructions"] = per_call(
+            [os.path.join(BUILD, "casadyn-bench"), "--time-casadi", work, "--library", library,
+             args.urdf] + fl, args.samples, args.extra)
+        return out
 
 
 def adam_per_call(args, function, fl):
     """adam's compiled function per call (scripts/bench_adam.py in .venv-adam)."""
     return saved_casadi_per_call(args, function, fl,
                                  os.path.join(ROOT, ".venv-adam", "bin", "python"),
-                                 "bench_adam.py", "adam-compiled")
+                                 "bench_adam.py", "adam-compiled", "adam_sizes")
 
 
 def pinocchio_casadi_per_call(args, function, fl):
     """Pinocchio's algorithm on casadi::SX compiled with casadyn's flags."""
     return saved_casadi_per_call(args, function, fl, os.path.join(ROOT, ".venv", "bin", "python"),
-                                 "bench_pinocchio_casadi.py", "pinocchio-casadi")
+                                 "bench_pinocchio_casadi.py", "pinocchio-casadi",
+                                 "pinocchio_casadi_sizes")
 
 
 def cppadcg_per_call(args, function, fl, variant):
-    """Pinocchio's CppADCodeGen function, or None where the worker does not offer it or it
-    differs from Pinocchio's numeric values (the worker's check)."""
+    """Pinocchio's CppADCodeGen function: as saved_casadi_per_call, instructions None where the
+    worker does not offer it or it differs from Pinocchio's numeric values (the worker's check)."""
     worker = os.path.join(BUILD, "casadyn-bench-pinocchio-cppadcg")
     if not os.path.exists(worker):
-        return None
+        return {"instructions": None, "note": "no " + worker, "missing_worker": True}
     if variant == "pinocchio-cppadcg-ofast":
         flags = ["--cflags", "-Ofast"]
     else:  # the flags casadyn-bench compiled casadyn's own function with
@@ -152,11 +248,17 @@ def cppadcg_per_call(args, function, fl, variant):
     with tempfile.TemporaryDirectory(prefix=variant + "-callgrind-") as work:
         cmd = [worker, args.urdf, "--work", work, "--library", variant, "--functions", function] \
             + flags + fl
-        r = subprocess.run(cmd + ["--samples", "1", "--repeats", "1"], capture_output=True,
-                           text=True)
-        if r.returncode != 0 or not json.loads(r.stdout[r.stdout.index("{"):])["results"]:
-            return None
-        return per_call(cmd + ["--reuse"], args.samples, args.extra)
+        t0 = time.time()
+        r = run_limited(cmd + ["--samples", "1", "--repeats", "1"], args.peer_timeout)
+        out = {"generate_s": time.time() - t0, "instructions": None}
+        note, doc = worker_note(r.stdout, r.stderr, r.returncode)
+        m = re.search(r"%s: ([^;)]*)" % function, (doc or {}).get("version", ""))
+        out["cflags"] = m.group(1) if m else None
+        if r.returncode != 0 or not doc or not doc["results"]:
+            out["note"] = note
+            return out
+        out["instructions"] = per_call(cmd + ["--reuse"], args.samples, args.extra)
+        return out
 
 
 PEERS = {"adam": adam_per_call, "pinocchio-casadi": pinocchio_casadi_per_call,
