@@ -214,9 +214,17 @@ def saved_casadi_per_call(args, function, fl, python, script, library, sizes_key
         if r.returncode != 0 or not any(n.endswith(".casadi") for n in os.listdir(work)):
             out["note"] = note if note != "no result" else "not offered"
             return out
-        out["instructions"] = per_call(
-            [os.path.join(BUILD, "casadyn-bench"), "--time-casadi", work, "--library", library,
-             args.urdf] + fl, args.samples, args.extra)
+        cmd = [os.path.join(BUILD, "casadyn-bench"), "--time-casadi", work, "--library", library,
+               args.urdf] + fl
+        # Once outside valgrind first: the first --time-casadi run in a fresh folder executes
+        # about 100 000 instructions more than the later ones (it writes the .c, .o and .so
+        # there the first time), which the difference of the two runs below would take off the
+        # extra calls (chain 6 DOF FD: 4 438 per call instead of 7 385).
+        subprocess.run(cmd + ["--samples", "1", "--repeats", "1"], check=True,
+                       capture_output=True)
+        # Ten times the extra passes: the in-process code generation of --time-casadi varies by
+        # a few thousand instructions from run to run (about 130 per call over 30 calls).
+        out["instructions"] = per_call(cmd, args.samples, 10 * args.extra)
         return out
 
 
