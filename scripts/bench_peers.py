@@ -11,8 +11,8 @@ ANYmal floating, Talos floating and the 6..60 DOF chains, with the n_nodes of th
 --resume: a robot cut short is resumed where it stopped, and a pass with other --peers adds
 their cells; its log beside it, <tag>.log).
 --render reads results/peers/*.json and writes results/peers/tables.md (the tables, the
-instructions per CasADi instruction, the targets) and the plots peers_ratio.png and
-peers_sweep.png in docs/benchmarks/.
+instructions per CasADi instruction, the targets; the same between the markers of
+docs/benchmarks/peers.md) and the plots peers_ratio.png and peers_sweep.png in docs/benchmarks/.
 """
 import argparse
 import glob
@@ -34,6 +34,7 @@ SHORT = {"inverse_dynamics": "ID", "forward_dynamics": "FD", "mass_matrix": "M",
          "inverse_dynamics_derivatives": "∇ID", "forward_dynamics_derivatives": "∇FD"}
 PEERS = ["pinocchio-cppadcg", "pinocchio-cppadcg-ofast", "pinocchio-casadi", "adam"]
 CASADI_PEERS = ["pinocchio-casadi", "adam"]  # the ones with n_nodes
+EQUAL_FLAGS = ["pinocchio-cppadcg", "pinocchio-casadi", "adam"]  # compiled with casadyn's flags
 SWEEP = [6, 12, 24, 36, 48, 60]
 ROBOTS = [  # tag, label, URDF, floating
     ("ur5", "UR5", lambda: str(robot_data("ur_description/urdf/ur5_robot.urdf")), False),
@@ -106,10 +107,10 @@ def peer_cell(row, peer):
 
 
 def fastest_peer(row):
-    """(name, count) of the compiled peer with the fewest instructions (Pinocchio numeric not
-    counted: issue 12's target is against the code-generating peers)."""
+    """(name, count) of the peer compiled at casadyn's flags with the fewest instructions
+    (issue 12's target: at equal flags; Pinocchio numeric and cppadcg -Ofast not counted)."""
     best = None
-    for peer in PEERS:
+    for peer in EQUAL_FLAGS:
         p = row["peers"].get(peer) or {}
         if p.get("instructions") is not None and (best is None or p["instructions"] < best[1]):
             best = (peer, p["instructions"])
@@ -127,7 +128,7 @@ def render(args):
                   % (label[tag], os.path.basename(doc["urdf"]), ", free flyer" if doc["floating"]
                      else "", doc["samples"], doc["extra"]))
         md.append("| function | casadyn compiled (flags) | Pinocchio | cppadcg | cppadcg -Ofast | "
-                  "pinocchio-casadi | adam | fastest peer / casadyn |")
+                  "pinocchio-casadi | adam | fastest peer at equal flags / casadyn |")
         md.append("|---|---:|---:|---:|---:|---:|---:|---:|")
         for f in FUNCTIONS:
             r = rows.get(f)
@@ -142,7 +143,7 @@ def render(args):
                 if p.get("instructions") is None and p.get("note"):
                     if p.get("note") != "not offered":
                         notes.append("- %s %s %s: %s%s" % (
-                            label[tag], SHORT[f], peer, p["note"],
+                            label[tag], SHORT[f], peer, p["note"][:300],
                             "" if p.get("timed_out") or p.get("generate_s") is None
                             else " (%.0f s)" % p["generate_s"]))
             best = fastest_peer(r)
@@ -160,6 +161,42 @@ def render(args):
         md.append("Why cells are empty:\n")
         md += notes
         md.append("")
+
+    # targets
+    misses, met, ofast_misses, node_misses, node_met = [], 0, [], [], 0
+    for tag, doc in docs.items():
+        for f, r in rows_of(doc).items():
+            best = fastest_peer(r)
+            if best is not None:
+                if best[1] < r["casadyn"]:
+                    misses.append("%s %s: %s needs %.1f%% fewer instructions (%s against %s)" % (
+                        label[tag], SHORT[f], best[0], 100 * (1 - best[1] / r["casadyn"]),
+                        num(best[1]), num(r["casadyn"])))
+                else:
+                    met += 1
+            o = (r["peers"].get("pinocchio-cppadcg-ofast") or {}).get("instructions")
+            if o is not None and o < r["casadyn"]:
+                ofast_misses.append("%s %s (%.2f)" % (label[tag], SHORT[f], o / r["casadyn"]))
+            for peer in CASADI_PEERS:
+                n = (r["peers"].get(peer) or {}).get("n_nodes")
+                if n is not None:
+                    if n < r["n_nodes"]:
+                        node_misses.append("%s %s: %s %s nodes against casadyn's %s (%.1f%% fewer)"
+                                           % (label[tag], SHORT[f], peer, num(n), num(r["n_nodes"]),
+                                              100 * (1 - n / r["n_nodes"])))
+                    else:
+                        node_met += 1
+    md.append("### Targets\n")
+    md.append("casadyn compiled needs no more instructions than the fastest peer at equal flags "
+              "(cppadcg at casadyn's flags, pinocchio-casadi, adam) on %d of %d functions measured "
+              "with at least one peer; missed on:\n" % (met, met + len(misses)))
+    md += ["- " + m for m in misses] or ["- none"]
+    md.append("\ncppadcg -Ofast (not equal flags) under casadyn's count: %s.\n"
+              % (", ".join(ofast_misses) or "none"))
+    md.append("n_nodes no larger than the CasADi peers' on %d of %d comparisons; missed on:\n"
+              % (node_met, node_met + len(node_misses)))
+    md += ["- " + m for m in node_misses] or ["- none"]
+    md.append("")
 
     # n_nodes
     md.append("### n_nodes (CasADi SX with CSE) beside the CasADi peers\n")
@@ -196,6 +233,16 @@ def render(args):
     md.append("")
     with open(os.path.join(RESULTS, "tables.md"), "w") as fh:
         fh.write("\n".join(md))
+    # peers.md holds the same between its two markers
+    page = os.path.join(DOCS, "peers.md")
+    begin, end = "<!-- bench_peers.py tables begin -->", "<!-- bench_peers.py tables end -->"
+    with open(page) as fh:
+        text = fh.read()
+    if begin in text and end in text:
+        text = text[:text.index(begin) + len(begin)] + "\n" + "\n".join(md[2:]) + "\n" + \
+            text[text.index(end):]
+        with open(page, "w") as fh:
+            fh.write(text)
     plot_ratio(docs, label, os.path.join(DOCS, "peers_ratio.png"))
     plot_sweep(docs, os.path.join(DOCS, "peers_sweep.png"))
     print("\n".join(md))
@@ -205,6 +252,7 @@ def plot_ratio(docs, label, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker  # noqa: F401
     import numpy as np
     tags = list(docs)
     libs = ["pinocchio"] + PEERS
@@ -221,12 +269,14 @@ def plot_ratio(docs, label, path):
             ax.bar(np.arange(len(tags)) + k * width, ys, width, label=lib, color=COLORS[lib])
         ax.axhline(1.0, color="k", lw=0.8)
         ax.set_yscale("log")
+        ax.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%.3g"))
+        ax.yaxis.set_minor_formatter(matplotlib.ticker.FormatStrFormatter("%.3g"))
+        ax.tick_params(axis="y", which="minor", labelsize=6)
         ax.set_title(SHORT[f])
         ax.set_xticks(np.arange(len(tags)) + 0.4 - width / 2)
         ax.set_xticklabels([label[t] for t in tags], rotation=60, ha="right", fontsize=8)
         ax.grid(axis="y", which="both", alpha=0.3)
-    axes[0].set_ylabel("peer / casadyn compiled, callgrind instructions per call\n"
-                       "(> 1: casadyn needs fewer)")
+    axes[0].set_ylabel("peer / casadyn, instructions per call\n(> 1: casadyn needs fewer)")
     axes[-1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1))
     fig.tight_layout()
     fig.savefig(path, dpi=110)
