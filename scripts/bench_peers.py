@@ -150,8 +150,8 @@ def render(args):
             md.append("| %s | %s (%s) | %s (%.2f) | %s | %s |" % (
                 SHORT[f], num(r["casadyn"]), r.get("cflags") or "?", num(r["pinocchio"]),
                 r["pinocchio"] / r["casadyn"], " | ".join(cells),
-                "–" if best is None else "**%.2f** (%s)" % (best[1] / r["casadyn"], best[0])
-                if best[1] < r["casadyn"] else "%.2f (%s)" % (best[1] / r["casadyn"], best[0])))
+                "–" if best is None else "**%.3f** (%s)" % (best[1] / r["casadyn"], best[0])
+                if best[1] < r["casadyn"] else "%.3f (%s)" % (best[1] / r["casadyn"], best[0])))
         md.append("")
     md.append("Instructions per call (callgrind); in brackets the ratio to casadyn's count "
               "(> 1: casadyn needs fewer); bold: under 1, issue 12's target missed. `–`: the peer "
