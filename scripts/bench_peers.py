@@ -305,9 +305,15 @@ def plot_sweep(docs, path):
         ax.set_yscale("log")
         ax.set_title(SHORT[f] + " (chains)")
         ax.set_xlabel("DOF")
+        ax.set_xlim(0, 62)
         ax.grid(alpha=0.3, which="both")
     axes[0].set_ylabel("callgrind instructions per call")
-    axes[-1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1))
+    handles = {}
+    for ax in axes:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(lab, h)
+    axes[-1].legend(handles.values(), handles.keys(), fontsize=7, loc="upper left",
+                    bbox_to_anchor=(1.02, 1))
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
