@@ -7,8 +7,11 @@
 #   CASADYN_BENCH_PINOCCHIO_CPPADCG  ON: the benchmark's Pinocchio CppADCodeGen worker with all
 #                     five functions (bench/CMakeLists.txt; about 15 min of compiler CPU, 4 GB per
 #                     compile); SMOKE (the default of a first configure): inverse_dynamics only
-#                     (about 5 min of compiler CPU), with its ctest; OFF: none; unset on a later
+#                     (about 2.5 min of compiler CPU), with its ctest; OFF: none; unset on a later
 #                     run: build/'s setting stays
+#   CASADYN_BENCH_PINOCCHIO_CASADI  the same for the Pinocchio-on-casadi::SX worker: ON, all
+#                     five functions (about 8 min of compiler CPU); SMOKE (the default of a first
+#                     configure): inverse_dynamics only (1.5 min), with its ctest; OFF: none
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -93,12 +96,15 @@ if [ ! -f build/CMakeCache.txt ] || { [ ! -f build/Makefile ] && [ ! -f build/bu
   echo "setup: configuring build/" >&2
   cmake -S . -B build -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-Release}" \
     -DPython3_EXECUTABLE="$PWD/.venv/bin/python" \
-    -DCASADYN_BENCH_PINOCCHIO_CPPADCG="${CASADYN_BENCH_PINOCCHIO_CPPADCG:-SMOKE}" >>"$log"
+    -DCASADYN_BENCH_PINOCCHIO_CPPADCG="${CASADYN_BENCH_PINOCCHIO_CPPADCG:-SMOKE}" \
+    -DCASADYN_BENCH_PINOCCHIO_CASADI="${CASADYN_BENCH_PINOCCHIO_CASADI:-SMOKE}" >>"$log"
 fi
-if [ -n "${CASADYN_BENCH_PINOCCHIO_CPPADCG:-}" ]; then
-  echo "setup: CASADYN_BENCH_PINOCCHIO_CPPADCG=$CASADYN_BENCH_PINOCCHIO_CPPADCG" >&2
-  cmake -S . -B build -DCASADYN_BENCH_PINOCCHIO_CPPADCG="$CASADYN_BENCH_PINOCCHIO_CPPADCG" >>"$log"
-fi
+for worker in CASADYN_BENCH_PINOCCHIO_CPPADCG CASADYN_BENCH_PINOCCHIO_CASADI; do
+  if [ -n "${!worker:-}" ]; then
+    echo "setup: $worker=${!worker}" >&2
+    cmake -S . -B build -D"$worker=${!worker}" >>"$log"
+  fi
+done
 echo "setup: building build/" >&2
 cmake --build build -j "$(nproc)" >&2
 

@@ -33,11 +33,31 @@ if(TARGET pinocchio::pinocchio)
 
   # Pinocchio's templates on casadi::SX (pinocchio_casadi/): one translation unit per algorithm,
   # compiled at -O0 (the program only builds expressions once; at -O1 the SX instantiations take
-  # minutes of GCC time). The URDF parser on double comes from libpinocchio.
-  option(CASADYN_BENCH_PINOCCHIO_CASADI
-    "Build casadyn-bench-pinocchio-casadi (Pinocchio's algorithms on casadi::SX)" ON)
-  if(CASADYN_BENCH_PINOCCHIO_CASADI)
-    set(_pc_sources main.cpp rnea.cpp aba.cpp crba.cpp rnea_derivatives.cpp aba_derivatives.cpp)
+  # minutes of GCC time). The URDF parser on double comes from libpinocchio. Each algorithm's
+  # unit costs 70-150 s of GCC CPU:
+  #   ON (default)   all five functions (the benchmark)
+  #   SMOKE          inverse_dynamics only, for its smoke test (what ./setup.sh's first configure
+  #                  asks for: the CI budget); the worker reports the other four as not built
+  #   OFF            no worker
+  set(CASADYN_BENCH_PINOCCHIO_CASADI ON CACHE STRING
+    "casadyn-bench-pinocchio-casadi (Pinocchio's algorithms on casadi::SX): ON (all five), SMOKE (inverse_dynamics only) or OFF")
+  set_property(CACHE CASADYN_BENCH_PINOCCHIO_CASADI PROPERTY STRINGS ON SMOKE OFF)
+  set(_pc_mode "${CASADYN_BENCH_PINOCCHIO_CASADI}")
+  if(NOT _pc_mode STREQUAL "SMOKE")
+    if(_pc_mode)
+      set(_pc_mode ON)
+    else()
+      set(_pc_mode OFF)
+    endif()
+  endif()
+  if(_pc_mode)
+    set(_pc_sources main.cpp rnea.cpp)
+    if(_pc_mode STREQUAL "ON")
+      list(APPEND _pc_sources aba.cpp crba.cpp rnea_derivatives.cpp aba_derivatives.cpp
+        offered_all.cpp)
+    else()
+      list(APPEND _pc_sources offered_smoke.cpp)
+    endif()
     list(TRANSFORM _pc_sources PREPEND pinocchio_casadi/)
     add_executable(casadyn_bench_pinocchio_casadi ${_pc_sources})
     set_target_properties(casadyn_bench_pinocchio_casadi PROPERTIES
@@ -52,7 +72,8 @@ if(TARGET pinocchio::pinocchio)
   # Pinocchio's code generation (pinocchio_cppadcg/): the CodeGen* classes of
   # codegen/cppadcg-algo.hpp on CppADCodeGen (headers of the cmeel-cppadcodegen and cmeel-cppad
   # wheels in the cmeel prefix), one translation unit per algorithm at -O0 like the SX worker.
-  # Each generator costs 130-250 s of GCC CPU and about 4 GB, main.cpp about 170 s (-O3):
+  # Each generator (with its reference on double) costs 110-250 s of GCC CPU and about 4 GB,
+  # main.cpp about 30 s:
   #   OFF (default)  no worker (the CI budget)
   #   SMOKE          the worker with inverse_dynamics only (about 300 s of CPU): the smoke test
   #   ON             all five functions (the benchmark: CASADYN_BENCH_PINOCCHIO_CPPADCG=ON ./setup.sh)

@@ -33,18 +33,23 @@ add_test(NAME bench_smoke_adam
 set_tests_properties(bench_smoke_adam PROPERTIES TIMEOUT 300)
 
 # Pinocchio's own algorithms on casadi::SX (casadyn-bench-pinocchio-casadi and
-# scripts/bench_pinocchio_casadi.py) on the pan-tilt with a free flyer: each of the five
-# functions is checked against Pinocchio's numeric values (a difference is a skip, which fails
-# the test), compiled with casadyn's flags and timed.
+# scripts/bench_pinocchio_casadi.py) on the pan-tilt with a free flyer: each function it has
+# (CASADYN_BENCH_PINOCCHIO_CASADI=ON: all five; SMOKE, what setup.sh configures: inverse_dynamics)
+# is checked against Pinocchio's numeric values (a difference is a skip, which fails the test),
+# compiled with casadyn's flags and timed.
 set(_peer_functions
   inverse_dynamics,forward_dynamics,mass_matrix,inverse_dynamics_derivatives,forward_dynamics_derivatives)
 if(TARGET casadyn_bench_pinocchio_casadi)
+  set(_pinocchio_casadi_functions inverse_dynamics)
+  if(_pc_mode STREQUAL "ON")
+    set(_pinocchio_casadi_functions ${_peer_functions})
+  endif()
   add_test(NAME bench_smoke_pinocchio_casadi
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench_smoke.py
       --bench $<TARGET_FILE:casadyn_bench> --urdf ${PROJECT_SOURCE_DIR}/models/paper/pantilt.urdf
       --floating --robot pan_tilt --out ${CMAKE_CURRENT_BINARY_DIR}/smoke-pinocchio-casadi
-      --samples 5 --repeats 2 --functions ${_peer_functions} --peer-functions ${_peer_functions}
-      --libraries pinocchio-casadi)
+      --samples 5 --repeats 2 --functions ${_pinocchio_casadi_functions}
+      --peer-functions ${_pinocchio_casadi_functions} --libraries pinocchio-casadi)
   set_tests_properties(bench_smoke_pinocchio_casadi PROPERTIES TIMEOUT 300)
 endif()
 

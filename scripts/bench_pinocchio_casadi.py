@@ -124,13 +124,17 @@ def main():
         return
     built = json.loads(r.stdout[r.stdout.index("{"):])
     versions["pinocchio_casadi_sizes"] = built["sizes"]
+    # A CASADYN_BENCH_PINOCCHIO_CASADI=SMOKE build has inverse_dynamics only.
+    not_built = {n: "not built (configure with -DCASADYN_BENCH_PINOCCHIO_CASADI=ON)"
+                 for n in built.get("not_built", [])}
+    names = [n for n in names if n not in not_built]
 
     model = (pin.buildModelFromUrdf(args.urdf, pin.JointModelFreeFlyer()) if args.floating
              else pin.buildModelFromUrdf(args.urdf))
     errors = check(ca, pin, np, model, args.work, names, args.seed)
     for name in errors:  # a wrong function is reported, never timed
         os.remove(os.path.join(args.work, name + ".casadi"))
-    skipped = "; ".join("%s: %s" % kv for kv in errors.items()) or None
+    skipped = "; ".join("%s: %s" % kv for kv in {**errors, **not_built}.items()) or None
     if args.sizes_only or args.save_only or len(errors) == len(names):
         bc.emit(LIBRARY, versions, [], skipped)
         return

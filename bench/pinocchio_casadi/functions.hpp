@@ -7,6 +7,8 @@
 #include <casadi/casadi.hpp>
 #include <pinocchio/multibody/model.hpp>
 
+#include <vector>
+
 namespace casadyn::bench::pinocchio_casadi {
 
 // inverse_dynamics(q, v, a) -> tau                        rnea
@@ -19,5 +21,14 @@ casadi::Function mass_matrix(const pinocchio::Model& model);
 casadi::Function inverse_dynamics_derivatives(const pinocchio::Model& model);
 // forward_dynamics_derivatives(q, v, tau) -> da_dq, da_dv, da_dtau     computeABADerivatives
 casadi::Function forward_dynamics_derivatives(const pinocchio::Model& model);
+
+// The five functions in this order, each with its builder where this build has it
+// (offered_all.cpp; offered_smoke.cpp, CASADYN_BENCH_PINOCCHIO_CASADI=SMOKE: inverse_dynamics
+// only, the others nullptr: the worker reports them in "not_built").
+struct Offered {
+  const char* name;
+  casadi::Function (*build)(const pinocchio::Model& model);
+};
+const std::vector<Offered>& offered();
 
 }  // namespace casadyn::bench::pinocchio_casadi

@@ -9,7 +9,8 @@
 //   casadyn-bench-pinocchio-casadi URDF --out DIR [--floating] [--functions LIST]
 //
 // Prints {"library", "version", "nq", "nv", "sizes": {name: {n_nodes, n_instructions,
-// build_s}}} on stdout.
+// build_s}}, "not_built": [names]} on stdout ("not_built": the functions asked for that a
+// CASADYN_BENCH_PINOCCHIO_CASADI=SMOKE build does not have).
 #include <pinocchio/parsers/urdf.hpp>
 
 #include <algorithm>
@@ -18,11 +19,9 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
-#include <functional>
 #include <iostream>
 #include <sstream>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "functions.hpp"
@@ -49,20 +48,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "casadyn-bench-pinocchio-casadi: URDF and --out DIR are required\n");
     return 2;
   }
-  const std::vector<
-      std::pair<std::string, std::function<casadi::Function(const pinocchio::Model&)>>>
-      builders = {{"inverse_dynamics", pc::inverse_dynamics},
-                  {"forward_dynamics", pc::forward_dynamics},
-                  {"mass_matrix", pc::mass_matrix},
-                  {"inverse_dynamics_derivatives", pc::inverse_dynamics_derivatives},
-                  {"forward_dynamics_derivatives", pc::forward_dynamics_derivatives}};
+  const std::vector<pc::Offered>& builders = pc::offered();
   std::vector<std::string> wanted;
   std::stringstream list(functions);
   for (std::string name; std::getline(list, name, ',');)
     if (!name.empty()) wanted.push_back(name);
   for (const std::string& name : wanted) {
     bool known = false;
-    for (const auto& b : builders) known = known || b.first == name;
+    for (const pc::Offered& b : builders) known = known || b.name == name;
     if (!known) {
       std::fprintf(stderr, "casadyn-bench-pinocchio-casadi: unknown function '%s'\n", name.c_str());
       return 2;
@@ -73,13 +66,18 @@ int main(int argc, char** argv) {
     if (floating) pinocchio::urdf::buildModel(urdf, pinocchio::JointModelFreeFlyer(), model);
     else pinocchio::urdf::buildModel(urdf, model);
     std::filesystem::create_directories(out);
-    std::ostringstream sizes;
+    std::ostringstream sizes, not_built;
     bool first = true;
-    for (const auto& [name, build] : builders) {
+    for (const pc::Offered& offered : builders) {
+      const std::string name = offered.name;
       if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), name) == wanted.end())
         continue;
+      if (!offered.build) {  // CASADYN_BENCH_PINOCCHIO_CASADI=SMOKE
+        not_built << (not_built.tellp() > 0 ? ", " : "") << "\"" << name << "\"";
+        continue;
+      }
       const auto start = std::chrono::steady_clock::now();
-      const casadi::Function f = build(model);
+      const casadi::Function f = offered.build(model);
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       f.save((std::filesystem::path(out) / (name + ".casadi")).string());
@@ -90,7 +88,8 @@ int main(int argc, char** argv) {
     }
     std::cout << "{\"library\": \"pinocchio-casadi\", \"version\": \"" << PINOCCHIO_VERSION
               << "\", \"casadi\": \"" << casadi::CasadiMeta::version() << "\", \"nq\": " << model.nq
-              << ", \"nv\": " << model.nv << ", \"sizes\": {" << sizes.str() << "}}\n";
+              << ", \"nv\": " << model.nv << ", \"sizes\": {" << sizes.str()
+              << "}, \"not_built\": [" << not_built.str() << "]}\n";
   } catch (const std::exception& e) {
     std::fprintf(stderr, "casadyn-bench-pinocchio-casadi: %s\n", e.what());
     return 1;

@@ -20,6 +20,7 @@
 // (the derivatives are Pinocchio's analytical tangent-space ones, taped, not CppAD's Jacobian).
 #pragma once
 
+#include <pinocchio/multibody/data.hpp>
 #include <pinocchio/multibody/model.hpp>
 
 #include <string>
@@ -34,11 +35,20 @@ using Generator = std::string (*)(const pinocchio::Model& model, const std::stri
 // "cppadcg-2.4.3, cppad-20250000.2": the versions these were compiled with (version.cpp).
 std::string versions();
 
-// The five functions in this order, each with its generator where this build has it
-// (offered_all.cpp; offered_smoke.cpp: inverse_dynamics only, the others nullptr).
+// Pinocchio's numeric values of a function at (q, v, u), in the layout its generated function
+// writes (above). Each is defined beside its generator, in that algorithm's translation unit:
+// instantiating Pinocchio's algorithms on double costs about 30 s of GCC CPU each, so a build
+// without a generator does not pay for its reference either.
+using Reference = Eigen::VectorXd (*)(const pinocchio::Model& model, pinocchio::Data& data,
+                                      const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                      const Eigen::VectorXd& u);
+
+// The five functions in this order, each with its generator and reference where this build has
+// them (offered_all.cpp; offered_smoke.cpp: inverse_dynamics only, the others nullptr).
 struct Offered {
   const char* name;
   Generator generate;
+  Reference reference;
 };
 const std::vector<Offered>& offered();
 
@@ -52,5 +62,23 @@ std::string inverse_dynamics_derivatives(const pinocchio::Model&, const std::str
                                          const std::string&, const std::vector<std::string>&);
 std::string forward_dynamics_derivatives(const pinocchio::Model&, const std::string&,
                                          const std::string&, const std::vector<std::string>&);
+
+Eigen::VectorXd inverse_dynamics_reference(const pinocchio::Model&, pinocchio::Data&,
+                                           const Eigen::VectorXd&, const Eigen::VectorXd&,
+                                           const Eigen::VectorXd&);
+Eigen::VectorXd forward_dynamics_reference(const pinocchio::Model&, pinocchio::Data&,
+                                           const Eigen::VectorXd&, const Eigen::VectorXd&,
+                                           const Eigen::VectorXd&);
+Eigen::VectorXd mass_matrix_reference(const pinocchio::Model&, pinocchio::Data&,
+                                      const Eigen::VectorXd&, const Eigen::VectorXd&,
+                                      const Eigen::VectorXd&);
+Eigen::VectorXd inverse_dynamics_derivatives_reference(const pinocchio::Model&, pinocchio::Data&,
+                                                       const Eigen::VectorXd&,
+                                                       const Eigen::VectorXd&,
+                                                       const Eigen::VectorXd&);
+Eigen::VectorXd forward_dynamics_derivatives_reference(const pinocchio::Model&, pinocchio::Data&,
+                                                       const Eigen::VectorXd&,
+                                                       const Eigen::VectorXd&,
+                                                       const Eigen::VectorXd&);
 
 }  // namespace casadyn::bench::pinocchio_cppadcg

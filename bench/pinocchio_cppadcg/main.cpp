@@ -1,11 +1,11 @@
 // casadyn-bench-pinocchio-cppadcg: Pinocchio's own code generation (functions.hpp) on one URDF:
 // generates the C of each function, compiles it with the flags given, checks it against
-// Pinocchio's numeric algorithms (libpinocchio) on 5 of the samples and times the ones that
-// agree with bench/timing.hpp's protocol (the generated zero-order forward function through
-// dlopen/dlsym, called as CppADCodeGen's ForwardZero calls it, on preallocated arrays). A function
-// that differs is reported in "skipped" with its error, untimed (CppADCodeGen's floating-base
-// derivatives: Pinocchio issue #1749). Prints the worker JSON on stdout, the generation times on
-// stderr.
+// Pinocchio's numeric algorithms (each generator's reference, functions.hpp) on 5 of the samples
+// and times the ones that agree with bench/timing.hpp's protocol (the generated zero-order forward
+// function through dlopen/dlsym, called as CppADCodeGen's ForwardZero calls it, on preallocated
+// arrays). A function that differs is reported in "skipped" with its error, untimed (CppADCodeGen's
+// floating-base derivatives: Pinocchio issue #1749). Prints the worker JSON on stdout, the
+// generation times on stderr.
 //
 //   casadyn-bench-pinocchio-cppadcg URDF --work DIR [--library NAME]
 //       [--cflags FLAGS | --casadyn-manifest FILE] [--reuse] [--floating] [--samples N]
@@ -16,11 +16,6 @@
 // casadyn compiled its own with (equal flags); without either, casadyn's default -O3.
 // --reuse: load DIR's library of a function where it exists instead of generating it again
 // (scripts/bench_callgrind.py: the generation stays outside valgrind).
-#include <pinocchio/algorithm/aba-derivatives.hpp>
-#include <pinocchio/algorithm/aba.hpp>
-#include <pinocchio/algorithm/crba.hpp>
-#include <pinocchio/algorithm/rnea-derivatives.hpp>
-#include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody/data.hpp>
 #include <pinocchio/parsers/urdf.hpp>
 // Only the C interface of CppADCodeGen's generated libraries (its C++ loader would instantiate
@@ -94,38 +89,6 @@ class Loaded {
 
 bool is_derivative(const std::string& f) {
   return f == "inverse_dynamics_derivatives" || f == "forward_dynamics_derivatives";
-}
-
-// Pinocchio's numeric values in the layout the generated function writes (functions.hpp).
-Eigen::VectorXd reference(const std::string& f, const pinocchio::Model& model,
-                          pinocchio::Data& data, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                          const Eigen::VectorXd& u) {
-  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  const int nv = model.nv;
-  if (f == "inverse_dynamics") return pinocchio::rnea(model, data, q, v, u);
-  if (f == "forward_dynamics") return pinocchio::aba(model, data, q, v, u);
-  if (f == "mass_matrix") {
-    const Eigen::MatrixXd& M = pinocchio::crba(model, data, q);
-    Eigen::VectorXd out(nv * (nv + 1) / 2);
-    int k = 0;
-    for (int i = 0; i < nv; ++i)
-      for (int j = i; j < nv; ++j) out[k++] = M(i, j);
-    return out;
-  }
-  auto blocks = [nv](const Eigen::MatrixXd& d_dq, const Eigen::MatrixXd& d_dv,
-                     const Eigen::MatrixXd& d_du) {
-    Eigen::VectorXd out(3 * nv * nv);
-    Eigen::Map<RowMatrix>(out.data(), nv, nv) = d_dq;
-    Eigen::Map<RowMatrix>(out.data() + nv * nv, nv, nv) = d_dv;
-    Eigen::Map<RowMatrix>(out.data() + 2 * nv * nv, nv, nv) = d_du;
-    return out;
-  };
-  if (f == "inverse_dynamics_derivatives") {
-    pinocchio::computeRNEADerivatives(model, data, q, v, u);
-    return blocks(data.dtau_dq, data.dtau_dv, data.M);
-  }
-  pinocchio::computeABADerivatives(model, data, q, v, u);
-  return blocks(data.ddq_dq, data.ddq_dv, data.Minv);
 }
 
 // Entry k of f's output is compared: Pinocchio fills the upper triangle of M (dtau_da) and
@@ -243,7 +206,7 @@ int main(int argc, char** argv) {
       };
       double worst = 0, scale = 0;
       for (int i = 0; i < std::min(n, 5); ++i) {
-        const Eigen::VectorXd ref = reference(f, model, data, q[i], v[i], u[i]);
+        const Eigen::VectorXd ref = offered.reference(model, data, q[i], v[i], u[i]);
         if (ref.size() != y.size()) throw std::runtime_error(f + ": output size differs");
         eval(i);
         for (Eigen::Index k = 0; k < ref.size(); ++k)

@@ -5,11 +5,12 @@
 namespace casadyn::bench::pinocchio_cppadcg {
 
 const std::vector<Offered>& offered() {
-  static const std::vector<Offered> smoke = {{"inverse_dynamics", inverse_dynamics},
-                                             {"forward_dynamics", nullptr},
-                                             {"mass_matrix", nullptr},
-                                             {"inverse_dynamics_derivatives", nullptr},
-                                             {"forward_dynamics_derivatives", nullptr}};
+  static const std::vector<Offered> smoke = {
+      {"inverse_dynamics", inverse_dynamics, inverse_dynamics_reference},
+      {"forward_dynamics", nullptr, nullptr},
+      {"mass_matrix", nullptr, nullptr},
+      {"inverse_dynamics_derivatives", nullptr, nullptr},
+      {"forward_dynamics_derivatives", nullptr, nullptr}};
   return smoke;
 }
 

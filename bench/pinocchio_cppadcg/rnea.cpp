@@ -1,3 +1,5 @@
+#include <pinocchio/algorithm/rnea.hpp>
+
 #include "codegen.hpp"
 
 namespace casadyn::bench::pinocchio_cppadcg {
@@ -5,6 +7,12 @@ namespace casadyn::bench::pinocchio_cppadcg {
 std::string inverse_dynamics(const pinocchio::Model& model, const std::string& function,
                              const std::string& library, const std::vector<std::string>& flags) {
   return compile<pinocchio::CodeGenRNEA<double>>(model, function, library, flags);
+}
+
+Eigen::VectorXd inverse_dynamics_reference(const pinocchio::Model& model, pinocchio::Data& data,
+                                           const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                           const Eigen::VectorXd& u) {
+  return pinocchio::rnea(model, data, q, v, u);
 }
 
 }  // namespace casadyn::bench::pinocchio_cppadcg
