@@ -49,10 +49,11 @@ struct Data {
   std::vector<std::array<Scalar, 36>> Bc;  // coriolis_matrix: world-frame 6x6 per body
   std::vector<Motion<Scalar>> Jw, dJw;     // coriolis_matrix: world joint axes and their rates
 
-  // RNEA derivatives (Carpentier & Mansard 2018), world frame: per body the velocity ov,
-  // acceleration oa (gravity included), subtree force oF, composite inertia oYcrb and its
-  // variation doYcrb (six force columns); per dof the world axis oJ and the effects of a
-  // change of that dof on its subtree's motion: dVdq, dAdq, dAdv
+  // RNEA derivatives (Carpentier & Mansard 2018), in the frame o of rnea_derivatives.hxx
+  // (the world, or body 0's where it is the only root; X_world_body is then ^oX_i): per body
+  // the velocity ov, acceleration oa (gravity included), subtree force oF, composite inertia
+  // oYcrb and its variation doYcrb (six force columns); per dof the axis oJ and the effects of
+  // a change of that dof on its subtree's motion: dVdq, dAdq, dAdv
   std::vector<Motion<Scalar>> ov, oa;
   std::vector<Force<Scalar>> oF;
   std::vector<Inertia<Scalar>> oYcrb;
