@@ -14,7 +14,7 @@ namespace casadyn {
 namespace detail {
 
 // dtau/df_ext (nv x 6 nb): column 6 j + k is -J^T of the unit wrench e_k on body j (body
-// frame), the world axes of j's ancestors against that wrench in the world.
+// frame), the axes of j's ancestors against that wrench in rnea_derivatives' frame o.
 template <class Scalar>
 void torque_by_wrench(const Model& model, const Data<Scalar>& data, Vector<Scalar>& out) {
   const int nv = model.nv;
@@ -32,8 +32,8 @@ void torque_by_wrench(const Model& model, const Data<Scalar>& data, Vector<Scala
   }
 }
 
-// dtau/da = M from the composite inertias that rnea_derivatives leaves in data.oYcrb (world
-// frame), into data.M: M_rc = J_r . (Ycrb_i J_c) for c a dof of body i and r = c or a dof
+// dtau/da = M from the composite inertias that rnea_derivatives leaves in data.oYcrb (its
+// frame o), into data.M: M_rc = J_r . (Ycrb_i J_c) for c a dof of body i and r = c or a dof
 // before it on its path (Pinocchio's dFda). On numbers in place of crba, which walks the tree
 // again (its joint transforms, and each column carried up to the root).
 template <class Scalar>
@@ -191,16 +191,13 @@ void evaluate_derivatives(const Model& model, Data<Scalar>& data, const Function
   switch (f.kind) {
     case K::inverse_dynamics:
     case K::inverse_dynamics_fext:
+      // M from the same pass's composite inertias (on SX its products Ycrb J are the pass's
+      // own, and in body 0's frame body 0's axes make its rows component picks)
       detail::rnea_derivatives(model, data, in[0], in[1], in[2], f_ext, data.a_gravity);
-      if constexpr (numeric) {  // copied into out's vectors; M from the same pass
-        out.resize(f_ext ? 4 : 3);
-        out[0] = data.dtau_dq, out[1] = data.dtau_dv;
-        out[2] = detail::mass_matrix_of_composites(model, data);
-        if (f_ext) detail::torque_by_wrench(model, data, out[3]);
-        return;
-      }
-      out = {data.dtau_dq, data.dtau_dv, crba(model, data, in[0])};
-      if (f_ext) detail::torque_by_wrench(model, data, out.emplace_back());
+      out.resize(f_ext ? 4 : 3);  // on numbers copied into out's vectors
+      out[0] = data.dtau_dq, out[1] = data.dtau_dv;
+      out[2] = detail::mass_matrix_of_composites(model, data);
+      if (f_ext) detail::torque_by_wrench(model, data, out[3]);
       return;
     case K::coriolis:
       detail::rnea_derivatives(model, data, in[0], in[1], zero(), none, Motion<Scalar>());
