@@ -123,14 +123,17 @@ struct Transform {
     return {R.transpose_times(f.lin), R.transpose_times(f.ang - cross(p, f.lin))};
   }
   // A child-frame inertia about the parent origin in parent axes:
-  // h' = R h + m p, I' = R I R^T + 2 (r.p) E - p r^T - r p^T + m (|p|^2 E - p p^T), r = R h.
+  // h' = R h + m p, I' = R I R^T + 2 (r.p) E - p r^T - r p^T + m (|p|^2 E - p p^T), r = R h,
+  // written with w = r + m p / 2 as I' = R I R^T + 2 (w.p) E - p w^T - w p^T (the same terms,
+  // the parallel-axis ones folded into the shift's: fewer operations)
   Inertia<Scalar> act(const Inertia<Scalar>& Y) const {
     const Vec3<Scalar> r = R * Y.h;
-    const Scalar rp2 = Scalar(2.0) * dot(r, p);
-    const Sym3<Scalar> shift(rp2 - Scalar(2.0) * p[0] * r[0], rp2 - Scalar(2.0) * p[1] * r[1],
-                             rp2 - Scalar(2.0) * p[2] * r[2], -(p[0] * r[1] + r[0] * p[1]),
-                             -(p[0] * r[2] + r[0] * p[2]), -(p[1] * r[2] + r[1] * p[2]));
-    return {Y.mass, r + Y.mass * p, Y.I.rotated(R) + shift + parallel_axis(Y.mass, p)};
+    const Vec3<Scalar> w = r + (Scalar(0.5) * Y.mass) * p;
+    const Scalar wp2 = Scalar(2.0) * dot(w, p);
+    const Sym3<Scalar> shift(wp2 - Scalar(2.0) * p[0] * w[0], wp2 - Scalar(2.0) * p[1] * w[1],
+                             wp2 - Scalar(2.0) * p[2] * w[2], -(p[0] * w[1] + w[0] * p[1]),
+                             -(p[0] * w[2] + w[0] * p[2]), -(p[1] * w[2] + w[1] * p[2]));
+    return {Y.mass, r + Y.mass * p, Y.I.rotated(R) + shift};
   }
 };
 
