@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../../../.."
 R=.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots
-D=docs/benchmarks/results/derivatives-sweep
+D=${OUT:-docs/benchmarks/results/derivatives-sweep}  # OUT=DIR: write there instead
 F=inverse_dynamics,inverse_dynamics_derivatives,forward_dynamics_derivatives
 tags=("$@")
 [ ${#tags[@]} -eq 0 ] && tags=(solo12 chain_6dof chain_12dof chain_24dof chain_36dof chain_48dof chain_60dof)
