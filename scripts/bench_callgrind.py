@@ -23,7 +23,10 @@ one machine instruction per operation of the straight-line code).
 --json FILE writes every row (counts, n_nodes and n_instructions where known, each peer's
 generation wall time and why a cell is empty) to FILE, rewritten after each function so that a
 run cut short keeps what it measured; --resume keeps FILE's rows and measures only the functions
-it lacks (and the peers a row lacks, or had no worker for). --peer-timeout S stops a peer's generation and compile (outside valgrind: CppADCodeGen
+it lacks (and the peers a row lacks, or had no worker for); --remeasure-casadyn LIST measures
+casadyn's own count again for these functions (a newer casadyn: its n_nodes, n_instructions and
+flags with it), keeping the row's Pinocchio and peer cells. Each row records the last commit of
+casadyn's sources its casadyn count is of (casadyn_commit). --peer-timeout S stops a peer's generation and compile (outside valgrind: CppADCodeGen
 takes minutes on the large robots) after S seconds of wall time, its process group killed; the
 cell is then reported as timed out, with the time it ran.
 """
@@ -98,6 +101,9 @@ def main():
     ap.add_argument("--json", default="", help="write the rows to this file (after each function)")
     ap.add_argument("--resume", action="store_true",
                     help="keep --json's rows, measure only the functions it lacks")
+    ap.add_argument("--remeasure-casadyn", default="",
+                    help="with --resume: measure casadyn's count again for these functions "
+                    "(comma-separated), keeping the row's other cells")
     ap.add_argument("--peer-timeout", type=float, default=None,
                     help="wall-clock seconds for one peer's generation and compile")
     args = ap.parse_args()
@@ -126,20 +132,40 @@ def main():
         with open(args.json) as fh:
             doc["rows"] = json.load(fh)["rows"]
     done = {r["function"]: r for r in doc["rows"]}
+    remeasure = [x for x in args.remeasure_casadyn.split(",") if x]
+    # The last commit of casadyn's sources (not HEAD: the results' own commits come after it).
+    commit = subprocess.run(["git", "-C", ROOT, "log", "-1", "--format=%h", "--", "src", "include",
+                             "bench", "cmake", "CMakeLists.txt"],
+                            capture_output=True, text=True).stdout.strip() or None
     rows = []
     for f in args.functions.split(","):
         old = done.get(f)
         ours = "casadyn-numeric" if args.numeric else "casadyn-compiled"
-        c = old["casadyn"] if old else per_call(
-            [os.path.join(BUILD, "casadyn-bench"), args.urdf, "--quiet", "--only", f,
-             "--libraries", ours] + gen + fl, args.samples, args.extra)
+        m = manifest.get(f, {})
+        if old and f not in remeasure:
+            # A kept row keeps the sizes and flags its casadyn count was measured with (the
+            # manifest of this run may be of a newer casadyn).
+            c, meta = old["casadyn"], {k: old.get(k) for k in
+                                       ("n_nodes", "n_instructions", "cflags", "casadyn_commit")}
+        else:
+            c = per_call(
+                [os.path.join(BUILD, "casadyn-bench"), args.urdf, "--quiet", "--only", f,
+                 "--libraries", ours] + gen + fl, args.samples, args.extra)
+            meta = {"n_nodes": m.get("n_nodes"), "n_instructions": m.get("n_instructions"),
+                    "cflags": m.get("cflags"), "casadyn_commit": commit}
+            if old:
+                meta["casadyn_before"] = {k: old.get(k) for k in
+                                          ("casadyn", "n_nodes", "n_instructions", "cflags",
+                                           "casadyn_commit")}
+                if old.get("cflags") != m.get("cflags"):
+                    print("warning: %s: casadyn's flags changed from %s to %s; the peers' cells "
+                          "compiled with casadyn's flags were measured with the old ones"
+                          % (f, old.get("cflags"), m.get("cflags")), flush=True)
         p = old["pinocchio"] if old else per_call(
             [os.path.join(BUILD, "casadyn-bench-pinocchio"), args.urdf, "--functions", f] + fl,
             args.samples, args.extra)
         others = dict(old["peers"]) if old else {}
-        m = manifest.get(f, {})
-        row = {"function": f, "casadyn": c, "pinocchio": p, "n_nodes": m.get("n_nodes"),
-               "n_instructions": m.get("n_instructions"), "cflags": m.get("cflags"), "peers": others}
+        row = {"function": f, "casadyn": c, "pinocchio": p, **meta, "peers": others}
 
         def save():
             if args.json:
@@ -167,8 +193,9 @@ def main():
             others[peer]["wall_s"] = time.time() - t0
             save()
         rows.append((f, c, p, {k: v["instructions"] for k, v in others.items()}))
-        per_instruction = "  %d CasADi instr., %.2f per" % (n_instructions[f], c / n_instructions[f]) \
-            if args.per_instruction else ""
+        per_instruction = "  %d CasADi instr., %.2f per" % (row["n_instructions"],
+                                                              c / row["n_instructions"]) \
+            if args.per_instruction and row["n_instructions"] else ""
         if not args.markdown:
             print("%-32s casadyn %10.0f  pinocchio %10.0f  ratio %.2f" % (f, c, p, p / c)
                   + per_instruction

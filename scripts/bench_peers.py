@@ -5,6 +5,7 @@ CppADCodeGen code at casadyn's flags and at -Ofast, and adam where it runs, on U
 ANYmal floating, Talos floating and the 6..60 DOF chains, with the n_nodes of the CasADi peers.
 
     .venv/bin/python scripts/bench_peers.py --run [--robots TAG,...] [--peer-timeout 1500]
+        [--peers LIST] [--functions LIST] [--remeasure-casadyn LIST]
     .venv/bin/python scripts/bench_peers.py --render
 
 --run calls scripts/bench_callgrind.py once per robot (--json results/peers/<tag>.json
@@ -36,6 +37,9 @@ PEERS = ["pinocchio-cppadcg", "pinocchio-cppadcg-ofast", "pinocchio-casadi", "ad
 CASADI_PEERS = ["pinocchio-casadi", "adam"]  # the ones with n_nodes
 EQUAL_FLAGS = ["pinocchio-cppadcg", "pinocchio-casadi", "adam"]  # compiled with casadyn's flags
 SWEEP = [6, 12, 24, 36, 48, 60]
+# The commit of the rows measured before bench_callgrind.py recorded casadyn_commit (2026-12-21,
+# the worktree of branch peers at 518c004: docs/benchmarks/peers.md).
+OLD_COMMIT = "518c004"
 ROBOTS = [  # tag, label, URDF, floating
     ("ur5", "UR5", lambda: str(robot_data("ur_description/urdf/ur5_robot.urdf")), False),
     ("panda", "Panda", lambda: str(robot_data("panda_description/urdf/panda.urdf")), False),
@@ -62,7 +66,8 @@ def run(args):
                "--samples", str(args.samples), "--extra", str(args.extra),
                "--peers", ",".join(p for p in args.peers.split(",") if p != "adam"),
                "--per-instruction",
-               "--json", out, "--resume", "--peer-timeout", str(args.peer_timeout)] \
+               "--json", out, "--resume", "--peer-timeout", str(args.peer_timeout),
+               "--remeasure-casadyn", args.remeasure_casadyn] \
             + (["--floating"] if floating else []) \
             + (["--adam"] if "adam" in args.peers.split(",") else [])
         t = time.time()
@@ -124,9 +129,15 @@ def render(args):
     notes = []
     for tag, doc in docs.items():
         rows = rows_of(doc)
-        md.append("**%s** (`%s`%s; %d samples, 1 and 1 + %d passes)\n"
+        commits = {}
+        for f in FUNCTIONS:
+            if f in rows:
+                commits.setdefault(rows[f].get("casadyn_commit") or OLD_COMMIT, []).append(SHORT[f])
+        md.append("**%s** (`%s`%s; %d samples, 1 and 1 + %d passes; casadyn at %s)\n"
                   % (label[tag], os.path.basename(doc["urdf"]), ", free flyer" if doc["floating"]
-                     else "", doc["samples"], doc["extra"]))
+                     else "", doc["samples"], doc["extra"],
+                     "; ".join("`%s` (%s)" % (c, ", ".join(fs)) if len(commits) > 1 else "`%s`" % c
+                               for c, fs in commits.items())))
         md.append("| function | casadyn compiled (flags) | Pinocchio | cppadcg | cppadcg -Ofast | "
                   "pinocchio-casadi | adam | fastest peer at equal flags / casadyn |")
         md.append("|---|---:|---:|---:|---:|---:|---:|---:|")
@@ -327,6 +338,9 @@ def main():
     ap.add_argument("--functions", default=",".join(FUNCTIONS))
     ap.add_argument("--peers", default=",".join(PEERS),
                     help="the peers of this pass (a later pass with --resume adds others)")
+    ap.add_argument("--remeasure-casadyn", default="",
+                    help="functions whose casadyn count is measured again (a newer casadyn), the "
+                    "rows' other cells kept")
     ap.add_argument("--samples", type=int, default=10)
     ap.add_argument("--extra", type=int, default=3)
     ap.add_argument("--peer-timeout", type=float, default=1500)
