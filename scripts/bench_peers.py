@@ -167,7 +167,8 @@ def render(args):
     md.append("Instructions per call (callgrind); in brackets the ratio to casadyn's count "
               "(> 1: casadyn needs fewer); bold: under 1, issue 12's target missed. `–`: the peer "
               "does not offer the function here or failed its check against Pinocchio; "
-              "`timeout`: its generation and compile ran past the limit.\n")
+              "`timeout`: its generation and compile ran past the limit, or it was stopped by hand before "
+              "it finished (the notes below say which, and after how long).\n")
     if notes:
         md.append("Why cells are empty:\n")
         md += notes
