@@ -21,7 +21,11 @@ cd "$(dirname "$0")/.."
 
 build=build-asan
 mkdir -p "$build"
+# -O1 -g1 (line tables: sanitizer stack traces keep their file:line): the library's templated
+# algorithms compile about 3x faster than at RelWithDebInfo's -O2 -g (src/algorithms/
+# instantiate.cpp: 50 s -> 15 s of GCC CPU), and the sanitizers find the same errors.
 cmake -S . -B "$build" -DCASADYN_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCASADYN_BUILD_PEER_TESTS=OFF -DCASADYN_BUILD_BENCH=OFF \
   -DPython3_EXECUTABLE="$PWD/.venv/bin/python" >"$build/configure.log" 2>&1 ||
   { tail -n 30 "$build/configure.log" >&2; exit 1; }
