@@ -77,10 +77,14 @@ int main(int argc, char** argv) {
 """
 
 
-def timed(command: list[str]) -> dict:
-    """Runs command under /usr/bin/time: CPU seconds (user + sys), wall seconds, peak RSS MB."""
-    out = subprocess.run(["/usr/bin/time", "-f", "%U %S %e %M", *command],
+def timed(command: list[str], timeout: float | None = None) -> dict | None:
+    """Runs command under /usr/bin/time: CPU seconds (user + sys), wall seconds, peak RSS MB;
+    None where it ran past `timeout` wall seconds."""
+    limit = ["timeout", str(timeout)] if timeout else []
+    out = subprocess.run([*limit, "/usr/bin/time", "-f", "%U %S %e %M", *command],
                          capture_output=True, text=True)
+    if timeout and out.returncode == 124:
+        return None
     if out.returncode != 0:
         sys.exit(f"failed: {' '.join(command)}\n{out.stderr}")
     user, system, wall, rss = out.stderr.strip().splitlines()[-1].split()

@@ -26,7 +26,7 @@ import casadi as ca
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from bench_compilers import HARNESS, instructions_per_call  # noqa: E402
+from bench_compilers import HARNESS, instructions_per_call, timed  # noqa: E402
 
 
 def algorithm(f: ca.Function):
@@ -155,17 +155,6 @@ def check(a: ca.Function, b: ca.Function, points: int = 3, seed: int = 1):
             err = np.max(np.abs(u - v)) if u.size else 0.0
             if not err <= 1e-9 * (1 + np.max(np.abs(u))):
                 sys.exit(f"split {a.name()} differs in output {o} by {err}")
-
-
-def timed(command, timeout):
-    out = subprocess.run(["timeout", str(timeout), "/usr/bin/time", "-f", "%U %S %e %M", *command],
-                         capture_output=True, text=True)
-    if out.returncode == 124:
-        return None
-    if out.returncode != 0:
-        sys.exit(f"failed: {' '.join(command)}\n{out.stderr[-3000:]}")
-    user, system, wall, rss = out.stderr.strip().splitlines()[-1].split()
-    return {"cpu_s": float(user) + float(system), "wall_s": float(wall), "rss_mb": int(rss) / 1024}
 
 
 def main():
