@@ -8,7 +8,9 @@ call (the fastest of several batches in 3 processes; a small C harness calls it 
       --configs clang:-O1,clang:-O2,clang:-O3,cc:-O1 [--json FILE]
 
 Each function's C is the translation unit `casadyn generate` compiles it in (CasADi's
-CodeGenerator on the .casadi file, `with_header` false). CPU-heavy: run it alone, outside the
+CodeGenerator on the .casadi file, `with_header` false). The config `manifest` compiles each
+function with the compiler command and flags DIR/manifest.json records for it (the generate run's
+own policy): `--configs manifest` compares two generate runs, before and after a change. CPU-heavy: run it alone, outside the
 tests. Results: docs/benchmarks/compilers.md."""
 import argparse
 import json
@@ -108,13 +110,18 @@ def main():
     p.add_argument("dir", type=pathlib.Path, help="casadyn generate's output (.casadi files)")
     p.add_argument("--functions", required=True, help="comma-separated symbols")
     p.add_argument("--configs", default="clang:-O1,clang:-O2,clang:-O3,cc:-O1",
-                   help="comma-separated COMPILER:FLAGS")
+                   help="comma-separated COMPILER:FLAGS, or manifest (DIR/manifest.json's)")
     p.add_argument("--batches", type=int, default=20)
     p.add_argument("--json", type=pathlib.Path)
     p.add_argument("--callgrind", action="store_true",
                    help="also the instructions per call (valgrind's callgrind; load-independent)")
     args = p.parse_args()
     results = []
+    recorded = {}
+    if "manifest" in args.configs.split(","):
+        manifest = json.loads((args.dir / "manifest.json").read_text())
+        recorded = {f["symbol"]: (manifest["compiler_command"] if "compiler_command" in manifest
+                                  else "cc", f["cflags"]) for f in manifest["functions"]}
     with tempfile.TemporaryDirectory() as tmp:
         tmp = pathlib.Path(tmp)
         (tmp / "harness.c").write_text(HARNESS)
@@ -124,7 +131,7 @@ def main():
             cg.add(f)
             cg.generate(str(tmp) + "/")
             for config in args.configs.split(","):
-                compiler, flags = config.split(":", 1)
+                compiler, flags = recorded[symbol] if config == "manifest" else config.split(":", 1)
                 obj = tmp / f"{symbol}.o"
                 r = timed([compiler, "-c", "-fPIC", *flags.split(), "-o", str(obj),
                            str(tmp / f"{symbol}.c")])

@@ -21,9 +21,21 @@ struct CompilePolicy {
   // Also -O0 for a function writing more than o0_outputs_above output entries: CasADi guards
   // every output store with its own branch, and GCC's -O1 takes minutes on 50 000 of them
   // (Talos mass_matrix_derivatives dense: 56 316 entries, over 80 s of CPU at -O1, 8.5 s at
-  // -O0). Sparse, that function has 5 365 entries: GCC 12 -O1 7.8 s of CPU against 2.4 s at
-  // -O0, and its code runs 44 % fewer instructions (docs/benchmarks/compilers.md), hence 6 000.
-  long o1_above = 10000, o0_above = 400000, o0_outputs_above = 6000;
+  // -O0). Below 12 000 entries -O1 pays (GCC 12 CPU at -O1 against -O0, and instructions per
+  // call; docs/benchmarks/compilers.md): Talos mass_matrix_derivatives sparse, 5 365 entries,
+  // 7.8 s against 2.4 s, 44 % fewer; a 48-dof chain's inverse_dynamics_derivatives, 6 912
+  // entries, 19.0 s against 7.5 s, 1.86x fewer; Talos forward_dynamics_fext_derivatives, 11 742
+  // in its columns' function, 10.8 s against 4.8 s, 3.1x fewer; a 60-dof chain's
+  // inverse_dynamics_derivatives, 10 800, 35.6 s (1.1 GB).
+  long o1_above = 10000, o0_above = 400000, o0_outputs_above = 12000;
+  // GCC: added to every function's flags. Jump threading duplicates the `arg[i] ? arg[i][k] : 0`
+  // tests CasADi writes on each input, after which sin(q) and cos(q) of one joint read two
+  // different values and GCC's sincos pass cannot merge them (Talos gravity: 17 sin, 17 cos and
+  // 15 sincos calls; without threading 32 sincos). Measured on UR5, Panda and Talos (GCC 12,
+  // callgrind): every function runs 0.2-13 % fewer instructions (Talos gravity 5 648 -> 5 048,
+  // mass_matrix 13 265 -> 12 585; Panda mass_matrix 2 298 -> 2 010), the compile times as before
+  // (docs/benchmarks/compilers.md, "Jump threading").
+  std::string gcc_flags = "-fno-thread-jumps";
   // Clang (generate sets `clang` from the compiler's --version): -O2 over clang_o2_above
   // instructions, -O0 over clang_o0_above. Clang 14 is faster than GCC up to ~25 000
   // instructions (UR5 coriolis_matrix_derivatives, 26 325: 3 s at -O2, GCC -O1 5 s) and

@@ -1,0 +1,56 @@
+// Layer 6: the compile policy's levels by function size (CompilePolicy, function_cflags), on
+// SX functions built to sit on either side of each threshold.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include <casadi/casadi.hpp>
+
+#include "casadyn/codegen/compile_policy.hpp"
+
+namespace casadyn {
+namespace {
+
+using casadi::SX;
+
+// A function of one input with about `instructions` operations and `outputs` output entries.
+casadi::Function sized(int instructions, int outputs) {
+  const SX x = SX::sym("x");
+  SX y = x;
+  for (int k = 0; k < instructions; ++k) y = sin(y);
+  SX out = SX::zeros(outputs, 1);
+  for (int k = 0; k < outputs; ++k) out(k) = y * double(k + 2);
+  return casadi::Function("f", {x}, {out});
+}
+
+TEST(CompilePolicy, LevelsByInstructionsAndOutputEntries) {
+  const CompilePolicy gcc;
+  ASSERT_EQ(gcc.cflags, "-O3");
+  const casadi::Function small = sized(100, 10);
+  EXPECT_EQ(function_cflags(small, gcc), "-O3 -fno-thread-jumps");
+  const casadi::Function large = sized(int(gcc.o1_above) + 10, 10);
+  ASSERT_GT(large.n_instructions(), gcc.o1_above);
+  EXPECT_EQ(function_cflags(large, gcc), "-fno-thread-jumps -O1");
+  // output entries: at the threshold -O1 (by the instructions the entries cost), over it -O0
+  const casadi::Function at = sized(10, int(gcc.o0_outputs_above));
+  ASSERT_LT(at.n_instructions(), gcc.o0_above);
+  EXPECT_EQ(function_cflags(at, gcc), "-fno-thread-jumps -O1");
+  EXPECT_EQ(function_cflags(sized(10, int(gcc.o0_outputs_above) + 1), gcc),
+            "-fno-thread-jumps -O0");
+}
+
+TEST(CompilePolicy, ClangLevelsAndExactFlags) {
+  CompilePolicy clang;
+  clang.clang = true;
+  EXPECT_EQ(function_cflags(sized(100, 10), clang), "-O3");  // no GCC-only flag
+  EXPECT_EQ(function_cflags(sized(int(clang.clang_o2_above) + 10, 10), clang), "-O2");
+  // clang has no output-entry rule (its time does not grow with the guarded stores)
+  EXPECT_EQ(function_cflags(sized(10, 20000), clang), "-O2");
+  // --cflags: exactly these, whatever the size
+  const CompilePolicy exact = CompilePolicy::exactly("-O2 -g");
+  EXPECT_EQ(function_cflags(sized(int(exact.o1_above) + 10, 20000), exact), "-O2 -g");
+  EXPECT_EQ(with_optimisation("-O3 -g -march=native", "-O1"), "-g -march=native -O1");
+}
+
+}  // namespace
+}  // namespace casadyn
