@@ -37,6 +37,11 @@ TEST(CompilePolicy, LevelsByInstructionsAndOutputEntries) {
   EXPECT_EQ(function_cflags(at, gcc), "-fno-thread-jumps -O1");
   EXPECT_EQ(function_cflags(sized(10, int(gcc.o0_outputs_above) + 1), gcc),
             "-fno-thread-jumps -O0");
+  // a function calling others (the solve kernels' MX): its levels by its largest SX function,
+  // without the flag meant for straight-line code
+  const casadi::MX x = casadi::MX::sym("x");
+  const casadi::Function calls("g", {x}, {large(std::vector<casadi::MX>{x}).at(0)});
+  EXPECT_EQ(function_cflags(calls, gcc), "-O1");
 }
 
 TEST(CompilePolicy, ClangLevelsAndExactFlags) {
