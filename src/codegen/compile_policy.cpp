@@ -45,8 +45,8 @@ std::string function_cflags(const casadi::Function& f, const CompilePolicy& poli
     return policy.cflags;
   }
   const std::string cflags = policy.gcc_flags.empty() || !f.is_a("SXFunction")
-                                ? policy.cflags
-                                : policy.cflags + " " + policy.gcc_flags;
+                                 ? policy.cflags
+                                 : policy.cflags + " " + policy.gcc_flags;
   if (n > policy.o0_above || size.largest_output_entries > policy.o0_outputs_above)
     return with_optimisation(cflags, "-O0");
   if (n > policy.o1_above) return with_optimisation(cflags, "-O1");

@@ -28,12 +28,12 @@ struct CompilePolicy {
   // in its columns' function, 10.8 s against 4.8 s, 3.1x fewer; a 60-dof chain's
   // inverse_dynamics_derivatives, 10 800, 35.6 s (1.1 GB).
   long o1_above = 10000, o0_above = 400000, o0_outputs_above = 12000;
-  // GCC: added to the flags of every SX function (straight-line code). Jump threading duplicates the `arg[i] ? arg[i][k] : 0`
-  // tests CasADi writes on each input, after which sin(q) and cos(q) of one joint read two
-  // different values and GCC's sincos pass cannot merge them (Talos gravity: 17 sin, 17 cos and
-  // 15 sincos calls; without threading 32 sincos). Measured on UR5, Panda and Talos (GCC 12,
-  // callgrind): 24 of 25 functions run 0.2-13 % fewer instructions (Talos gravity 5 648 ->
-  // 5 048, mass_matrix 13 265 -> 12 585; Panda mass_matrix 2 298 -> 2 010), Talos
+  // GCC: added to the flags of every SX function (straight-line code). Jump threading duplicates
+  // the `arg[i] ? arg[i][k] : 0` tests CasADi writes on each input, after which sin(q) and cos(q)
+  // of one joint read two different values and GCC's sincos pass cannot merge them (Talos gravity:
+  // 17 sin, 17 cos and 15 sincos calls; without threading 32 sincos). Measured on UR5, Panda and
+  // Talos (GCC 12, callgrind): 24 of 25 functions run 0.2-13 % fewer instructions (Talos gravity 5
+  // 648 -> 5 048, mass_matrix 13 265 -> 12 585; Panda mass_matrix 2 298 -> 2 010), Talos
   // inverse_dynamics_derivatives 0.4 % more; the Talos --derivatives build takes 14 % less CPU
   // (docs/benchmarks/compilers.md, "Jump threading"). Not on MX functions: on the solve
   // kernels' loops it costs (Talos forward_dynamics_fext_derivatives 844 524 -> 1 140 934).
