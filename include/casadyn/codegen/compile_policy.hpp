@@ -32,8 +32,8 @@ struct CompilePolicy {
   // the `arg[i] ? arg[i][k] : 0` tests CasADi writes on each input, after which sin(q) and cos(q)
   // of one joint read two different values and GCC's sincos pass cannot merge them (Talos gravity:
   // 17 sin, 17 cos and 15 sincos calls; without threading 32 sincos). Measured on UR5, Panda and
-  // Talos (GCC 12, callgrind): 24 of 25 functions run 0.2-13 % fewer instructions (Talos gravity 5
-  // 648 -> 5 048, mass_matrix 13 265 -> 12 585; Panda mass_matrix 2 298 -> 2 010), Talos
+  // Talos (GCC 12, callgrind): 24 of 25 functions run 0.2-13 % fewer instructions (Talos
+  // gravity 5 648 -> 5 048, mass_matrix 13 265 -> 12 585; Panda mass_matrix 2 298 -> 2 010), Talos
   // inverse_dynamics_derivatives 0.4 % more; the Talos --derivatives build takes 14 % less CPU
   // (docs/benchmarks/compilers.md, "Jump threading"). Not on MX functions: on the solve
   // kernels' loops it costs (Talos forward_dynamics_fext_derivatives 844 524 -> 1 140 934).
