@@ -313,10 +313,12 @@ void run_worker(const std::string& command, const std::string& label,
 // optimisation levels by instruction count as casadyn::generate) into dir/lib_bench.so.
 // Returns (function name, symbol).
 std::vector<std::pair<std::string, std::string>> compile_casadi_dir(
-    const fs::path& dir, json& cflags, const std::string& flags_override) {
+    const fs::path& dir, json& cflags, const std::string& flags_override,
+    const std::string& march) {
   casadyn::CompilePolicy policy = flags_override.empty()
                                       ? casadyn::CompilePolicy()
                                       : casadyn::CompilePolicy::exactly(flags_override);
+  policy.march = march;
   const std::string compiler = casadyn::default_c_compiler();
   int version_status = 0;
   policy.clang =
@@ -413,7 +415,7 @@ json results_json(const std::vector<cb::Result>& results) {
 }
 
 int time_casadi_main(const std::string& dir, const std::string& library, const std::string& urdf,
-                     bool floating, const std::string& cflags_override,
+                     bool floating, const std::string& cflags_override, const std::string& march,
                      const cb::Options& options) {
   Samples s;
   casadyn::Model model;
@@ -421,7 +423,7 @@ int time_casadi_main(const std::string& dir, const std::string& library, const s
   model_options.floating_base = floating;
   if (!urdf.empty()) model = casadyn::Model::from_file(urdf, model_options);
   json cflags;
-  const auto functions = compile_casadi_dir(dir, cflags, cflags_override);
+  const auto functions = compile_casadi_dir(dir, cflags, cflags_override, march);
   // Without a URDF every input is drawn in [-1, 1]: an empty q of size 0 never matches.
   s = urdf.empty() ? Samples{options.samples, std::vector<std::vector<double>>(options.samples),
                              std::vector<std::vector<double>>(options.samples),
@@ -443,7 +445,7 @@ int main(int argc, char** argv) {
   CLI::App app{"casadyn-bench: casadyn beside Pinocchio, KDL, PyBullet and urdf2casadi",
                "casadyn-bench"};
   std::string urdf, json_file, functions_list, only_list, libraries_list, cache, time_casadi,
-      library, cflags_opt;
+      library, cflags_opt, march;
   bool floating = false, no_derivatives = false, quiet = false;
   cb::Options options;
   app.add_option("urdf", urdf, "URDF file");
@@ -464,6 +466,9 @@ int main(int argc, char** argv) {
                  "Folder for the generated code (default: build/bench-cache/<robot>)");
   app.add_option("--cflags", cflags_opt,
                  "Flags for every generated function (default: casadyn generate's, by size)");
+  app.add_option("--march", march,
+                 "-march=ARCH on every generated function, casadyn's and the peers' "
+                 "(generate --march)");
   app.add_flag("--quiet", quiet, "No table on stdout");
   app.add_option("--time-casadi", time_casadi,
                  "Compile and time every DIR/*.casadi (urdf2casadi mode)");
@@ -473,7 +478,7 @@ int main(int argc, char** argv) {
   try {
     if (!time_casadi.empty())
       return time_casadi_main(time_casadi, library.empty() ? "external" : library, urdf, floating,
-                              cflags_opt, options);
+                              cflags_opt, march, options);
     if (urdf.empty()) {
       std::cerr << "casadyn-bench: a URDF is required\n" << app.help();
       return 2;
@@ -523,6 +528,7 @@ int main(int argc, char** argv) {
       g.functions = names;
       g.urdf_path = urdf;
       if (!cflags_opt.empty()) g.policy = casadyn::CompilePolicy::exactly(cflags_opt);
+      g.policy.march = march;
       if (!quiet)
         std::cerr << "casadyn-bench: generating " << names.size() << " functions into " << out_dir
                   << "\n";
@@ -624,8 +630,9 @@ int main(int argc, char** argv) {
         continue;
       }
       std::string flags;
-      if (variant == "pinocchio-cppadcg-ofast") flags = " --cflags -Ofast";
-      else if (!cflags_opt.empty()) flags = " --cflags " + quote(cflags_opt);
+      const std::string arch = march.empty() ? "" : " -march=" + march;
+      if (variant == "pinocchio-cppadcg-ofast") flags = " --cflags " + quote("-Ofast" + arch);
+      else if (!cflags_opt.empty()) flags = " --cflags " + quote(cflags_opt + arch);
       else if (fs::exists(out_dir / "manifest.json"))
         flags = " --casadyn-manifest " + quote((out_dir / "manifest.json").string());
       run_worker(quote(cppadcg.string()) + worker_args + " --library " + variant + flags +

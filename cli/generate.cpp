@@ -1,5 +1,6 @@
 // `casadyn generate URDF --out DIR [--floating] [--functions LIST] [--frames LIST]
-// [--derivatives] [--no-compile] [--dense] [--cc COMPILER] [--cflags FLAGS] [--prefix P]
+// [--derivatives] [--no-compile] [--dense] [--cc COMPILER] [--cflags FLAGS] [--march ARCH]
+// [--prefix P]
 // [--fext-frames LIST] [--contacts LIST]
 // [--max-instructions N] [--lock JOINT=VALUE,...]`: manifest.json, <robot>.c,
 // <robot>.h, lib<robot>.so and <function>.casadi in DIR (docs/design.md "Command line").
@@ -21,7 +22,7 @@ namespace {
 
 struct GenerateCliOptions {
   std::string urdf, out, functions, frames, prefix, fext_frames, contacts;
-  std::string cflags, compiler;
+  std::string cflags, compiler, march;
   long long max_instructions = GenerateOptions().max_instructions;
   std::string derivatives_method = "analytical";
   bool floating = false, derivatives = false, no_compile = false, no_cse = false, dense = false;
@@ -84,6 +85,7 @@ int run_generate(const GenerateCliOptions& o) {
   options.friction_parameters = o.friction_parameters;
   options.payloads = o.payloads;
   if (!o.cflags.empty()) options.policy = CompilePolicy::exactly(o.cflags);
+  options.policy.march = o.march;
   options.prefix = o.prefix;
   options.max_instructions = o.max_instructions;
   options.urdf_path = o.urdf;
@@ -140,10 +142,16 @@ Command add_generate(CLI::App& app) {
                 "Store every entry of every output (default: matrix outputs store their "
                 "structural nonzeros, CCS)");
   cmd->add_option("--cc", o->compiler,
-                  "C compiler command (default: clang where it is on PATH, else cc)")
+                  "C compiler command (default: cc; docs/benchmarks/compilers.md compares "
+                  "clang)")
       ->allow_extra_args(false);
   cmd->add_option("--cflags", o->cflags,
                   "C compiler flags for every function (default: -O3, -O1/-O0 for large ones)")
+      ->allow_extra_args(false);
+  cmd->add_option("--march", o->march,
+                  "Add -march=ARCH to every function's flags, e.g. x86-64-v3 (AVX2 and FMA: "
+                  "7-35 % fewer instructions) or native; the library then runs only on such "
+                  "CPUs (default: none, any x86-64)")
       ->allow_extra_args(false);
   cmd->add_option("--prefix", o->prefix, "Prefix for every exported C symbol");
   cmd->add_option("--fext-frames", o->fext_frames,

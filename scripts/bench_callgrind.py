@@ -14,7 +14,7 @@ parsing and sampling cancel out).
 
     .venv/bin/python scripts/bench_callgrind.py URDF [--floating] [--functions LIST]
         [--generated LIST] [--samples 20] [--extra 5] [--markdown] [--adam] [--peers LIST]
-        [--numeric] [--per-instruction] [--json FILE [--resume]] [--peer-timeout S]
+        [--numeric] [--per-instruction] [--json FILE [--resume]] [--peer-timeout S] [--march ARCH]
 
 --per-instruction adds, per casadyn function, its machine instructions per CasADi instruction
 (the per-call count over the manifest's n_instructions: how far the compiled code is from
@@ -104,10 +104,14 @@ def main():
     ap.add_argument("--remeasure-casadyn", default="",
                     help="with --resume: measure casadyn's count again for these functions "
                     "(comma-separated), keeping the row's other cells")
+    ap.add_argument("--march", default="",
+                    help="generate --march for casadyn's functions and the CasADi peers' "
+                    "(CppADCodeGen: in the flags it takes from casadyn's manifest; -Ofast + it)")
     ap.add_argument("--peer-timeout", type=float, default=None,
                     help="wall-clock seconds for one peer's generation and compile")
     args = ap.parse_args()
     fl = ["--floating"] if args.floating else []
+    march = ["--march", args.march] if args.march else []
     args.urdf = os.path.abspath(args.urdf)  # the path is part of casadyn-bench's cache key
     gen = ["--functions", args.generated] if args.generated else []
     # Generate (or find in the cache) once, outside valgrind; --numeric alone needs no
@@ -118,7 +122,7 @@ def main():
     if not args.numeric or args.per_instruction:
         t0 = time.time()
         subprocess.run([os.path.join(BUILD, "casadyn-bench"), args.urdf, "--quiet", "--samples",
-                        "1", "--repeats", "1", "--libraries", "casadyn-compiled"] + gen + fl,
+                        "1", "--repeats", "1", "--libraries", "casadyn-compiled"] + gen + fl + march,
                        check=True, capture_output=True)
         casadyn_generate_s = time.time() - t0
         with open(os.path.join(BUILD, "bench-cache", tag, "manifest.json")) as fh:
@@ -150,7 +154,7 @@ def main():
         else:
             c = per_call(
                 [os.path.join(BUILD, "casadyn-bench"), args.urdf, "--quiet", "--only", f,
-                 "--libraries", ours] + gen + fl, args.samples, args.extra)
+                 "--libraries", ours] + gen + fl + march, args.samples, args.extra)
             meta = {"n_nodes": m.get("n_nodes"), "n_instructions": m.get("n_instructions"),
                     "cflags": m.get("cflags"), "casadyn_commit": commit}
             if old:
@@ -246,7 +250,7 @@ def saved_casadi_per_call(args, function, fl, python, script, library, sizes_key
             out["note"] = note if note != "no result" else "not offered"
             return out
         cmd = [os.path.join(BUILD, "casadyn-bench"), "--time-casadi", work, "--library", library,
-               args.urdf] + fl
+               args.urdf] + fl + (["--march", args.march] if args.march else [])
         # Once outside valgrind first: the first --time-casadi run in a fresh folder executes
         # about 100 000 instructions more than the later ones (it writes the .c, .o and .so
         # there the first time), which the difference of the two runs below would take off the
@@ -280,7 +284,7 @@ def cppadcg_per_call(args, function, fl, variant):
     if not os.path.exists(worker):
         return {"instructions": None, "note": "no " + worker, "missing_worker": True}
     if variant == "pinocchio-cppadcg-ofast":
-        flags = ["--cflags", "-Ofast"]
+        flags = ["--cflags", "-Ofast" + (" -march=" + args.march if args.march else "")]
     else:  # the flags casadyn-bench compiled casadyn's own function with
         tag = os.path.splitext(os.path.basename(args.urdf))[0] + ("-floating" if fl else "")
         flags = ["--casadyn-manifest", os.path.join(BUILD, "bench-cache", tag, "manifest.json")]

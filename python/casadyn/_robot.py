@@ -493,13 +493,16 @@ class Robot:
                  jobs: int = 0, *, contacts: Any = None, fext_frames: Any = None,
                  symbolic_parameters: bool = False, payloads: Any = None,
                  symbolic_gravity: bool = False,
-                 friction_parameters: bool = False) -> GeneratedFunctions:
+                 friction_parameters: bool = False,
+                 march: Optional[str] = None) -> GeneratedFunctions:
         """`casadyn generate` in-process (the library's casadyn::generate, not the CLI):
         writes manifest.json, <robot>.c/.h, lib<robot>.so (compile) and <symbol>.casadi into
         out_dir, with the CLI's options: functions (names, any spelling; None: the default
         set), frames (link names for pose_/jacobian_/jacobian_local_; None: the leaf links
         where functions is None), derivatives (add <name>_derivatives after each),
         compile, cflags (exactly these flags for every function; None: the compile policy),
+        march (-march=MARCH on every function, e.g. "x86-64-v3" or "native": faster code that
+        runs only on such CPUs; None: any x86-64),
         prefix (of every C symbol), derivatives_method ('analytical' or 'ad'), cse,
         max_instructions (0: no limit), jobs (compiler processes; 0: the hardware threads);
         the function options contacts, fext_frames (needed by the functions that take them,
@@ -518,7 +521,8 @@ class Robot:
         out = Path(out_dir)
         result = self._core.generate(
             os.fspath(out), list(functions or []), list(frames or []), bool(derivatives),
-            derivatives_method, bool(compile), cflags or "", cflags is not None, prefix or "",
+            derivatives_method, bool(compile), cflags or "", cflags is not None, march or "",
+            prefix or "",
             bool(cse), int(max_instructions), int(jobs), _core_options(options))
         manifest = json.loads((out / "manifest.json").read_text())
         library = out / manifest["library"] if manifest.get("library") else None

@@ -147,8 +147,9 @@ nb::list evaluate(const Robot& robot, const std::string& name, const CallOptions
 nb::dict generate(const Robot& robot, const std::string& out_dir,
                   const std::vector<std::string>& functions, const std::vector<std::string>& frames,
                   bool derivatives, const std::string& derivatives_method, bool compile,
-                  const std::string& cflags, bool cflags_given, const std::string& prefix, bool cse,
-                  long long max_instructions, int jobs, const CallOptions& call) {
+                  const std::string& cflags, bool cflags_given, const std::string& march,
+                  const std::string& prefix, bool cse, long long max_instructions, int jobs,
+                  const CallOptions& call) {
   GenerateOptions options;
   options.fext_frames = call.fext_frames;
   options.contacts = call.contacts;
@@ -168,6 +169,7 @@ nb::dict generate(const Robot& robot, const std::string& out_dir,
                                 derivatives_method + "'");
   options.compile = compile;
   if (cflags_given) options.policy = CompilePolicy::exactly(cflags);
+  options.policy.march = march;
   options.prefix = prefix;
   options.cse = cse;
   options.max_instructions = max_instructions;
@@ -230,6 +232,6 @@ NB_MODULE(_casadyn, m) {
       .def("evaluate", &evaluate, nb::arg("name"), nb::arg("options"), nb::arg("inputs"))
       .def("generate", &generate, nb::arg("out_dir"), nb::arg("functions"), nb::arg("frames"),
            nb::arg("derivatives"), nb::arg("derivatives_method"), nb::arg("compile"),
-           nb::arg("cflags"), nb::arg("cflags_given"), nb::arg("prefix"), nb::arg("cse"),
-           nb::arg("max_instructions"), nb::arg("jobs"), nb::arg("options"));
+           nb::arg("cflags"), nb::arg("cflags_given"), nb::arg("march"), nb::arg("prefix"),
+           nb::arg("cse"), nb::arg("max_instructions"), nb::arg("jobs"), nb::arg("options"));
 }

@@ -35,7 +35,10 @@ CodeSize code_size(const casadi::Function& f) {
   return size;
 }
 
-std::string function_cflags(const casadi::Function& f, const CompilePolicy& policy) {
+namespace {
+
+// The flags by the policy's levels, before -march.
+std::string leveled_cflags(const casadi::Function& f, const CompilePolicy& policy) {
   if (!policy.lower_optimisation_for_large) return policy.cflags;
   const CodeSize size = code_size(f);
   const long long n = size.largest_instructions;
@@ -51,6 +54,13 @@ std::string function_cflags(const casadi::Function& f, const CompilePolicy& poli
     return with_optimisation(cflags, "-O0");
   if (n > policy.o1_above) return with_optimisation(cflags, "-O1");
   return cflags;
+}
+
+}  // namespace
+
+std::string function_cflags(const casadi::Function& f, const CompilePolicy& policy) {
+  const std::string cflags = leveled_cflags(f, policy);
+  return policy.march.empty() ? cflags : cflags + " -march=" + policy.march;
 }
 
 }  // namespace casadyn

@@ -57,5 +57,16 @@ TEST(CompilePolicy, ClangLevelsAndExactFlags) {
   EXPECT_EQ(with_optimisation("-O3 -g -march=native", "-O1"), "-g -march=native -O1");
 }
 
+TEST(CompilePolicy, MarchFollowsEveryLevelAndExactFlags) {
+  CompilePolicy gcc;
+  gcc.march = "x86-64-v3";
+  EXPECT_EQ(function_cflags(sized(100, 10), gcc), "-O3 -fno-thread-jumps -march=x86-64-v3");
+  EXPECT_EQ(function_cflags(sized(int(gcc.o1_above) + 10, 10), gcc),
+            "-fno-thread-jumps -O1 -march=x86-64-v3");
+  CompilePolicy exact = CompilePolicy::exactly("-O2");
+  exact.march = "native";
+  EXPECT_EQ(function_cflags(sized(100, 10), exact), "-O2 -march=native");
+}
+
 }  // namespace
 }  // namespace casadyn

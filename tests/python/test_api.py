@@ -206,6 +206,33 @@ def test_nan_in_forward_dynamics_raises_numeric_error(ur5):
     assert np.isnan(ur5.inverse_dynamics(q, np.zeros(6), np.zeros(6))).any()  # no check
 
 
+def _cpu_flags() -> set[str]:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("flags"):
+                return set(line.split(":", 1)[1].split())
+    except OSError:
+        pass
+    return set()
+
+
+@pytest.mark.skipif(not {"avx2", "fma"} <= _cpu_flags(), reason="the CPU has no AVX2 and FMA")
+def test_generate_march_adds_the_flag_and_keeps_the_values(ur5, tmp_path):
+    names = ["inverse_dynamics", "forward_dynamics", "mass_matrix"]
+    plain = ur5.generate(tmp_path / "plain", functions=names, derivatives=True)
+    v3 = ur5.generate(tmp_path / "v3", functions=names, derivatives=True, march="x86-64-v3")
+    assert not v3.cached  # the flag is in the cache key
+    for f in v3.manifest["functions"]:
+        assert f["cflags"].endswith(" -march=x86-64-v3"), f
+    assert all("-march" not in f["cflags"] for f in plain.manifest["functions"])
+    rng = np.random.default_rng(11)
+    q, v, a = rng.uniform(-1, 1, (3, 6))
+    for name in plain:  # fused multiply-adds round differently, by a few ulps
+        args = (q,) if name.startswith("mass_matrix") else (q, v, a)
+        for x, y in zip(plain[name].call(list(args)), v3[name].call(list(args))):
+            np.testing.assert_allclose(np.asarray(y), np.asarray(x), rtol=1e-12, atol=1e-12)
+
+
 def test_generate_returns_the_generated_functions(ur5, tmp_path):
     lib = ur5.generate(tmp_path / "ur5", functions=["inverse_dynamics", "pose:tool0"],
                        derivatives=True, cflags="-O1", prefix="cd_")

@@ -47,6 +47,13 @@ struct CompilePolicy {
   // here (docs/benchmarks/compilers.md).
   bool clang = false;
   long clang_o2_above = 10000, clang_o0_above = 400000;
+  // -march=<march> after every function's flags, exact ones (--cflags) included, where not
+  // empty (generate --march): code for that CPU family only. x86-64-v3 (AVX2, FMA; Intel
+  // Haswell and AMD Excavator on) runs 7-35 % fewer instructions on the dynamics functions
+  // (Talos inverse_dynamics 16 118 -> 12 251, forward_dynamics_derivatives 251 276 ->
+  // 187 033; docs/benchmarks/compilers.md, "-march"). Empty by default: a generated library
+  // then runs on any x86-64.
+  std::string march;
 
   // Exactly these flags for every function (the CLI's --cflags).
   static CompilePolicy exactly(const std::string& flags) {
