@@ -276,7 +276,10 @@ def pinocchio_casadi_per_call(args, function, fl):
 def cppadcg_per_call(args, function, fl, variant):
     """Pinocchio's CppADCodeGen function: as saved_casadi_per_call, instructions None where the
     worker does not offer it or it differs from Pinocchio's numeric values (the worker's check)."""
-    worker = os.path.join(BUILD, "casadyn-bench-pinocchio-cppadcg")
+    # CASADYN_BENCH_CPPADCG_WORKER: another build of the worker (e.g. one linked with only some
+    # of the generators, beside the build's own).
+    worker = os.environ.get("CASADYN_BENCH_CPPADCG_WORKER") or \
+        os.path.join(BUILD, "casadyn-bench-pinocchio-cppadcg")
     if not os.path.exists(worker):
         return {"instructions": None, "note": "no " + worker, "missing_worker": True}
     if variant == "pinocchio-cppadcg-ofast":
@@ -295,6 +298,10 @@ def cppadcg_per_call(args, function, fl, variant):
         out["cflags"] = m.group(1) if m else None
         if r.returncode != 0 or not doc or not doc["results"]:
             out["note"] = note
+            # A worker built without this generator (SMOKE, or linked by hand): measured again
+            # by --resume with a worker that has it, as a missing worker is.
+            if ": not built" in str(note):
+                out["missing_worker"] = True
             return out
         out["instructions"] = per_call(cmd + ["--reuse"], args.samples, args.extra)
         return out
