@@ -147,6 +147,8 @@ def main():
             # manifest of this run may be of a newer casadyn).
             c, meta = old["casadyn"], {k: old.get(k) for k in
                                        ("n_nodes", "n_instructions", "cflags", "casadyn_commit")}
+            if old.get("casadyn_before"):  # kept too (a later pass must not drop it)
+                meta["casadyn_before"] = old["casadyn_before"]
         else:
             c = per_call(
                 [os.path.join(BUILD, "casadyn-bench"), args.urdf, "--quiet", "--only", f,
