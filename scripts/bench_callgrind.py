@@ -185,6 +185,7 @@ def main():
                 others[peer] = {"instructions": None, "timed_out": True, "generate_s": None,
                                 "note": "not run: pinocchio-cppadcg's generation of the same "
                                 "function ran past the limit"}
+                save()  # (was not saved when it was the last function of the run)
                 continue
             try:
                 others[peer] = PEERS[peer](args, f, fl)

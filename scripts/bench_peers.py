@@ -100,6 +100,11 @@ def num(x, nd=0):
     return "–" if x is None else ("{:,.%df}" % nd).format(x).replace(",", " ")
 
 
+def pct(x):
+    """100 x with one decimal, two under 0.1 (a margin of 0.01% does not read "0.0%")."""
+    return "%.1f" % (100 * x) if 100 * x >= 0.1 else "%.2f" % (100 * x)
+
+
 def peer_cell(row, peer):
     p = row["peers"].get(peer)
     if p is None:
@@ -181,8 +186,8 @@ def render(args):
             best = fastest_peer(r)
             if best is not None:
                 if best[1] < r["casadyn"]:
-                    misses.append("%s %s: %s needs %.1f%% fewer instructions (%s against %s)" % (
-                        label[tag], SHORT[f], best[0], 100 * (1 - best[1] / r["casadyn"]),
+                    misses.append("%s %s: %s needs %s%% fewer instructions (%s against %s)" % (
+                        label[tag], SHORT[f], best[0], pct(1 - best[1] / r["casadyn"]),
                         num(best[1]), num(r["casadyn"])))
                 else:
                     met += 1
@@ -193,9 +198,9 @@ def render(args):
                 n = (r["peers"].get(peer) or {}).get("n_nodes")
                 if n is not None:
                     if n < r["n_nodes"]:
-                        node_misses.append("%s %s: %s %s nodes against casadyn's %s (%.1f%% fewer)"
+                        node_misses.append("%s %s: %s %s nodes against casadyn's %s (%s%% fewer)"
                                            % (label[tag], SHORT[f], peer, num(n), num(r["n_nodes"]),
-                                              100 * (1 - n / r["n_nodes"])))
+                                              pct(1 - n / r["n_nodes"])))
                     else:
                         node_met += 1
     md.append("### Targets\n")
