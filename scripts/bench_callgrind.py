@@ -151,6 +151,8 @@ def main():
             # manifest of this run may be of a newer casadyn).
             c, meta = old["casadyn"], {k: old.get(k) for k in
                                        ("n_nodes", "n_instructions", "cflags", "casadyn_commit")}
+            if old.get("casadyn_before"):  # kept too (a later pass must not drop it)
+                meta["casadyn_before"] = old["casadyn_before"]
         else:
             c = per_call(
                 [os.path.join(BUILD, "casadyn-bench"), args.urdf, "--quiet", "--only", f,
@@ -187,6 +189,7 @@ def main():
                 others[peer] = {"instructions": None, "timed_out": True, "generate_s": None,
                                 "note": "not run: pinocchio-cppadcg's generation of the same "
                                 "function ran past the limit"}
+                save()  # (was not saved when it was the last function of the run)
                 continue
             try:
                 others[peer] = PEERS[peer](args, f, fl)
@@ -280,7 +283,10 @@ def pinocchio_casadi_per_call(args, function, fl):
 def cppadcg_per_call(args, function, fl, variant):
     """Pinocchio's CppADCodeGen function: as saved_casadi_per_call, instructions None where the
     worker does not offer it or it differs from Pinocchio's numeric values (the worker's check)."""
-    worker = os.path.join(BUILD, "casadyn-bench-pinocchio-cppadcg")
+    # CASADYN_BENCH_CPPADCG_WORKER: another build of the worker (e.g. one linked with only some
+    # of the generators, beside the build's own).
+    worker = os.environ.get("CASADYN_BENCH_CPPADCG_WORKER") or \
+        os.path.join(BUILD, "casadyn-bench-pinocchio-cppadcg")
     if not os.path.exists(worker):
         return {"instructions": None, "note": "no " + worker, "missing_worker": True}
     if variant == "pinocchio-cppadcg-ofast":
@@ -299,6 +305,10 @@ def cppadcg_per_call(args, function, fl, variant):
         out["cflags"] = m.group(1) if m else None
         if r.returncode != 0 or not doc or not doc["results"]:
             out["note"] = note
+            # A worker built without this generator (SMOKE, or linked by hand): measured again
+            # by --resume with a worker that has it, as a missing worker is.
+            if ": not built" in str(note):
+                out["missing_worker"] = True
             return out
         out["instructions"] = per_call(cmd + ["--reuse"], args.samples, args.extra)
         return out
