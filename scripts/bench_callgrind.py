@@ -74,6 +74,11 @@ def run_limited(cmd, timeout):
     return subprocess.CompletedProcess(cmd, p.returncode, out, err)
 
 
+def march_option(args):
+    """casadyn-bench's --march for this run's --march (none without it)."""
+    return ["--march", args.march] if args.march else []
+
+
 def per_call(cmd, samples, extra):
     base = ["--samples", str(samples), "--max-seconds", "1e9"]
     a = total_ir(cmd + base + ["--repeats", "1"])
@@ -111,7 +116,7 @@ def main():
                     help="wall-clock seconds for one peer's generation and compile")
     args = ap.parse_args()
     fl = ["--floating"] if args.floating else []
-    march = ["--march", args.march] if args.march else []
+    march = march_option(args)
     args.urdf = os.path.abspath(args.urdf)  # the path is part of casadyn-bench's cache key
     gen = ["--functions", args.generated] if args.generated else []
     # Generate (or find in the cache) once, outside valgrind; --numeric alone needs no
@@ -253,7 +258,7 @@ def saved_casadi_per_call(args, function, fl, python, script, library, sizes_key
             out["note"] = note if note != "no result" else "not offered"
             return out
         cmd = [os.path.join(BUILD, "casadyn-bench"), "--time-casadi", work, "--library", library,
-               args.urdf] + fl + (["--march", args.march] if args.march else [])
+               args.urdf] + fl + march_option(args)
         # Once outside valgrind first: the first --time-casadi run in a fresh folder executes
         # about 100 000 instructions more than the later ones (it writes the .c, .o and .so
         # there the first time), which the difference of the two runs below would take off the

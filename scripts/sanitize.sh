@@ -23,7 +23,8 @@ build=build-asan
 mkdir -p "$build"
 # -O1 -g1 (line tables: sanitizer stack traces keep their file:line): the library's templated
 # algorithms compile about 3x faster than at RelWithDebInfo's -O2 -g (src/algorithms/
-# instantiate.cpp: 50 s -> 15 s of GCC CPU), and the sanitizers find the same errors.
+# instantiate.cpp: 50 s -> 15 s of GCC CPU); AddressSanitizer's documentation asks for -O1 or
+# higher.
 cmake -S . -B "$build" -DCASADYN_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCASADYN_BUILD_PEER_TESTS=OFF -DCASADYN_BUILD_BENCH=OFF \

@@ -49,7 +49,7 @@ TEST(CompilePolicy, ClangLevelsAndExactFlags) {
   clang.clang = true;
   EXPECT_EQ(function_cflags(sized(100, 10), clang), "-O3");  // no GCC-only flag
   EXPECT_EQ(function_cflags(sized(int(clang.clang_o2_above) + 10, 10), clang), "-O2");
-  // clang has no output-entry rule (its time does not grow with the guarded stores)
+  // the output-entry rule is GCC's only
   EXPECT_EQ(function_cflags(sized(10, 20000), clang), "-O2");
   // --cflags: exactly these, whatever the size
   const CompilePolicy exact = CompilePolicy::exactly("-O2 -g");

@@ -37,7 +37,8 @@ struct CompilePolicy {
   // inverse_dynamics_derivatives 0.4 % more; the Talos --derivatives build takes 14 % less CPU
   // (docs/benchmarks/compilers.md, "Jump threading"). Not on MX functions: on the solve
   // kernels' loops it costs (Talos forward_dynamics_fext_derivatives 844 524 -> 1 140 934).
-  // Clang merges the pairs itself.
+  // Not for clang: clang 14 merges none of the pairs at -O2 or -O3 (32 sin and 32 cos in Talos
+  // gravity; 14 sincos with -fno-math-errno), and its policy was not measured with any flag.
   std::string gcc_flags = "-fno-thread-jumps";
   // Clang (generate sets `clang` from the compiler's --version): -O2 over clang_o2_above
   // instructions, -O0 over clang_o0_above. Clang 14 is faster than GCC up to ~25 000
