@@ -1,5 +1,6 @@
 // `casadyn generate URDF --out DIR [--floating] [--functions LIST] [--frames LIST]
-// [--derivatives] [--no-compile] [--dense] [--cc COMPILER] [--cflags FLAGS] [--march ARCH]
+// [--derivatives] [--no-derivative-symbols] [--no-compile] [--dense] [--cc COMPILER] [--cflags
+// FLAGS] [--march ARCH]
 // [--prefix P]
 // [--fext-frames LIST] [--contacts LIST]
 // [--max-instructions N] [--lock JOINT=VALUE,...]`: manifest.json, <robot>.c,
@@ -24,8 +25,10 @@ struct GenerateCliOptions {
   std::string urdf, out, functions, frames, prefix, fext_frames, contacts;
   std::string cflags, compiler, march;
   long long max_instructions = GenerateOptions().max_instructions;
+  long long max_second_order_nodes = GenerateOptions().max_second_order_nodes;
   std::string derivatives_method = "analytical";
   bool floating = false, derivatives = false, no_compile = false, no_cse = false, dense = false;
+  bool no_derivative_symbols = false;
   bool symbolic_parameters = false, symbolic_gravity = false, friction_parameters = false;
   std::vector<std::string> payloads;
   ModelCliOptions model;
@@ -74,6 +77,8 @@ int run_generate(const GenerateCliOptions& o) {
   options.fext_frames = split_list(o.fext_frames);
   options.contacts = split_list(o.contacts);
   options.derivatives = o.derivatives;
+  options.derivative_symbols = !o.no_derivative_symbols;
+  options.max_second_order_nodes = o.max_second_order_nodes;
   options.compile = !o.no_compile;
   options.cse = !o.no_cse;
   options.dense = o.dense;
@@ -127,6 +132,13 @@ Command add_generate(CLI::App& app) {
   cmd->add_option("--frames", o->frames,
                   "Comma-separated link names for pose_/jacobian_ functions (default: leaf links)");
   cmd->add_flag("--derivatives", o->derivatives, "Also <name>_derivatives for every function");
+  cmd->add_flag("--no-derivative-symbols", o->no_derivative_symbols,
+                "Leave out jac_<f>, adj1_<f>, jac_adj1_<f> (the derivatives CasADi's external "
+                "takes from the library)");
+  cmd->add_option("--max-second-order-nodes", o->max_second_order_nodes,
+                  "Leave out a jac_adj1_<f> symbol over this many nodes (0: no limit)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--derivatives-method", o->derivatives_method,
                   "analytical (where a function has them, else AD) or ad (CasADi's AD everywhere)")
       ->check(CLI::IsMember({"analytical", "ad"}))

@@ -110,4 +110,6 @@ class Robot:
                  fext_frames: Union[str, Sequence[str], None] = ...,
                  symbolic_parameters: bool = ..., payloads: Any = ...,
                  symbolic_gravity: bool = ...,
-                 friction_parameters: bool = ...) -> GeneratedFunctions: ...
+                 friction_parameters: bool = ..., march: Optional[str] = ...,
+                 derivative_symbols: bool = ...,
+                 max_second_order_nodes: int = ...) -> GeneratedFunctions: ...

@@ -494,7 +494,9 @@ class Robot:
                  symbolic_parameters: bool = False, payloads: Any = None,
                  symbolic_gravity: bool = False,
                  friction_parameters: bool = False,
-                 march: Optional[str] = None) -> GeneratedFunctions:
+                 march: Optional[str] = None,
+                 derivative_symbols: bool = True,
+                 max_second_order_nodes: int = 1_000_000) -> GeneratedFunctions:
         """`casadyn generate` in-process (the library's casadyn::generate, not the CLI):
         writes manifest.json, <robot>.c/.h, lib<robot>.so (compile) and <symbol>.casadi into
         out_dir, with the CLI's options: functions (names, any spelling; None: the default
@@ -509,7 +511,13 @@ class Robot:
         named in functions), symbolic_parameters (pi the last input of every function that
         depends on inertia), payloads, friction_parameters, symbolic_gravity, as the CLI's
         --contacts, --fext-frames, --symbolic-parameters, --payload, --friction-parameters,
-        --symbolic-gravity.
+        --symbolic-gravity; derivative_symbols (default True): jac_<f>, adj1_<f> and
+        jac_adj1_<f> in the library beside every function but the *_derivatives ones, so that
+        the casadi.external objects returned are differentiable to second order (cs.jacobian,
+        cs.jtimes, cs.hessian, IPOPT's exact Hessian) with casadyn's analytical derivatives;
+        False (the CLI's --no-derivative-symbols) leaves them out; max_second_order_nodes: a
+        jac_adj1_<f> over this many nodes is left out (a left_out message; 0: no limit), and
+        IPOPT then needs hessian_approximation='limited-memory' for that function.
         A rerun with the same inputs is a cache hit (nothing rewritten).
 
         Returns a GeneratedFunctions: dict plain name -> casadi.Function (casadi.external on
@@ -521,7 +529,7 @@ class Robot:
         out = Path(out_dir)
         result = self._core.generate(
             os.fspath(out), list(functions or []), list(frames or []), bool(derivatives),
-            derivatives_method, bool(compile), cflags or "", cflags is not None, march or "",
+            bool(derivative_symbols), int(max_second_order_nodes), derivatives_method, bool(compile), cflags or "", cflags is not None, march or "",
             prefix or "",
             bool(cse), int(max_instructions), int(jobs), _core_options(options))
         manifest = json.loads((out / "manifest.json").read_text())

@@ -146,10 +146,10 @@ nb::list evaluate(const Robot& robot, const std::string& name, const CallOptions
 
 nb::dict generate(const Robot& robot, const std::string& out_dir,
                   const std::vector<std::string>& functions, const std::vector<std::string>& frames,
-                  bool derivatives, const std::string& derivatives_method, bool compile,
-                  const std::string& cflags, bool cflags_given, const std::string& march,
-                  const std::string& prefix, bool cse, long long max_instructions, int jobs,
-                  const CallOptions& call) {
+                  bool derivatives, bool derivative_symbols, long long max_second_order_nodes,
+                  const std::string& derivatives_method, bool compile, const std::string& cflags,
+                  bool cflags_given, const std::string& march, const std::string& prefix, bool cse,
+                  long long max_instructions, int jobs, const CallOptions& call) {
   GenerateOptions options;
   options.fext_frames = call.fext_frames;
   options.contacts = call.contacts;
@@ -161,6 +161,8 @@ nb::dict generate(const Robot& robot, const std::string& out_dir,
   options.functions = functions;
   options.frames = frames;
   options.derivatives = derivatives;
+  options.derivative_symbols = derivative_symbols;
+  options.max_second_order_nodes = max_second_order_nodes;
   if (derivatives_method == "analytical")
     options.derivatives_method = DerivativesMethod::analytical;
   else if (derivatives_method == "ad") options.derivatives_method = DerivativesMethod::ad;
@@ -231,7 +233,8 @@ NB_MODULE(_casadyn, m) {
            nb::arg("options"))
       .def("evaluate", &evaluate, nb::arg("name"), nb::arg("options"), nb::arg("inputs"))
       .def("generate", &generate, nb::arg("out_dir"), nb::arg("functions"), nb::arg("frames"),
-           nb::arg("derivatives"), nb::arg("derivatives_method"), nb::arg("compile"),
-           nb::arg("cflags"), nb::arg("cflags_given"), nb::arg("march"), nb::arg("prefix"),
-           nb::arg("cse"), nb::arg("max_instructions"), nb::arg("jobs"), nb::arg("options"));
+           nb::arg("derivatives"), nb::arg("derivative_symbols"), nb::arg("max_second_order_nodes"),
+           nb::arg("derivatives_method"), nb::arg("compile"), nb::arg("cflags"),
+           nb::arg("cflags_given"), nb::arg("march"), nb::arg("prefix"), nb::arg("cse"),
+           nb::arg("max_instructions"), nb::arg("jobs"), nb::arg("options"));
 }

@@ -33,6 +33,8 @@ std::string cache_key(const Model& model, const GenerateOptions& options,
                         {"payloads", options.payloads},
                         {"friction_parameters", options.friction_parameters},
                         {"dense", options.dense},
+                        {"derivative_symbols", options.derivative_symbols},
+                        {"max_second_order_nodes", options.max_second_order_nodes},
                         {"derivatives_method",
                          options.derivatives_method == DerivativesMethod::ad ? "ad" : "analytical"},
                         {"cflags", p.cflags},
@@ -72,7 +74,8 @@ std::optional<GenerateResult> cached(const fs::path& dir, const std::string& key
         result.functions.push_back(
             {f.at("name").get<std::string>(), f.at("symbol").get<std::string>(),
              f.value("cflags", std::string()), f.at("n_nodes").get<long long>(),
-             f.at("n_instructions").get<long long>()});
+             f.at("n_instructions").get<long long>(),
+             f.value("derivative_symbols", std::vector<std::string>())});
       for (const ojson& m : manifest.value("left_out", ojson::array()))
         result.left_out.push_back(m.get<std::string>());
       return result;

@@ -60,13 +60,20 @@ void check(const casadi::Function& compiled, const casadi::Function& symbolic, s
   }
 }
 
+// A derivative symbol of a Built function (SymbolicDynamics::derivative_symbols).
+struct BuiltSymbol {
+  casadi::Function f;
+  std::string method, cflags;
+};
+
 struct Built {
   std::string name;      // the catalogue's plain name
   std::string spelling;  // KIND:FRAME[:derivatives], the name that reads one way only
   std::string method;    // of a derivative: "analytical" or "ad"
   casadi::Function f;
   std::string cflags;
-  double estimate = 0;  // estimate_instructions
+  double estimate = 0;               // estimate_instructions
+  std::vector<BuiltSymbol> symbols;  // jac_, adj1_, jac_adj1_ (derivative_symbols)
 };
 
 // One run of generate() over a scratch directory.
@@ -185,8 +192,40 @@ class Generator {
             " (counted after building " + plain + ")");
       const std::string cflags = function_cflags(f, policy_);
       if (options_.compile) compile_unit(plain, f, cflags);
-      built_.push_back({plain, names_.spelled(name), method, f, cflags, estimates_[i]});
+      built_.push_back({plain, names_.spelled(name), method, f, cflags, estimates_[i], {}});
+      if (options_.derivative_symbols && name.derivative == DerivativeForm::none)
+        total_instructions += build_symbols(dynamics, name, built_.back(), total_instructions);
     }
+  }
+
+  // The derivative symbols of b (the function `name`) into b.symbols, each compiled in its own
+  // translation unit; returns their instructions (counted against max_instructions).
+  long long build_symbols(const SymbolicDynamics& dynamics, const FunctionName& name, Built& b,
+                          long long total_before) {
+    const Clock::time_point t = Clock::now();
+    long long instructions = 0;
+    const std::vector<SymbolicDynamics::DerivativeSymbol> symbols =
+        dynamics.derivative_symbols(name, b.f, options_.max_second_order_nodes);
+    if (symbols.size() < 3)
+      result_.left_out.push_back("jac_adj1_" + b.f.name() + " (the second order of " + b.name +
+                                 ") is over the limit of " +
+                                 std::to_string(options_.max_second_order_nodes) +
+                                 " nodes; --max-second-order-nodes 0 builds it");
+    for (const SymbolicDynamics::DerivativeSymbol& s : symbols) {
+      instructions += code_size(s.f).n_instructions;
+      if (options_.max_instructions > 0 && total_before + instructions > options_.max_instructions)
+        throw InstructionLimitError(
+            codegen::limit_message("at least " + std::to_string(total_before + instructions),
+                                   options_.max_instructions) +
+            " (counted after building " + s.f.name() +
+            "; --no-derivative-symbols leaves the derivative symbols out)");
+      const std::string cflags = function_cflags(s.f, policy_);
+      b.symbols.push_back({s.f, s.method, cflags});
+    }
+    report("building the derivative symbols of " + b.name, seconds_since(t));
+    for (const BuiltSymbol& s : b.symbols)
+      if (options_.compile) compile_unit(s.f.name(), s.f, s.cflags);
+    return instructions;
   }
 
   // The symbol, with the smallest free _k (k >= 2) where two functions' plain names are the
@@ -222,7 +261,10 @@ class Generator {
   void write_sources() {
     const Clock::time_point t = Clock::now();
     casadi::CodeGenerator all(options_.prefix + robot_, casadi::Dict{{"with_header", true}});
-    for (const Built& b : built_) all.add(b.f);
+    for (const Built& b : built_) {
+      all.add(b.f);
+      for (const BuiltSymbol& s : b.symbols) all.add(s.f);
+    }
     const path sources = scratch_.path / "sources";
     codegen::fs::create_directories(sources);
     all.generate((sources / "").string());
@@ -246,8 +288,11 @@ class Generator {
     const std::vector<std::string> failures = pool_.finish();
     if (!failures.empty()) throw CodegenError("compiling failed: " + failures.front());
     std::string objects = " " + shell_quote((scratch_.path / "casadyn_robot_info.o").string());
-    for (const Built& b : built_)
+    for (const Built& b : built_) {
       objects += " " + shell_quote((scratch_.path / (b.f.name() + ".o")).string());
+      for (const BuiltSymbol& s : b.symbols)
+        objects += " " + shell_quote((scratch_.path / (s.f.name() + ".o")).string());
+    }
     std::string output;
     const std::string link = options_.compiler + " -shared -fPIC " + options_.policy.cflags +
                              " -o " + shell_quote((scratch_.path / library_).string()) + objects +
@@ -260,10 +305,15 @@ class Generator {
   void check_library() const {
     const Clock::time_point t = Clock::now();
     std::mt19937 rng(options_.seed);
-    for (const Built& b : built_)
-      check(casadi::external(b.f.name(), (scratch_.path / library_).string()), b.f, rng,
-            options_.check_tolerance);
-    report("checking " + std::to_string(built_.size()) + " compiled functions", seconds_since(t));
+    const std::string library = (scratch_.path / library_).string();
+    std::size_t n = 0;
+    for (const Built& b : built_) {
+      check(casadi::external(b.f.name(), library), b.f, rng, options_.check_tolerance);
+      for (const BuiltSymbol& s : b.symbols)
+        check(casadi::external(s.f.name(), library), s.f, rng, options_.check_tolerance);
+      n += 1 + b.symbols.size();
+    }
+    report("checking " + std::to_string(n) + " compiled functions", seconds_since(t));
   }
 
   // Into DIR, each file atomically.
@@ -305,10 +355,26 @@ class Generator {
       f["n_instructions_estimate"] = static_cast<long long>(b.estimate);
       if (options_.compile) f["cflags"] = b.cflags;
       f["file"] = b.f.name() + ".casadi";
+      std::vector<std::string> symbols;
+      Json details = Json::array();
+      for (const BuiltSymbol& s : b.symbols) {
+        symbols.push_back(s.f.name());
+        const CodeSize size = code_size(s.f);
+        Json d = {{"symbol", s.f.name()},
+                  {"method", s.method},
+                  {"n_nodes", size.n_nodes},
+                  {"n_instructions", size.n_instructions}};
+        if (options_.compile) d["cflags"] = s.cflags;
+        details.push_back(std::move(d));
+      }
+      if (b.method.empty()) {  // not a *_derivatives function
+        f["derivative_symbols"] = symbols;
+        f["derivative_symbol_sizes"] = std::move(details);
+      }
       functions.push_back(std::move(f));
       const CodeSize size = code_size(b.f);
       result_.functions.push_back({b.name, b.f.name(), options_.compile ? b.cflags : "",
-                                   size.n_nodes, size.n_instructions});
+                                   size.n_nodes, size.n_instructions, symbols});
     }
     manifest["functions"] = std::move(functions);
     manifest["source"] = robot_ + ".c";
@@ -321,6 +387,7 @@ class Generator {
     manifest["payloads"] = options_.payloads;
     manifest["friction_parameters"] = options_.friction_parameters;
     manifest["dense"] = options_.dense;
+    manifest["derivative_symbols"] = options_.derivative_symbols;
     manifest["prefix"] = options_.prefix;
     manifest["fext_frames"] = options_.fext_frames;
     manifest["contacts"] = options_.contacts;

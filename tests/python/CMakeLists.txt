@@ -9,7 +9,12 @@ add_test(NAME python
 add_test(NAME python_package
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -c ${PROJECT_SOURCE_DIR}/tests/pytest.ini
     ${CMAKE_CURRENT_SOURCE_DIR}/test_package.py)
-set_tests_properties(python python_package PROPERTIES TIMEOUT 900
+# The derivative symbols of generated libraries inside CasADi's AD and IPOPT (apart: it compiles
+# three libraries, and runs beside the others).
+add_test(NAME python_derivative_symbols
+  COMMAND ${Python3_EXECUTABLE} -m pytest -q -c ${PROJECT_SOURCE_DIR}/tests/pytest.ini
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_derivative_symbols.py)
+set_tests_properties(python python_package python_derivative_symbols PROPERTIES TIMEOUT 900
   ENVIRONMENT "CASADYN_BIN=$<TARGET_FILE:casadyn_cli>;CASADYN_BUILD_DIR=${PROJECT_BINARY_DIR};CASADYN_ROBOT_DATA=${CASADYN_ROBOT_DATA}")
 # One wheel build at a time in build/python: not beside setup.sh's (it has finished) nor another.
 set_tests_properties(python_package PROPERTIES RUN_SERIAL ON)

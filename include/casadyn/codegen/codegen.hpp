@@ -37,8 +37,16 @@ struct GenerateOptions {
   // The contacts LINK:3d / LINK:6d of forward_dynamics_contact, impulse_dynamics (--contacts).
   std::vector<std::string> contacts;
   bool derivatives = false;  // also <name>_derivatives for every function
-  bool compile = true;       // lib<robot>.so, loaded back and checked
-  bool cse = true;           // CasADi's common subexpression elimination on every function
+  // jac_<f>, adj1_<f>, jac_adj1_<f> beside every function f but the *_derivatives ones, so
+  // that casadi::external(f) is differentiable to second order (docs/design.md "Derivative
+  // symbols"; --no-derivative-symbols leaves them out)
+  bool derivative_symbols = true;
+  // A jac_adj1_ symbol over this many nodes is left out, with a message (left_out), the other
+  // two kept: Talos' forward dynamics' is 2.5 M nodes (98 s to build, minutes to compile).
+  // IPOPT then needs hessian_approximation=limited-memory. 0: no limit.
+  long long max_second_order_nodes = 1000000;
+  bool compile = true;  // lib<robot>.so, loaded back and checked
+  bool cse = true;      // CasADi's common subexpression elimination on every function
   // Every output dense; otherwise matrix outputs store their structural nonzeros in CCS order
   // (SymbolicOptions::dense, docs/design.md "Sparsity").
   bool dense = false;
@@ -75,6 +83,7 @@ struct GenerateOptions {
 struct GeneratedFunction {
   std::string name, symbol, cflags;
   long long n_nodes = 0, n_instructions = 0;
+  std::vector<std::string> derivative_symbols;  // jac_<symbol>, adj1_<symbol>, jac_adj1_<symbol>
 };
 
 struct GenerateResult {

@@ -83,6 +83,24 @@ class SymbolicDynamics {
   std::pair<casadi::Function, std::string> derivative_function(const FunctionName& f,
                                                                const std::string& name) const;
 
+  // The functions casadi::external looks up in a library to differentiate the generated
+  // function f, named `name` there (docs/design.md "Derivative symbols"): jac_<name>,
+  // adj1_<name> and jac_adj1_<name>, in CasADi's calling conventions (those of f.jacobian(),
+  // f.reverse(1) and its jacobian()), with respect to f's own inputs (q raw), their sparsity
+  // CasADi's structural one. Each is the smaller (n_nodes) of the ways built: jac_ from the
+  // analytical tangent derivatives chained to raw q (method "analytical") or CasADi's AD of f
+  // ("ad"); adj1_ as J^T lambda of that jac_ or CasADi's reverse mode of f; jac_adj1_ as CasADi's
+  // AD of either adj1_. f is function_as(name, ...): an SX function of the catalogue. Without
+  // jac_adj1_ (two symbols returned) where it would be over second_order_limit nodes, by an
+  // estimate before it is built or by its count after (0: no limit).
+  struct DerivativeSymbol {
+    casadi::Function f;
+    std::string method;  // "analytical": built from the analytical derivatives; "ad": CasADi's
+  };
+  std::vector<DerivativeSymbol> derivative_symbols(const FunctionName& name,
+                                                   const casadi::Function& f,
+                                                   long long second_order_limit = 0) const;
+
   const Model& model() const { return model_; }
   const FunctionNames& names() const { return names_; }
 
@@ -107,6 +125,8 @@ class SymbolicDynamics {
   bool has_extra_inputs(const FunctionName& f) const;  // pi or gravity_vector
   // The raw configuration columns and rows of a derivative mapped into the tangent space.
   void to_tangent(const FunctionName& f, Expressions& d) const;
+  // Tangent columns (rows x nv) of an output y (vectorised) in q made raw (rows x nq).
+  casadi::MX raw_columns(const casadi::MX& tangent, const casadi::MX& y, const casadi::MX& q) const;
   // The casadi::Function of e's outputs as stored (sparse or dense), after CSE.
   casadi::Function make_function(const FunctionName& f, const std::string& name,
                                  const Expressions& e) const;
