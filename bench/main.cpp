@@ -527,6 +527,7 @@ int main(int argc, char** argv) {
       g.out_dir = out_dir.string();
       g.functions = names;
       g.urdf_path = urdf;
+      g.derivative_symbols = false;  // the functions themselves are timed
       if (!cflags_opt.empty()) g.policy = casadyn::CompilePolicy::exactly(cflags_opt);
       g.policy.march = march;
       if (!quiet)

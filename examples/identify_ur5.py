@@ -61,7 +61,7 @@ def cli_path(given):
 
 def load(urdf, cli, workdir):
     """The functions (package or CLI), the URDF's pi and K from `casadyn generate`'s manifest."""
-    run = subprocess.run([cli, "generate", str(urdf), "--out", workdir, "--no-compile",
+    run = subprocess.run([cli, "generate", "--no-derivative-symbols", str(urdf), "--out", workdir, "--no-compile",
                           "--functions", ",".join(FUNCTIONS)], stdout=subprocess.DEVNULL,
                          stderr=subprocess.PIPE, text=True)
     if run.returncode != 0:

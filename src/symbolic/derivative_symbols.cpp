@@ -162,9 +162,8 @@ std::vector<SymbolicDynamics::DerivativeSymbol> SymbolicDynamics::derivative_sym
       out.push_back(MX::reshape(sum, f.size1_in(i), f.size2_in(i)));
     }
     const Function g(adj1_name, in, out, names_in(ad_reverse), names_out(ad_reverse));
-    adj1.push_back(
-        {finished(g, patterns_out(ad_reverse), is_sx(jac.f), options_.cse, adj1_name),
-         "analytical"});
+    adj1.push_back({finished(g, patterns_out(ad_reverse), is_sx(jac.f), options_.cse, adj1_name),
+                    "analytical"});
   }
   DerivativeSymbol best_adj1 = adj1[0];
   for (const DerivativeSymbol& a : adj1)
@@ -175,7 +174,8 @@ std::vector<SymbolicDynamics::DerivativeSymbol> SymbolicDynamics::derivative_sym
   if (second_order_limit > 0) {
     double inputs = 0;
     for (casadi_int i = 0; i < best_adj1.f.n_in(); ++i) inputs += double(best_adj1.f.nnz_in(i));
-    if (is_sx(best_adj1.f) && double(best_adj1.f.n_nodes()) * inputs / 2 > double(second_order_limit))
+    if (is_sx(best_adj1.f) &&
+        double(best_adj1.f.n_nodes()) * inputs / 2 > double(second_order_limit))
       return {jac, best_adj1};
   }
   // jac_adj1_: CasADi's AD of each adj1_, projected onto the intersection of their patterns
@@ -219,10 +219,9 @@ MX SymbolicDynamics::raw_columns(const MX& tangent, const MX& y, const MX& q) co
     if (joint.nv == 0) continue;  // a mimic joint of --mimic
     const casadi::Slice rows(joint.idx_v, joint.idx_v + joint.nv);
     if (joint.kind == JointKind::floating) {
-      const Mat3<SX> R = detail::rotation_of_quaternion(qe[std::size_t(joint.idx_q + 3)],
-                                                        qe[std::size_t(joint.idx_q + 4)],
-                                                        qe[std::size_t(joint.idx_q + 5)],
-                                                        qe[std::size_t(joint.idx_q + 6)]);
+      const Mat3<SX> R = detail::rotation_of_quaternion(
+          qe[std::size_t(joint.idx_q + 3)], qe[std::size_t(joint.idx_q + 4)],
+          qe[std::size_t(joint.idx_q + 5)], qe[std::size_t(joint.idx_q + 6)]);
       SX r(3, 3);
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) r(i, j) = R(i, j);

@@ -28,7 +28,7 @@ def root():
 @pytest.mark.parametrize("command", ["info", "eval", "generate"])
 def test_bad_lock_is_bad_usage(casadyn, ur5, tmp_path, lock, message, command):
     extra = {"info": [], "eval": ["--function", "inverse_dynamics"],
-             "generate": ["--out", tmp_path / "out", "--no-compile"]}[command]
+             "generate": ["--out", tmp_path / "out", "--no-compile", "--no-derivative-symbols"]}[command]
     r = casadyn(command, ur5, "--floating", "--lock", lock, *extra)
     assert r.returncode == 2, r.stderr
     assert message in r.stderr and "casadyn: error: --lock" in r.stderr, r.stderr
@@ -63,7 +63,7 @@ def test_lock_outside_limits_warns(casadyn, ur5):
 
 def test_locked_generate_is_not_an_unlocked_cache_hit(casadyn, ur5, tmp_path):
     out = tmp_path / "out"
-    args = ["generate", ur5, "--out", out, "--functions", "inverse_dynamics", "--no-compile"]
+    args = ["generate", "--no-derivative-symbols", ur5, "--out", out, "--functions", "inverse_dynamics", "--no-compile"]
     casadyn.ok(*args)
     manifest = json.loads((out / "manifest.json").read_text())
     assert manifest["model_options"] == {"lock": {}, "mimic": False} and manifest["nv"] == 6

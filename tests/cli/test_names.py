@@ -37,7 +37,7 @@ def evaluate(function):
 @pytest.mark.parametrize("command", ["eval", "generate"])
 def test_ambiguous_plain_name_is_refused_with_every_reading(command, tmp_path):
     args = (["eval", URDF, "--function", "jacobian_local_foo"] if command == "eval" else
-            ["generate", URDF, "--out", tmp_path, "--functions", "jacobian_local_foo"])
+            ["generate", "--no-derivative-symbols", URDF, "--out", tmp_path, "--functions", "jacobian_local_foo"])
     r = casadyn(*args, stdin=json.dumps({"q": Q}) + "\n")
     assert r.returncode == 2, r.stderr
     assert "reads more than one way" in r.stderr
@@ -53,7 +53,7 @@ def test_link_named_like_a_suffix_is_ambiguous_too():
 
 
 def test_eval_and_generate_agree_on_both_spellings(tmp_path):
-    r = casadyn("generate", URDF, "--out", tmp_path, "--no-compile",
+    r = casadyn("generate", "--no-derivative-symbols", URDF, "--out", tmp_path, "--no-compile",
                 "--functions", ",".join(READINGS))
     assert r.returncode == 0, r.stderr
     manifest = json.loads((tmp_path / "manifest.json").read_text())
@@ -87,7 +87,7 @@ def test_colliding_identifiers_get_suffixes(tmp_path):
 
 
 def test_derivative_spellings(tmp_path):
-    r = casadyn("generate", URDF, "--out", tmp_path, "--no-compile", "--functions",
+    r = casadyn("generate", "--no-derivative-symbols", URDF, "--out", tmp_path, "--no-compile", "--functions",
                 "inverse_dynamics:derivatives,jacobian:tool:derivatives_raw,pose_tool_derivatives_raw")
     assert r.returncode == 0, r.stderr
     names = [f["name"] for f in json.loads((tmp_path / "manifest.json").read_text())["functions"]]

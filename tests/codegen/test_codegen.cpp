@@ -137,6 +137,7 @@ Generated generate_into(const std::string& urdf_rel, bool floating, const fs::pa
   Generated g{Model::from_file(test::source_path(urdf_rel), mo), dir, {}, {}};
   options.out_dir = dir.string();
   options.urdf_path = urdf_rel;
+  options.derivative_symbols = false;  // the symbols' own test sets them
   const auto t = std::chrono::steady_clock::now();
   g.result = generate(g.model, options);
   g.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -296,6 +297,76 @@ TEST(Codegen, FloatingMixedJointTreeEqualsTheNumericPath) {
   const Generated& g = mixed();
   EXPECT_TRUE(g.manifest.at("floating_base").get<bool>());
   check_against_numeric(g, 5);
+}
+
+// Derivative symbols (docs/design.md "Derivative symbols"): casadi::external on the library,
+// differentiated by CasADi in C++ (jacobian, the Hessian of a weighted sum), against CasADi's AD
+// of the SX function of the same name, on the UR5 on a floating base (the analytical derivatives
+// chained to raw q), at a unit and a non-unit quaternion.
+TEST(Codegen, DerivativeSymbolsMakeTheExternalDifferentiable) {
+  using casadi::DM;
+  using casadi::MX;
+  using casadi::SX;
+  GenerateOptions o;
+  o.functions = {"inverse_dynamics", "forward_dynamics"};
+  ModelOptions mo;
+  mo.floating_base = true;
+  const Model m = Model::from_file(test::source_path("models/paper/ur5_mod.urdf"), mo);
+  const fs::path dir = fresh_dir("symbols");
+  o.out_dir = dir.string();
+  const GenerateResult r = generate(m, o);
+  ASSERT_EQ(r.functions.size(), 2u);
+  const nlohmann::json manifest = nlohmann::json::parse(read(dir / "manifest.json"));
+  const SymbolicDynamics dynamics(m);
+  for (const GeneratedFunction& g : r.functions) {
+    EXPECT_EQ(g.derivative_symbols, (std::vector<std::string>{"jac_" + g.symbol, "adj1_" + g.symbol,
+                                                              "jac_adj1_" + g.symbol}));
+    const casadi::Function ext = casadi::external(g.symbol, (dir / "libur5.so").string());
+    const casadi::Function sx = dynamics.function(g.name);
+    std::vector<MX> mx_in;
+    std::vector<SX> sx_in;
+    for (casadi_int i = 0; i < sx.n_in(); ++i) {
+      mx_in.push_back(MX::sym(sx.name_in(i), sx.sparsity_in(i)));
+      sx_in.push_back(SX::sym(sx.name_in(i), sx.sparsity_in(i)));
+    }
+    const MX y_mx = ext(mx_in)[0];
+    const SX y_sx = sx(sx_in)[0];
+    const DM w = DM::linspace(-1.0, 1.0, y_sx.size1());
+    std::vector<MX> d_mx;
+    std::vector<SX> d_sx;
+    for (casadi_int i = 0; i < sx.n_in(); ++i) {
+      d_mx.push_back(MX::jacobian(y_mx, mx_in[std::size_t(i)]));
+      d_sx.push_back(SX::jacobian(y_sx, sx_in[std::size_t(i)]));
+      d_mx.push_back(MX::hessian(MX::dot(MX(w), y_mx), mx_in[std::size_t(i)]));
+      d_sx.push_back(SX::hessian(SX::dot(SX(w), y_sx), sx_in[std::size_t(i)]));
+    }
+    const casadi::Function fm("fm", mx_in, d_mx), fs("fs", sx_in, d_sx);
+    for (double norm : {1.0, 1.3}) {
+      std::vector<DM> x;
+      for (casadi_int i = 0; i < sx.n_in(); ++i) {
+        DM xi = DM::zeros(sx.sparsity_in(i));
+        for (casadi_int k = 0; k < xi.numel(); ++k) xi(k) = std::sin(1.0 + 3.0 * double(k + i));
+        x.push_back(xi);
+      }
+      const double n = double(DM::norm_2(x[0](casadi::Slice(3, 7))));
+      for (int k = 3; k < 7; ++k) x[0](k) = double(x[0](k)) * norm / n;
+      const std::vector<DM> a = fm(x), b = fs(x);
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        // Jacobians: CasADi's pattern; Hessians: within it (jac_adj1_ keeps the intersection
+        // of two structural patterns, so it may be tighter)
+        const casadi::Sparsity &p = fm.sparsity_out(casadi_int(k)),
+                               &q = fs.sparsity_out(casadi_int(k));
+        if (k % 2 == 0) EXPECT_EQ(p, q) << g.name << k;
+        else EXPECT_TRUE(p.is_subset(q)) << g.name << k;
+        const double scale = 1 + double(DM::norm_inf(b[k]));
+        EXPECT_LE(double(DM::norm_inf(a[k] - b[k])), (k % 2 ? 1e-8 : 1e-9) * scale)
+            << g.name << " output " << k << " |quat| " << norm;
+      }
+    }
+  }
+  // jac_ of both functions is their analytical derivatives
+  for (const nlohmann::json& f : manifest.at("functions"))
+    EXPECT_EQ(f.at("derivative_symbol_sizes").at(0).at("method"), "analytical") << f.at("name");
 }
 
 // tests/codegen/plain_c_main.c built for one function of g's library and run on x: its

@@ -26,7 +26,7 @@ def test_compiled_functions_equal_the_numeric_path(label, name, tmp_path, casady
     robot = crosscheck.robot_by_name(name)
     path, run = robot.path, casadyn.ok
     flag = ["--floating"] if robot.floating else []
-    run("generate", path, "--out", tmp_path, "--cflags", "-O1", *flag, timeout=600)
+    run("generate", "--no-derivative-symbols", path, "--out", tmp_path, "--cflags", "-O1", *flag, timeout=600)
     manifest = json.loads((tmp_path / "manifest.json").read_text())
     info = json.loads(run("info", path, "--json", *flag))
     samples = crosscheck.make_samples(info, 3, seed=5, tau=True)

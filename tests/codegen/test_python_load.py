@@ -21,7 +21,7 @@ def casadyn(casadyn):
 
 def test_library_and_casadi_files_agree_with_eval(tmp_path, casadyn, ur5, sampler):
     out = tmp_path / "ur5"
-    r = casadyn("generate", ur5, "--out", out, "--functions", FUNCTIONS, "--frames", "tool0")
+    r = casadyn("generate", "--no-derivative-symbols", ur5, "--out", out, "--functions", FUNCTIONS, "--frames", "tool0")
     assert r.returncode == 0, r.stderr
     assert "inverse_dynamics" in r.stdout and "n_nodes" in r.stdout
     manifest = json.loads((out / "manifest.json").read_text())
@@ -50,14 +50,14 @@ def test_library_and_casadi_files_agree_with_eval(tmp_path, casadyn, ur5, sample
 
     # the same command again: the cache, nothing rewritten
     before = {p.name: p.stat().st_mtime_ns for p in out.iterdir()}
-    r = casadyn("generate", ur5, "--out", out, "--functions", FUNCTIONS, "--frames", "tool0")
+    r = casadyn("generate", "--no-derivative-symbols", ur5, "--out", out, "--functions", FUNCTIONS, "--frames", "tool0")
     assert r.returncode == 0, r.stderr
     assert "up to date" in r.stderr
     assert {p.name: p.stat().st_mtime_ns for p in out.iterdir()} == before
 
 
 def test_cflags_and_prefix(tmp_path, casadyn, ur5):
-    r = casadyn("generate", ur5, "--out", tmp_path, "--functions", "gravity", "--cflags", "-O1",
+    r = casadyn("generate", "--no-derivative-symbols", ur5, "--out", tmp_path, "--functions", "gravity", "--cflags", "-O1",
                 "--prefix", "ur5_")
     assert r.returncode == 0, r.stderr
     manifest = json.loads((tmp_path / "manifest.json").read_text())
@@ -68,7 +68,7 @@ def test_cflags_and_prefix(tmp_path, casadyn, ur5):
 
 
 def test_no_compile(tmp_path, casadyn, ur5):
-    r = casadyn("generate", ur5, "--out", tmp_path, "--functions", "gravity", "--no-compile")
+    r = casadyn("generate", "--no-derivative-symbols", ur5, "--out", tmp_path, "--functions", "gravity", "--no-compile")
     assert r.returncode == 0, r.stderr
     assert not (tmp_path / "libur5.so").exists()
     assert (tmp_path / "ur5.c").exists() and (tmp_path / "ur5.h").exists()
@@ -77,11 +77,11 @@ def test_no_compile(tmp_path, casadyn, ur5):
 
 def test_exit_statuses(tmp_path, casadyn, ur5):
     assert casadyn("generate", ur5).returncode == 2  # no --out
-    r = casadyn("generate", ur5, "--out", tmp_path, "--functions", "no_such_function")
+    r = casadyn("generate", "--no-derivative-symbols", ur5, "--out", tmp_path, "--functions", "no_such_function")
     assert r.returncode == 2 and "no_such_function" in r.stderr
-    r = casadyn("generate", ur5, "--out", tmp_path, "--frames", "no_such_link")
+    r = casadyn("generate", "--no-derivative-symbols", ur5, "--out", tmp_path, "--frames", "no_such_link")
     assert r.returncode == 2 and "no_such_link" in r.stderr
-    r = casadyn("generate", ur5, "--out", tmp_path, "--prefix", "1bad")
+    r = casadyn("generate", "--no-derivative-symbols", ur5, "--out", tmp_path, "--prefix", "1bad")
     assert r.returncode == 2
     bad = tmp_path / "bad.urdf"
     bad.write_text("<robot name='x'>\n<link name='a'/>\n<joint name='j' type='revolute'>\n</robot>\n")

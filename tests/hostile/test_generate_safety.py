@@ -22,7 +22,7 @@ TEXT_FILES = ["manifest.json", "ur5.c", "ur5.h", "inverse_dynamics.casadi", "mas
 def generate_command(casadyn_bin, ur5):
     """generate_command(out, *extra): the command line of a generate of the UR5 (ARGS)."""
     def command(out, *extra):
-        return [str(casadyn_bin), "generate", ur5, "--out", str(out), *ARGS, *extra]
+        return [str(casadyn_bin), "generate", "--no-derivative-symbols", ur5, "--out", str(out), *ARGS, *extra]
     return command
 
 

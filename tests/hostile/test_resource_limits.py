@@ -33,7 +33,7 @@ def test_long_chain_with_derivatives_is_refused_fast(tmp_path, run):
     urdf = write_chain(tmp_path / "chain.urdf", 2000)
     out = tmp_path / "out"
     t = time.monotonic()
-    r = run("generate", urdf, "--derivatives", "--out", out, timeout=20)
+    r = run("generate", "--no-derivative-symbols", urdf, "--derivatives", "--out", out, timeout=20)
     assert time.monotonic() - t < 10
     stderr = assert_refused(r, out)
     assert "limit 5000000" in stderr  # the documented default
@@ -41,7 +41,7 @@ def test_long_chain_with_derivatives_is_refused_fast(tmp_path, run):
 
 def test_ur5_over_an_explicit_limit(tmp_path, run, ur5):
     out = tmp_path / "out"
-    stderr = assert_refused(run("generate", ur5, "--out", out, "--no-compile",
+    stderr = assert_refused(run("generate", "--no-derivative-symbols", ur5, "--out", out, "--no-compile",
                                 "--max-instructions", "1000"), out)
     assert "about " in stderr  # refused by the estimate, before building
 
@@ -53,14 +53,14 @@ def test_real_count_over_the_limit(tmp_path, run, models):
     # Panda's inverse_dynamics: estimated 1260, really 1318 instructions: the estimate lets it
     # through, the count after building refuses it.
     out = tmp_path / "out"
-    stderr = assert_refused(run("generate", panda, "--functions", "inverse_dynamics", "--out", out,
+    stderr = assert_refused(run("generate", "--no-derivative-symbols", panda, "--functions", "inverse_dynamics", "--out", out,
                                 "--no-compile", "--max-instructions", "1300"), out)
     assert "at least" in stderr and "after building inverse_dynamics" in stderr
 
 
 def test_no_limit_and_limit_in_cache_key(tmp_path, run, ur5):
     out = tmp_path / "out"
-    args = ["generate", ur5, "--functions", "gravity", "--out", out, "--no-compile"]
+    args = ["generate", "--no-derivative-symbols", ur5, "--functions", "gravity", "--out", out, "--no-compile"]
     r = run(*args, "--max-instructions", "0")
     assert r.returncode == 0, r.stderr.decode()[-2000:]
     r = run(*args, "--max-instructions", "0")
@@ -70,5 +70,5 @@ def test_no_limit_and_limit_in_cache_key(tmp_path, run, ur5):
 
 
 def test_negative_limit_is_bad_usage(tmp_path, run, ur5):
-    r = run("generate", ur5, "--out", tmp_path / "out", "--max-instructions", "-1")
+    r = run("generate", "--no-derivative-symbols", ur5, "--out", tmp_path / "out", "--max-instructions", "-1")
     assert r.returncode == 2 and b"--max-instructions" in r.stderr

@@ -49,7 +49,7 @@ NEAR_PI = math.pi - 1e-6
 def setup(request, tmp_path_factory, casadyn):
     robot = c.robot_by_name(request.param)
     out = tmp_path_factory.mktemp(robot.name)
-    casadyn.ok("generate", robot.path, *(["--floating"] if robot.floating else []), "--out", out,
+    casadyn.ok("generate", "--no-derivative-symbols", robot.path, *(["--floating"] if robot.floating else []), "--out", out,
                "--no-compile", "--functions", ",".join(FUNCTIONS), timeout=600)
     functions = {n: ca.Function.load(str(out / f"{n}.casadi")) for n in FUNCTIONS}
     return robot, c.PinocchioRobot(robot), functions
@@ -268,7 +268,7 @@ def test_joint_blocks_equal_the_lie_series(name, joint, angle, casadyn, tmp_path
     joint's block from the series, the rest against Pinocchio; 1e-12 as above."""
     robot = c.robot_by_name(name)
     out = tmp_path_factory.mktemp(name)
-    casadyn.ok("generate", robot.path, *(["--floating"] if robot.floating else []), "--out", out,
+    casadyn.ok("generate", "--no-derivative-symbols", robot.path, *(["--floating"] if robot.floating else []), "--out", out,
                "--no-compile", "--functions", "integrate_derivatives,difference_derivatives")
     fi = ca.Function.load(str(out / "integrate_derivatives.casadi"))
     fd = ca.Function.load(str(out / "difference_derivatives.casadi"))

@@ -62,7 +62,7 @@ def generated(request, tmp_path_factory, casadyn):
     robot = c.robot_by_name(request.param)
     out = tmp_path_factory.mktemp(robot.name)
     names = [f"{fn}_derivatives" for fn in FUNCTIONS]
-    casadyn.ok("generate", robot.path, *(["--floating"] if robot.floating else []), "--out", out,
+    casadyn.ok("generate", "--no-derivative-symbols", robot.path, *(["--floating"] if robot.floating else []), "--out", out,
                "--no-compile", "--functions", ",".join(names), timeout=600)
     return robot, {name: ca.Function.load(str(out / f"{name}.casadi")) for name in names}
 

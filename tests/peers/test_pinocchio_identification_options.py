@@ -57,7 +57,7 @@ def evaluate(path, function: str, samples: list[dict], *options: str) -> list[di
 
 def manifest(tmp_path, path, functions: str, *options: str) -> dict:
     out = tmp_path / "gen"
-    c._run(["generate", str(path), "--out", str(out), "--no-compile", "--functions", functions,
+    c._run(["generate", "--no-derivative-symbols", str(path), "--out", str(out), "--no-compile", "--functions", functions,
             *options])
     return json.loads((out / "manifest.json").read_text())
 

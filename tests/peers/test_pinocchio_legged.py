@@ -168,7 +168,7 @@ def test_generate_writes_them_when_named_only(tmp_path, casadyn):
     robot = c.robot_by_name("solo12_floating")
     foot = FEET[robot.name]
     names = [f"{k}:{foot}" for k in FRAME_KINDS] + CENTROIDAL
-    casadyn.ok("generate", robot.path, "--floating", "--out", tmp_path, "--no-compile",
+    casadyn.ok("generate", "--no-derivative-symbols", robot.path, "--floating", "--out", tmp_path, "--no-compile",
                "--functions", ",".join(names), timeout=300)
     manifest = json.loads((tmp_path / "manifest.json").read_text())
     assert [f["spelling"] for f in manifest["functions"]] == names
@@ -242,11 +242,11 @@ def test_fext_frames_need_the_option_and_generate_takes_it(tmp_path, casadyn):
     r = casadyn("eval", robot.path, "--floating", "--function", "inverse_dynamics_fext_frames",
                 "--fext-frames", "FL_FOOT,no_such_link")
     assert r.returncode == 2 and "no_such_link" in r.stderr, r.stderr
-    r = casadyn("generate", robot.path, "--floating", "--out", tmp_path / "none",
+    r = casadyn("generate", "--no-derivative-symbols", robot.path, "--floating", "--out", tmp_path / "none",
                 "--no-compile", "--functions", "forward_dynamics_fext_frames")
     assert r.returncode == 2 and "--fext-frames" in r.stderr, r.stderr
     frames = ["FL_FOOT", "HR_FOOT"]
-    casadyn.ok("generate", robot.path, "--floating", "--out", tmp_path, "--no-compile",
+    casadyn.ok("generate", "--no-derivative-symbols", robot.path, "--floating", "--out", tmp_path, "--no-compile",
                "--fext-frames", ",".join(frames), "--functions",
                "inverse_dynamics_fext_frames,forward_dynamics_fext_frames", timeout=300)
     manifest = json.loads((tmp_path / "manifest.json").read_text())
@@ -325,7 +325,7 @@ def test_contacts_are_refused_where_they_are_rank_deficient(tmp_path, casadyn):
                     "--contacts", contacts, stdin=sample)
         assert r.returncode == 2 and "rank-deficient" in r.stderr, (contacts, r.stderr)
     panda = c.robot_by_name("panda")
-    r = casadyn("generate", panda.path, "--out", tmp_path / "x", "--no-compile", "--functions",
+    r = casadyn("generate", "--no-derivative-symbols", panda.path, "--out", tmp_path / "x", "--no-compile", "--functions",
                 "impulse_dynamics", "--contacts", "panda_link0:3d")  # fixed to the world
     assert r.returncode == 2 and "rank-deficient" in r.stderr, r.stderr
     for bad in ("FL_FOOT:4d", "FL_FOOT", "no_link:3d"):
@@ -342,7 +342,7 @@ def test_contact_derivatives_and_generate(tmp_path, casadyn):
     equals central differences of eval in tau."""
     robot = c.robot_by_name("solo12_floating")
     contacts = "FL_FOOT:3d,HR_FOOT:3d"
-    casadyn.ok("generate", robot.path, "--floating", "--out", tmp_path, "--no-compile",
+    casadyn.ok("generate", "--no-derivative-symbols", robot.path, "--floating", "--out", tmp_path, "--no-compile",
                "--contacts", contacts, "--functions",
                "forward_dynamics_contact,forward_dynamics_contact_derivatives", timeout=300)
     manifest = json.loads((tmp_path / "manifest.json").read_text())

@@ -226,7 +226,7 @@ def test_mimic_refuses_what_it_cannot_compose(casadyn, function):
 def test_mimic_generate(casadyn, tmp_path):
     import casadi
     out = tmp_path / "out"
-    casadyn.ok("generate", GRIPPER, "--out", out, "--mimic", "--functions",
+    casadyn.ok("generate", "--no-derivative-symbols", GRIPPER, "--out", out, "--mimic", "--functions",
                "inverse_dynamics,forward_dynamics,jacobian:finger_right_tip,"
                "inverse_dynamics:derivatives")
     manifest = json.loads((out / "manifest.json").read_text())

@@ -64,7 +64,7 @@ def test_numeric_regressors_equal_pinocchio(name):
 def generated(request, tmp_path_factory, casadyn):
     robot = c.robot_by_name(request.param)
     out = tmp_path_factory.mktemp(robot.name)
-    casadyn.ok("generate", robot.path, *(["--floating"] if robot.floating else []), "--out", out,
+    casadyn.ok("generate", "--no-derivative-symbols", robot.path, *(["--floating"] if robot.floating else []), "--out", out,
                "--no-compile", "--functions", ",".join(ALL), timeout=600)
     manifest = json.loads((out / "manifest.json").read_text())
     return robot, manifest, {fn: ca.Function.load(str(out / f"{fn}.casadi")) for fn in ALL}
@@ -192,7 +192,7 @@ def test_symbolic_parameters_equal_pinocchio_with_those_inertias(name, tmp_path,
     """`generate --symbolic-parameters`: at random physically consistent pi (log-Cholesky theta
     in [-1, 1]), each function equals Pinocchio's with its inertias set to pi."""
     robot = c.robot_by_name(name)
-    casadyn.ok("generate", robot.path, *(["--floating"] if robot.floating else []), "--out",
+    casadyn.ok("generate", "--no-derivative-symbols", robot.path, *(["--floating"] if robot.floating else []), "--out",
                tmp_path, "--no-compile", "--symbolic-parameters", "--functions",
                ",".join(SYMBOLIC + ["inertial_parameters_from_log_cholesky"]), timeout=600)
     manifest = json.loads((tmp_path / "manifest.json").read_text())

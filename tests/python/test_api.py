@@ -188,9 +188,9 @@ def test_bad_input_raises_documented_exceptions(ur5, tmp_path):
     with pytest.raises(TypeError):
         casadyn.Robot.from_string(b"<robot/>")
     with pytest.raises(ValueError, match="derivatives_method"):
-        ur5.generate(tmp_path / "x", functions=["gravity"], derivatives_method="fast")
+        ur5.generate(tmp_path / "x", derivative_symbols=False, functions=["gravity"], derivatives_method="fast")
     with pytest.raises(casadyn.InstructionLimitError, match="max-instructions"):
-        ur5.generate(tmp_path / "y", max_instructions=1)
+        ur5.generate(tmp_path / "y", derivative_symbols=False, max_instructions=1)
     assert not (tmp_path / "y" / "manifest.json").exists()
 
 
@@ -219,8 +219,8 @@ def _cpu_flags() -> set[str]:
 @pytest.mark.skipif(not {"avx2", "fma"} <= _cpu_flags(), reason="the CPU has no AVX2 and FMA")
 def test_generate_march_adds_the_flag_and_keeps_the_values(ur5, tmp_path):
     names = ["inverse_dynamics", "forward_dynamics", "mass_matrix"]
-    plain = ur5.generate(tmp_path / "plain", functions=names, derivatives=True)
-    v3 = ur5.generate(tmp_path / "v3", functions=names, derivatives=True, march="x86-64-v3")
+    plain = ur5.generate(tmp_path / "plain", derivative_symbols=False, functions=names, derivatives=True)
+    v3 = ur5.generate(tmp_path / "v3", derivative_symbols=False, functions=names, derivatives=True, march="x86-64-v3")
     assert not v3.cached  # the flag is in the cache key
     for f in v3.manifest["functions"]:
         assert f["cflags"].endswith(" -march=x86-64-v3"), f
@@ -234,7 +234,7 @@ def test_generate_march_adds_the_flag_and_keeps_the_values(ur5, tmp_path):
 
 
 def test_generate_returns_the_generated_functions(ur5, tmp_path):
-    lib = ur5.generate(tmp_path / "ur5", functions=["inverse_dynamics", "pose:tool0"],
+    lib = ur5.generate(tmp_path / "ur5", derivative_symbols=False, functions=["inverse_dynamics", "pose:tool0"],
                        derivatives=True, cflags="-O1", prefix="cd_")
     assert set(lib) == {"inverse_dynamics", "inverse_dynamics_derivatives", "pose_tool0",
                         "pose_tool0_derivatives"}
@@ -252,20 +252,20 @@ def test_generate_returns_the_generated_functions(ur5, tmp_path):
         np.testing.assert_allclose(np.asarray(d[k]), ref, rtol=0, atol=1e-11)
     np.testing.assert_allclose(np.asarray(lib["pose_tool0"](q)), ur5.pose("tool0", q),
                                rtol=0, atol=1e-14)
-    again = ur5.generate(tmp_path / "ur5", functions=["inverse_dynamics", "pose:tool0"],
+    again = ur5.generate(tmp_path / "ur5", derivative_symbols=False, functions=["inverse_dynamics", "pose:tool0"],
                          derivatives=True, cflags="-O1", prefix="cd_")
     assert again.cached and set(again) == set(lib)
     # compile=False: the .casadi files; a model read from text generates too
     text = casadyn.Robot.from_string(UR5.read_text())
-    plain = text.generate(tmp_path / "text", functions=["mass_matrix"], compile=False)
+    plain = text.generate(tmp_path / "text", derivative_symbols=False, functions=["mass_matrix"], compile=False)
     assert plain.library is None and plain.manifest["urdf"] == "<string>"
     M = plain["mass_matrix"]
     assert isinstance(M, casadi.Function)
     np.testing.assert_allclose(np.asarray(M(q)), ur5.mass_matrix(q), rtol=0, atol=1e-13)
-    assert text.generate(tmp_path / "text", functions=["mass_matrix"], compile=False).cached
+    assert text.generate(tmp_path / "text", derivative_symbols=False, functions=["mass_matrix"], compile=False).cached
     other = casadyn.Robot.from_string(UR5.read_text().replace('mass value="3.7"',
                                                               'mass value="3.8"'))
-    assert not other.generate(tmp_path / "text", functions=["mass_matrix"],
+    assert not other.generate(tmp_path / "text", derivative_symbols=False, functions=["mass_matrix"],
                               compile=False).cached  # the text is in the cache key
 
 

@@ -301,7 +301,7 @@ def test_symbolic_parameters_at_other_pi_equal_pinocchio():
 
 def test_generate_takes_the_options(tmp_path):
     _, robot, _, _ = case("panda")
-    lib = robot.generate(tmp_path / "a", functions=["inverse_dynamics", "impulse_dynamics",
+    lib = robot.generate(tmp_path / "a", derivative_symbols=False, functions=["inverse_dynamics", "impulse_dynamics",
                                                     "inverse_dynamics_fext_frames"],
                          compile=False, contacts=CONTACTS["panda"],
                          fext_frames=FEXT_FRAMES["panda"], symbolic_parameters=True)
@@ -312,9 +312,9 @@ def test_generate_takes_the_options(tmp_path):
     assert lib["impulse_dynamics"].name_in() == ["q", "v", "pi"]
     assert lib["inverse_dynamics_fext_frames"].sparsity_in(3).shape == (6, 3)
     with pytest.raises(ValueError, match="needs contacts"):
-        robot.generate(tmp_path / "b", functions=["impulse_dynamics"], compile=False)
+        robot.generate(tmp_path / "b", derivative_symbols=False, functions=["impulse_dynamics"], compile=False)
     with pytest.raises(ValueError, match="rank-deficient"):
-        robot.generate(tmp_path / "c", functions=["inverse_dynamics"], compile=False,
+        robot.generate(tmp_path / "c", derivative_symbols=False, functions=["inverse_dynamics"], compile=False,
                        contacts=["panda_link0:3d"])
 
 

@@ -72,7 +72,7 @@ import sys, numpy as np, casadyn
 robot = casadyn.Robot(sys.argv[1])
 print(robot.nq, robot.nv, len(robot.joints), len(robot.frames))
 fd = robot.function("forward_dynamics")
-lib = robot.generate(sys.argv[2], functions=["forward_dynamics"], derivatives=True, cflags="-O1")
+lib = robot.generate(sys.argv[2], derivative_symbols=False, functions=["forward_dynamics"], derivatives=True, cflags="-O1")
 q = np.linspace(-1, 1, robot.nq); v = np.zeros(robot.nv); a = np.ones(robot.nv)
 tau = robot.inverse_dynamics(q, v, a)
 assert np.allclose(np.asarray(fd(q, v, tau)).ravel(), a, atol=1e-9)
