@@ -1,0 +1,391 @@
+#!/usr/bin/env python3
+"""The optimiser benchmark: optimal control problems solved with IPOPT through each route a
+user has to casadyn's dynamics (and to the peers), one row per (problem, route, Hessian), each
+row in a fresh process.
+
+Routes:
+  compiled      casadyn's generated library: casadi.external with the derivative symbols
+                (jac_, adj1_, jac_adj1_), the NLP an MX graph of calls into it
+  sx            robot.function(...) (SX) in Opti, CasADi's AD in its virtual machine
+  sx_expand     the same with Opti's expand=True (the NLP expanded into one SX graph)
+  sx_jit        the expanded NLP compiled by CasADi's jit (gcc -O1), time-limited
+  urdf2casadi   urdf2casadi 1.0.0 as its README uses it (URDFparser(), which jit-compiles its
+                functions and their derivatives with -Ofast); fixed-base chains only
+  pinocchio     Pinocchio's numeric aba in a casadi.Callback whose Jacobian is
+                computeABADerivatives (limited-memory Hessian only); UR5 only
+
+Problems (fixed here, posed as a user would; not tuned to any route):
+  ur5_p2p       UR5 (models/paper) point to point in 2 s, RK4 multiple shooting on forward
+                dynamics, least torque sum |tau|^2 dt, torques within the URDF's efforts, q within
+                its limits, at rest at both ends; N intervals; initial guess q interpolated, v, tau 0
+  panda_reach   Panda (example-robot-data, fingers locked) reaching a point 0.2 m off its start
+                in each axis in 1.5 s with its hand's orientation within 0.1 rad (pose:panda_hand
+                in the NLP), RK4 on forward dynamics, least torque, at rest at the end
+  solo_stand    Solo12 (floating) from a crouch to standing in 1 s on four point contacts
+                (forward_dynamics_contact: a, lambda), semi-implicit Euler with `integrate`,
+                least joint torque, lambda_z >= 0 and a friction pyramid mu = 0.7, final base
+                height and orientation, at rest at the end
+
+    .venv/bin/python bench/ocp/bench_ocp.py --out docs/benchmarks/results/ocp.json [--timeout S]
+    .venv/bin/python bench/ocp/bench_ocp.py --row PROBLEM ROUTE HESSIAN N   # one row, JSON
+    .venv/bin/python bench/ocp/bench_ocp.py --render docs/benchmarks/results/ocp.json
+
+Columns: setup (code generation, compilation, NLP set-up, seconds), first solve, warm solve
+(a second solve() of the same NLP from the same initial guess, after every compilation),
+iterations, seconds inside the NLP's functions (CasADi's t_wall_nlp_*), final cost.
+"""
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "scripts"))
+
+import robot_data  # noqa: E402
+
+UR5 = ROOT / "models/paper/ur5_mod.urdf"
+PANDA = robot_data.robot_data("panda_description/urdf/panda.urdf")
+SOLO = robot_data.robot_data("solo_description/robots/solo12.urdf")
+PANDA_LOCK = {"panda_finger_joint1": 0.0, "panda_finger_joint2": 0.0}
+FEET = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
+
+# The rows of the run: (problem, route, hessian, N)
+ROWS = [(p, r, h, n)
+        for p, n in [("ur5_p2p", 40), ("ur5_p2p", 100)]
+        for h in ["exact", "limited-memory"]
+        for r in ["compiled", "sx", "sx_expand", "sx_jit", "urdf2casadi", "pinocchio"]
+        if not (r == "pinocchio" and h == "exact")] + \
+       [(p, r, "exact", 40) for p in ["panda_reach", "solo_stand"]
+        for r in ["compiled", "sx", "sx_expand", "sx_jit"]] + \
+       [("panda_reach", "urdf2casadi", "exact", 40)]
+
+
+# --------------------------------------------------------------------------- dynamics providers
+class Casadyn:
+    """casadyn's functions for a route: compiled (externals) or SX."""
+
+    def __init__(self, robot, route, functions, options=None):
+        import casadyn  # noqa: F401
+
+        self.functions = {}
+        options = options or {}
+        if route == "compiled":
+            self.dir = tempfile.mkdtemp(prefix="casadyn-ocp-")
+            lib = robot.generate(self.dir, functions=[f for f, _ in functions], **options)
+            for name, key in functions:  # the plain name: pose:panda_hand is pose_panda_hand
+                self.functions[key] = lib[name.replace(":", "_")]
+        else:
+            for name, key in functions:
+                self.functions[key] = robot.function(name, **options)
+
+    def __getitem__(self, key):
+        return self.functions[key]
+
+
+def rk4(f, x, u, dt):
+    k1 = f(x, u)
+    k2 = f(x + dt / 2 * k1, u)
+    k3 = f(x + dt / 2 * k2, u)
+    k4 = f(x + dt * k3, u)
+    return x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+
+def urdf2casadi_parser(path):
+    from urdf2casadi import urdfparser
+
+    parser = urdfparser.URDFparser()  # its README's way: jit with -Ofast
+    parser.from_file(str(path))
+    return parser
+
+
+def pinocchio_fd(path):
+    """forward dynamics as a casadi.Callback on Pinocchio's aba, its Jacobian a Callback on
+    computeABADerivatives (the callbacks are returned too: they must stay alive)."""
+    import casadi as cs
+    import pinocchio as pin
+
+    model = pin.buildModelFromUrdf(str(path))
+    data = model.createData()
+    n = model.nv
+
+    class Jacobian(cs.Callback):
+        def __init__(self):
+            cs.Callback.__init__(self)
+            self.construct("pin_jac_fd", {"enable_fd": False})
+
+        def get_n_in(self):
+            return 4
+
+        def get_n_out(self):
+            return 3
+
+        def get_sparsity_in(self, i):
+            return cs.Sparsity.dense(n, 1) if i < 3 else cs.Sparsity(n, 1)
+
+        def get_sparsity_out(self, i):
+            return cs.Sparsity.dense(n, n)
+
+        def eval(self, arg):
+            q, v, tau = (np.array(a).ravel() for a in arg[:3])
+            pin.computeABADerivatives(model, data, q, v, tau)
+            minv = np.triu(data.Minv)
+            minv = minv + minv.T - np.diag(np.diag(minv))
+            return [data.ddq_dq.copy(), data.ddq_dv.copy(), minv]
+
+    class ForwardDynamics(cs.Callback):
+        def __init__(self):
+            cs.Callback.__init__(self)
+            self.jac = Jacobian()
+            self.construct("pin_fd", {"enable_fd": False})
+
+        def get_n_in(self):
+            return 3
+
+        def get_n_out(self):
+            return 1
+
+        def get_sparsity_in(self, i):
+            return cs.Sparsity.dense(n, 1)
+
+        def get_sparsity_out(self, i):
+            return cs.Sparsity.dense(n, 1)
+
+        def eval(self, arg):
+            q, v, tau = (np.array(a).ravel() for a in arg)
+            return [pin.aba(model, data, q, v, tau).copy()]
+
+        def has_jacobian(self):
+            return True
+
+        def get_jacobian(self, name, inames, onames, opts):
+            return self.jac
+
+    f = ForwardDynamics()
+    return f, [f, f.jac]
+
+
+# --------------------------------------------------------------------------- problems
+def ur5_p2p(route, N):
+    import casadi as cs
+    import casadyn
+
+    robot = casadyn.Robot(UR5)
+    n, T = 6, 2.0
+    lower = np.array([j["lower"] for j in robot.joints])
+    upper = np.array([j["upper"] for j in robot.joints])
+    effort = np.array([j["effort"] for j in robot.joints])
+    keep = []
+    if route in ("compiled", "sx", "sx_expand", "sx_jit"):
+        fd = Casadyn(robot, route, [("forward_dynamics", "fd")])["fd"]
+    elif route == "urdf2casadi":
+        fd = urdf2casadi_parser(UR5).get_forward_dynamics_aba("base_link", "tool0",
+                                                              gravity=[0, 0, -9.81])
+    else:
+        fd, keep = pinocchio_fd(UR5)
+    q_start, q_goal = np.zeros(n), np.array([1.2, -1.0, 1.5, -0.5, 1.0, 0.5])
+    dt = T / N
+    opti = cs.Opti()
+    X, U = opti.variable(2 * n, N + 1), opti.variable(n, N)
+    x, u = cs.MX.sym("x", 2 * n), cs.MX.sym("u", n)
+    ode = cs.Function("ode", [x, u], [cs.vertcat(x[n:], fd(x[:n], x[n:], u))])
+    step = cs.Function("step", [x, u], [rk4(ode, x, u, dt)]).map(N)
+    opti.subject_to(X[:, 1:] == step(X[:, :N], U))
+    opti.minimize(cs.sumsqr(U) * dt)
+    opti.subject_to(X[:, 0] == np.concatenate([q_start, np.zeros(n)]))
+    opti.subject_to(X[:, N] == np.concatenate([q_goal, np.zeros(n)]))
+    for i in range(n):
+        opti.subject_to(opti.bounded(-effort[i], U[i, :], effort[i]))
+        opti.subject_to(opti.bounded(lower[i], X[i, :], upper[i]))
+    opti.set_initial(X[:n, :], np.linspace(q_start, q_goal, N + 1).T)
+    return opti, keep
+
+
+def panda_reach(route, N):
+    import casadi as cs
+    import casadyn
+
+    robot = casadyn.Robot(PANDA, lock=PANDA_LOCK)
+    n, T = 7, 1.5
+    lower = np.array([j["lower"] for j in robot.joints])
+    upper = np.array([j["upper"] for j in robot.joints])
+    effort = np.array([j["effort"] for j in robot.joints])
+    q0 = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])
+    T0 = np.array(robot.evaluate("pose:panda_hand", q0)).reshape(4, 4, order="F")
+    target = T0[:3, 3] + 0.2
+    if route == "urdf2casadi":
+        parser = urdf2casadi_parser(PANDA)
+        fd = parser.get_forward_dynamics_aba("panda_link0", "panda_hand", gravity=[0, 0, -9.81])
+        pose = parser.get_forward_kinematics("panda_link0", "panda_hand")["T_fk"]
+    else:
+        f = Casadyn(robot, route, [("forward_dynamics", "fd"), ("pose:panda_hand", "pose")])
+        fd, pose = f["fd"], f["pose"]
+    dt = T / N
+    opti = cs.Opti()
+    X, U = opti.variable(2 * n, N + 1), opti.variable(n, N)
+    x, u = cs.MX.sym("x", 2 * n), cs.MX.sym("u", n)
+    ode = cs.Function("ode", [x, u], [cs.vertcat(x[n:], fd(x[:n], x[n:], u))])
+    step = cs.Function("step", [x, u], [rk4(ode, x, u, dt)]).map(N)
+    opti.subject_to(X[:, 1:] == step(X[:, :N], U))
+    opti.minimize(cs.sumsqr(U) * dt)
+    opti.subject_to(X[:, 0] == np.concatenate([q0, np.zeros(n)]))
+    opti.subject_to(X[n:, N] == 0)
+    hand = cs.densify(pose(X[:n, N]))
+    opti.subject_to(hand[:3, 3] == target)
+    # orientation within 0.1 rad of the start's: trace(R0^T R) >= 1 + 2 cos(0.1)
+    opti.subject_to(cs.trace(cs.mtimes(T0[:3, :3].T, hand[:3, :3])) >= 1 + 2 * np.cos(0.1))
+    for i in range(n):
+        opti.subject_to(opti.bounded(-effort[i], U[i, :], effort[i]))
+        opti.subject_to(opti.bounded(lower[i], X[i, :], upper[i]))
+    opti.set_initial(X[:n, :], np.tile(q0, (N + 1, 1)).T)
+    return opti, []
+
+
+def solo_stand(route, N):
+    import casadi as cs
+    import casadyn
+
+    robot = casadyn.Robot(SOLO, floating_base=True)
+    nq, nv, T = robot.nq, robot.nv, 1.0
+    contacts = [f + ":3d" for f in FEET]
+    f = Casadyn(robot, route, [("forward_dynamics_contact", "fdc"), ("integrate", "integrate")],
+                {"contacts": contacts})
+    fdc, integrate = f["fdc"], f["integrate"]
+    legs = lambda hfe, kfe: np.array([0, hfe, kfe] * 2 + [0, -hfe, -kfe] * 2)  # noqa: E731
+    crouch, stand = legs(1.2, -2.4), legs(0.8, -1.6)
+
+    def standing_on_ground(joints):  # the base height that puts the feet at z = 0
+        q = np.concatenate([[0, 0, 0, 0, 0, 0, 1], joints])
+        z = min(np.array(robot.evaluate("pose:" + foot, q)).reshape(4, 4, order="F")[2, 3]
+                for foot in FEET)
+        return np.concatenate([[0, 0, -z, 0, 0, 0, 1], joints])
+
+    q_start, q_stand = standing_on_ground(crouch), standing_on_ground(stand)
+    dt, mu = T / N, 0.7
+    opti = cs.Opti()
+    Q, V, U = opti.variable(nq, N + 1), opti.variable(nv, N + 1), opti.variable(nv - 6, N)
+    q, v, u = cs.MX.sym("q", nq), cs.MX.sym("v", nv), cs.MX.sym("u", nv - 6)
+    a, lam = fdc(q, v, cs.vertcat(cs.MX(6, 1), u))
+    v_next = v + dt * a
+    step = cs.Function("step", [q, v, u], [integrate(q, v_next * dt), v_next, lam]).map(N)
+    Q_next, V_next, LAM = step(Q[:, :N], V[:, :N], U)
+    opti.subject_to(Q[:, 1:] == Q_next)
+    opti.subject_to(V[:, 1:] == V_next)
+    opti.minimize(cs.sumsqr(U) * dt)
+    opti.subject_to(Q[:, 0] == q_start)
+    opti.subject_to(V[:, 0] == 0)
+    opti.subject_to(V[:, N] == 0)
+    opti.subject_to(Q[2, N] == q_stand[2])
+    opti.subject_to(Q[3:7, N] == q_stand[3:7])
+    for k in range(4):
+        fx, fy, fz = LAM[3 * k, :], LAM[3 * k + 1, :], LAM[3 * k + 2, :]
+        opti.subject_to(fz >= 0)
+        opti.subject_to(opti.bounded(-mu * fz, fx, mu * fz))
+        opti.subject_to(opti.bounded(-mu * fz, fy, mu * fz))
+    effort = np.array([j["effort"] for j in robot.joints[1:]])
+    for i in range(nv - 6):
+        opti.subject_to(opti.bounded(-effort[i], U[i, :], effort[i]))
+    opti.set_initial(Q, np.linspace(q_start, q_stand, N + 1).T)
+    return opti, []
+
+
+PROBLEMS = {"ur5_p2p": ur5_p2p, "panda_reach": panda_reach, "solo_stand": solo_stand}
+
+
+# --------------------------------------------------------------------------- one row
+def nlp_seconds(stats):
+    return sum(v for k, v in stats.items() if k.startswith("t_wall_nlp_"))
+
+
+def row(problem, route, hessian, N):
+    start = time.perf_counter()
+    opti, keep = PROBLEMS[problem](route, N)
+    ipopt = {"print_level": 0, "sb": "yes", "max_iter": 1000, "hessian_approximation": hessian}
+    options = {"print_time": False, "expand": route in ("sx_expand", "sx_jit")}
+    if route == "sx_jit":
+        options.update({"jit": True, "compiler": "shell",
+                        "jit_options": {"flags": ["-O1"], "verbose": False}})
+    opti.solver("ipopt", options, ipopt)
+    setup = time.perf_counter() - start
+    out = {"problem": problem, "route": route, "hessian": hessian, "N": N, "setup_s": setup}
+    start = time.perf_counter()
+    sol = opti.solve_limited()
+    out["first_solve_s"] = time.perf_counter() - start
+    stats = opti.stats()
+    out.update({"iterations": stats["iter_count"], "status": stats["return_status"],
+                "cost": float(opti.debug.value(opti.f)),
+                "first_nlp_s": nlp_seconds(stats)})
+    start = time.perf_counter()
+    opti.solve_limited()
+    out["warm_solve_s"] = time.perf_counter() - start
+    stats = opti.stats()
+    out.update({"warm_iterations": stats["iter_count"], "warm_nlp_s": nlp_seconds(stats),
+                "warm_cost": float(opti.debug.value(opti.f))})
+    out["time_to_first_solution_s"] = out["setup_s"] + out["first_solve_s"]
+    del sol, keep
+    return out
+
+
+# --------------------------------------------------------------------------- the run
+def run_all(out_path, timeout, only=None):
+    results = json.loads(Path(out_path).read_text()) if Path(out_path).exists() else {"rows": []}
+    done = {(r["problem"], r["route"], r["hessian"], r["N"]) for r in results["rows"]}
+    for key in ROWS:
+        if only and key[0] not in only:
+            continue
+        if key in done:
+            continue
+        print("row", *key, flush=True)
+        start = time.perf_counter()
+        try:
+            p = subprocess.run([sys.executable, __file__, "--row", *map(str, key)],
+                               capture_output=True, text=True, timeout=timeout)
+            if p.returncode == 0:
+                r = json.loads(p.stdout.strip().splitlines()[-1])
+            else:
+                r = dict(zip(("problem", "route", "hessian", "N"), key),
+                         status="failed: " + (p.stderr.strip().splitlines() or ["?"])[-1][:300])
+        except subprocess.TimeoutExpired:
+            r = dict(zip(("problem", "route", "hessian", "N"), key),
+                     status=f"did not finish in {timeout} s")
+        r["wall_s"] = time.perf_counter() - start
+        r["load_average"] = os.getloadavg()[0]
+        print(json.dumps(r), flush=True)
+        results["rows"].append(r)
+        results["machine"] = f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores"
+        results["date"] = time.strftime("%Y-%m-%d")
+        results["commit"] = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short",
+                                            "HEAD"], capture_output=True, text=True).stdout.strip()
+        Path(out_path).write_text(json.dumps(results, indent=1) + "\n")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--row", nargs=4, metavar=("PROBLEM", "ROUTE", "HESSIAN", "N"))
+    ap.add_argument("--out", help="results JSON (rows already in it are kept)")
+    ap.add_argument("--only", nargs="*", help="problems to run")
+    ap.add_argument("--timeout", type=float, default=900, help="seconds per row")
+    ap.add_argument("--render", help="write docs/benchmarks/ocp.md and ocp.png from this JSON")
+    args = ap.parse_args()
+    if args.row:
+        p, r, h, n = args.row
+        print(json.dumps(row(p, r, h, int(n))))
+    elif args.out:
+        run_all(args.out, args.timeout, args.only)
+    elif args.render:
+        import render_ocp
+
+        render_ocp.render(Path(args.render))
+    else:
+        ap.error("--row, --out or --render")
+
+
+if __name__ == "__main__":
+    main()
