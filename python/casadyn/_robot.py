@@ -496,7 +496,7 @@ class Robot:
                  friction_parameters: bool = False,
                  march: Optional[str] = None,
                  derivative_symbols: bool = True,
-                 max_second_order_nodes: int = 1_000_000) -> GeneratedFunctions:
+                 max_second_order_nodes: int = 3_000_000) -> GeneratedFunctions:
         """`casadyn generate` in-process (the library's casadyn::generate, not the CLI):
         writes manifest.json, <robot>.c/.h, lib<robot>.so (compile) and <symbol>.casadi into
         out_dir, with the CLI's options: functions (names, any spelling; None: the default
@@ -529,8 +529,8 @@ class Robot:
         out = Path(out_dir)
         result = self._core.generate(
             os.fspath(out), list(functions or []), list(frames or []), bool(derivatives),
-            bool(derivative_symbols), int(max_second_order_nodes), derivatives_method, bool(compile), cflags or "", cflags is not None, march or "",
-            prefix or "",
+            bool(derivative_symbols), int(max_second_order_nodes), derivatives_method,
+            bool(compile), cflags or "", cflags is not None, march or "", prefix or "",
             bool(cse), int(max_instructions), int(jobs), _core_options(options))
         manifest = json.loads((out / "manifest.json").read_text())
         library = out / manifest["library"] if manifest.get("library") else None
