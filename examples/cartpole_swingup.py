@@ -5,12 +5,18 @@ at rest at x = 0 after 3 s; the only actuator is the force on the cart (|u| <= t
 limit), the cart stays on its rail (the slider's limits), cost the sum of u^2 dt. Dynamics
 x' = (v, forward_dynamics(q, v, [u, 0])), one RK4 step per interval (multiple shooting).
 
-    python examples/cartpole_swingup.py                # 60 intervals
+By default the dynamics are casadyn's compiled code (robot.generate: a casadi.external whose
+derivatives, to second order, come from the same library); --symbolic uses the SX function
+robot.function("forward_dynamics") instead, differentiated by CasADi.
+
+    python examples/cartpole_swingup.py                # 60 intervals, compiled
+    python examples/cartpole_swingup.py --symbolic     # the same on the SX function
     python examples/cartpole_swingup.py --quick        # 20 intervals (CI)
 
 Prints the solve time and IPOPT's iterations; saves the plot (--plot, default cartpole_swingup.png).
 """
 import argparse
+import tempfile
 import time
 from pathlib import Path
 
@@ -33,6 +39,10 @@ def main():
     p.add_argument("--urdf", default=str(URDF))
     p.add_argument("--duration", type=float, default=3.0)
     p.add_argument("--plot", default="cartpole_swingup.png")
+    p.add_argument("--symbolic", action="store_true",
+                   help="the SX function instead of the compiled library")
+    p.add_argument("--out", default=str(Path(tempfile.gettempdir()) / "casadyn-cartpole"),
+                   help="folder of the generated library (reused while up to date)")
     args = p.parse_args()
     N = 20 if args.quick else args.intervals
     if N < 1:
@@ -41,10 +51,13 @@ def main():
     robot = casadyn.Robot(args.urdf)
     assert robot.nq == robot.nv == 2, "the cart-pole: a slider then a hinge"
     slider = robot.joints[0]
-    fd = robot.function("forward_dynamics")  # a = fd(q, v, tau)
+    if args.symbolic:
+        fd = robot.function("forward_dynamics")  # a = fd(q, v, tau), SX
+    else:
+        fd = robot.generate(args.out, functions=["forward_dynamics"])["forward_dynamics"]
 
     # one RK4 step of x = (q, v) under the cart force u
-    x, u, h = cs.SX.sym("x", 4), cs.SX.sym("u"), cs.SX.sym("h")
+    x, u, h = cs.MX.sym("x", 4), cs.MX.sym("u"), cs.MX.sym("h")
 
     def rhs(x):
         return cs.vertcat(x[2:], fd(x[:2], x[2:], cs.vertcat(u, 0)))
@@ -73,7 +86,8 @@ def main():
     wall = time.perf_counter() - start
     stats = sol.stats()
     functions = sum(v for k, v in stats.items() if k.startswith("t_wall_nlp_"))
-    print(f"cartpole_swingup: {N} intervals, solve {wall:.3f} s "
+    route = "symbolic" if args.symbolic else "compiled"
+    print(f"cartpole_swingup ({route}): {N} intervals, solve {wall:.3f} s "
           f"(IPOPT {stats['t_wall_total']:.3f} s, {functions:.3f} s of it in the NLP's functions), "
           f"{stats['iter_count']} iterations, {stats['return_status']}, "
           f"cost {sol.value(opti.f):.6f}")

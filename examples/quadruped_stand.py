@@ -1,24 +1,30 @@
 """Solo12 rising from a crouch with its feet on the ground: casadi.Opti + IPOPT on casadyn's
 floating-base forward dynamics with external forces (forward_dynamics_fext).
 
-What it models, honestly: casadyn has no contact dynamics yet. The four feet are held by point
-forces, decision variables in world axes at each foot (FL_FOOT ... frames), passed to the
-dynamics as f_ext on the lower legs; the feet are held in place by constraints on their
-positions at every knot, the forces kept in a friction pyramid (mu = 0.7, normal force >= 0).
-No impacts, no slipping, no complementarity: the feet never leave the ground. The base
-(floating joint, quaternion) rises by --rise metres in --duration seconds, starting and ending
-at rest. The cost is the joint torques squared only, so the answer stretches the legs on the
-way (the base rises above its goal, where the legs hold it with less torque, and comes back).
-Time stepping: semi-implicit Euler, v' = v + dt a, q' = integrate(q, dt v') (casadyn's
+What it models: the four feet are held by point forces, decision variables in world axes at
+each foot (FL_FOOT ... frames), passed to the dynamics as f_ext on the lower legs; the feet are
+held in place by constraints on their positions at every knot, the forces kept in a friction
+pyramid (mu = 0.7, normal force >= 0). No impacts, no slipping, no complementarity: the feet
+never leave the ground. (casadyn's forward_dynamics_contact would instead give the forces of
+rigid contacts from the state and torques; here they are the optimiser's.) The base (floating
+joint, quaternion) rises by --rise metres in --duration seconds, starting and ending at rest.
+The cost is the joint torques squared only, so the answer stretches the legs on the way (the
+base rises above its goal, where the legs hold it with less torque, and comes back). Time
+stepping: semi-implicit Euler, v' = v + dt a, q' = integrate(q, dt v') (casadyn's
 `integrate`: the quaternion on the manifold).
 
-    python examples/quadruped_stand.py            # 40 intervals
-    python examples/quadruped_stand.py --quick    # 10 intervals (CI)
+By default every casadyn function is compiled (robot.generate: casadi.external objects whose
+derivatives to second order come from the same library); --symbolic uses the SX functions.
+
+    python examples/quadruped_stand.py               # 40 intervals, compiled
+    python examples/quadruped_stand.py --symbolic    # the same on the SX functions
+    python examples/quadruped_stand.py --quick       # 10 intervals (CI)
 
 Prints the solve time and IPOPT's iterations; saves the plot (--plot, default quadruped_stand.png).
 """
 import argparse
 import sysconfig
+import tempfile
 import time
 from pathlib import Path
 
@@ -47,6 +53,10 @@ def main():
     p.add_argument("--duration", type=float, default=1.0)
     p.add_argument("--rise", type=float, default=0.05)
     p.add_argument("--plot", default="quadruped_stand.png")
+    p.add_argument("--symbolic", action="store_true",
+                   help="the SX functions instead of the compiled library")
+    p.add_argument("--out", default=str(Path(tempfile.gettempdir()) / "casadyn-solo12"),
+                   help="folder of the generated library (reused while up to date)")
     args = p.parse_args()
     N = 10 if args.quick else args.intervals
     if N < 1:
@@ -56,19 +66,26 @@ def main():
     nq, nv, nb = robot.nq, robot.nv, robot.nb
     frames = {f["name"]: f for f in robot.frames}
     feet = [frames[name] for name in FEET]
-    fd = robot.function("forward_dynamics_fext")  # a = fd(q, v, tau, f_ext)
-    integrate = robot.function("integrate")  # q_next = integrate(q, dv)
-    foot_pose = [robot.function(f"pose:{f['name']}") for f in feet]
-    body_pose = [robot.function(f"pose:{robot.bodies[f['body']]['name']}") for f in feet]
+    # a = fd(q, v, tau, f_ext), q_next = integrate(q, dv), the feet's and lower legs' poses
+    names = (["forward_dynamics_fext", "integrate"] + [f"pose:{f['name']}" for f in feet] +
+             [f"pose:{robot.bodies[f['body']]['name']}" for f in feet])
+    if args.symbolic:
+        functions = [robot.function(name) for name in names]
+    else:
+        lib = robot.generate(args.out, functions=names)
+        functions = [lib[name.replace(":", "_")] for name in names]
+    fd, integrate = functions[:2]
+    foot_pose, body_pose = functions[2:2 + len(feet)], functions[2 + len(feet):]
 
     # f_ext (6 x nb, [f; n] in each body's frame about its origin) from world forces at the feet
-    q, forces = cs.SX.sym("q", nq), cs.SX.sym("F", 3, len(feet))
-    columns = [cs.SX.zeros(6, 1) for _ in range(nb)]
+    q, forces = cs.MX.sym("q", nq), cs.MX.sym("F", 3, len(feet))
+    columns = [cs.MX.zeros(6, 1) for _ in range(nb)]
     for k, foot in enumerate(feet):
-        f_body = cs.mtimes(body_pose[k](q)[:3, :3].T, forces[:, k])
+        f_body = cs.mtimes(cs.densify(body_pose[k](q))[:3, :3].T, forces[:, k])
         columns[foot["body"]] += cs.vertcat(f_body, cs.cross(cs.DM(foot["xyz"]), f_body))
     f_ext = cs.Function("f_ext", [q, forces], [cs.horzcat(*columns)])
-    feet_at = cs.Function("feet_at", [q], [cs.horzcat(*[T(q)[:3, 3] for T in foot_pose])])
+    feet_at = cs.Function("feet_at", [q],
+                          [cs.horzcat(*[cs.densify(T(q))[:3, 3] for T in foot_pose])])
 
     q0 = np.concatenate([[0, 0, 0.2, 0, 0, 0, 1], Q_LEGS])
     feet0 = feet_at(q0).full()
@@ -107,7 +124,8 @@ def main():
     wall = time.perf_counter() - start
     stats = sol.stats()
     functions = sum(v for k, v in stats.items() if k.startswith("t_wall_nlp_"))
-    print(f"quadruped_stand: {N} intervals, solve {wall:.3f} s "
+    route = "symbolic" if args.symbolic else "compiled"
+    print(f"quadruped_stand ({route}): {N} intervals, solve {wall:.3f} s "
           f"(IPOPT {stats['t_wall_total']:.3f} s, {functions:.3f} s of it in the NLP's functions), "
           f"{stats['iter_count']} iterations, {stats['return_status']}, "
           f"cost {sol.value(opti.f):.6f}")

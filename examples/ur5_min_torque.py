@@ -6,13 +6,19 @@ the sum of (|tau|^2 + |v|^2) dt, torques within the URDF's effort limits, q with
 limits, at rest at both ends. There is no collision model: the least-torque answer lifts the
 arm upright and folds the elbow on the way, where gravity costs least.
 
-    python examples/ur5_min_torque.py                      # 50 intervals, casadyn
+    python examples/ur5_min_torque.py                      # 50 intervals, casadyn compiled
+    python examples/ur5_min_torque.py --symbolic           # casadyn's SX function instead
     python examples/ur5_min_torque.py --backend urdf2casadi # the same problem on urdf2casadi's RNEA
     python examples/ur5_min_torque.py --quick              # 10 intervals (CI)
+
+casadyn's default route is its compiled code: robot.generate() writes and compiles the library,
+and the casadi.external it returns carries its derivatives to second order (the library's
+jac_, adj1_ and jac_adj1_ symbols), so IPOPT's exact Hessian runs compiled code too.
 
 Prints the solve time and IPOPT's iterations; saves the plot (--plot, default ur5_min_torque.png).
 """
 import argparse
+import tempfile
 import time
 from pathlib import Path
 
@@ -28,8 +34,9 @@ ROOT, TIP = "base_link", "tool0"
 VELOCITY_WEIGHT = 1.0  # (N m s / rad)^2
 
 
-def inverse_dynamics(backend, urdf):
-    """tau = ID(q, v, a), the joint limits and efforts, from casadyn or from urdf2casadi."""
+def inverse_dynamics(backend, urdf, symbolic=False, out=None):
+    """tau = ID(q, v, a), the joint limits and efforts, from casadyn (compiled, or its SX
+    function where symbolic) or from urdf2casadi."""
     if backend == "casadyn":
         import casadyn
 
@@ -37,7 +44,10 @@ def inverse_dynamics(backend, urdf):
         lower = np.array([j["lower"] for j in robot.joints])
         upper = np.array([j["upper"] for j in robot.joints])
         effort = np.array([j["effort"] for j in robot.joints])
-        return robot.function("inverse_dynamics"), lower, upper, effort
+        if symbolic:
+            return robot.function("inverse_dynamics"), lower, upper, effort
+        lib = robot.generate(out, functions=["inverse_dynamics"])
+        return lib["inverse_dynamics"], lower, upper, effort
     from urdf2casadi import urdfparser
 
     parser = urdfparser.URDFparser({"jit": False})  # SX like casadyn's: the same kind of function
@@ -56,12 +66,16 @@ def main():
     p.add_argument("--urdf", default=str(URDF))
     p.add_argument("--duration", type=float, default=2.0)
     p.add_argument("--plot", default="ur5_min_torque.png")
+    p.add_argument("--symbolic", action="store_true",
+                   help="casadyn's SX function instead of its compiled library")
+    p.add_argument("--out", default=str(Path(tempfile.gettempdir()) / "casadyn-ur5"),
+                   help="folder of the generated library (reused while up to date)")
     args = p.parse_args()
     N = 10 if args.quick else args.intervals
     if N < 1:
         p.error("--intervals must be at least 1")
 
-    ID, lower, upper, effort = inverse_dynamics(args.backend, args.urdf)
+    ID, lower, upper, effort = inverse_dynamics(args.backend, args.urdf, args.symbolic, args.out)
     n = ID.size1_in(0)
     dt = args.duration / N
     q_start = np.zeros(n)
@@ -90,7 +104,9 @@ def main():
     wall = time.perf_counter() - start
     stats = sol.stats()
     functions = sum(v for k, v in stats.items() if k.startswith("t_wall_nlp_"))
-    print(f"ur5_min_torque ({args.backend}): {N} intervals, solve {wall:.3f} s "
+    route = args.backend + (" symbolic" if args.symbolic else
+                            " compiled" if args.backend == "casadyn" else "")
+    print(f"ur5_min_torque ({route}): {N} intervals, solve {wall:.3f} s "
           f"(IPOPT {stats['t_wall_total']:.3f} s, {functions:.3f} s of it in the NLP's functions), "
           f"{stats['iter_count']} iterations, {stats['return_status']}, "
           f"cost {sol.value(opti.f):.6f}")
@@ -102,7 +118,7 @@ def main():
     ax_tau.step(t[:N], np.atleast_2d(sol.value(tau)).T, where="post")
     ax_tau.set_ylabel("tau [N m]")
     ax_tau.set_xlabel("t [s]")
-    ax_q.set_title(f"UR5 point to point, least torque ({args.backend}, {N} intervals)")
+    ax_q.set_title(f"UR5 point to point, least torque ({route}, {N} intervals)")
     fig.tight_layout()
     fig.savefig(args.plot)
     print(f"plot: {args.plot}")

@@ -21,10 +21,10 @@ Problems (fixed here, posed as a user would; not tuned to any route):
   panda_reach   Panda (example-robot-data, fingers locked) reaching a point 0.2 m off its start
                 in each axis in 1.5 s with its hand's orientation within 0.1 rad (pose:panda_hand
                 in the NLP), RK4 on forward dynamics, least torque, at rest at the end
-  solo_stand    Solo12 (floating) from a crouch to standing in 1 s on four point contacts
-                (forward_dynamics_contact: a, lambda), semi-implicit Euler with `integrate`,
-                least joint torque, lambda_z >= 0 and a friction pyramid mu = 0.7, final base
-                height and orientation, at rest at the end
+  solo_stand    Solo12 (floating) rising 5 cm from a crouch in 1 s (examples/quadruped_stand.py):
+                the feet's forces decision variables in a friction pyramid (mu = 0.7), passed to
+                forward_dynamics_fext, the feet's positions held (pose:FOOT), semi-implicit
+                Euler with `integrate`, least joint torque, at rest at both ends
 
     .venv/bin/python bench/ocp/bench_ocp.py --out docs/benchmarks/results/ocp.json [--timeout S]
     .venv/bin/python bench/ocp/bench_ocp.py --row PROBLEM ROUTE HESSIAN N   # one row, JSON
@@ -57,15 +57,19 @@ SOLO = robot_data.robot_data("solo_description/robots/solo12.urdf")
 PANDA_LOCK = {"panda_finger_joint1": 0.0, "panda_finger_joint2": 0.0}
 FEET = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
 
-# The rows of the run: (problem, route, hessian, N)
-ROWS = [(p, r, h, n)
-        for p, n in [("ur5_p2p", 40), ("ur5_p2p", 100)]
-        for h in ["exact", "limited-memory"]
-        for r in ["compiled", "sx", "sx_expand", "sx_jit", "urdf2casadi", "pinocchio"]
-        if not (r == "pinocchio" and h == "exact")] + \
-       [(p, r, "exact", 40) for p in ["panda_reach", "solo_stand"]
-        for r in ["compiled", "sx", "sx_expand", "sx_jit"]] + \
-       [("panda_reach", "urdf2casadi", "exact", 40)]
+# The rows of the run: (problem, route, hessian, N). urdf2casadi jit-compiles for minutes
+# (fixed-base chains only: not Solo12; on the Panda its chain panda_link0 -> panda_hand would
+# drop the fingers' inertia, another model); the NLP jit once, on the smallest problem.
+ROWS = ([("ur5_p2p", r, "exact", 40)
+         for r in ["compiled", "sx", "sx_expand", "sx_jit", "urdf2casadi"]] +
+        [("ur5_p2p", r, "limited-memory", 40)
+         for r in ["compiled", "sx", "sx_expand", "urdf2casadi", "pinocchio"]] +
+        [("ur5_p2p", r, "exact", 100) for r in ["compiled", "sx", "sx_expand"]] +
+        [("ur5_p2p", r, "limited-memory", 100)
+         for r in ["compiled", "sx", "sx_expand", "pinocchio"]] +
+        [(p, r, "exact", 40) for p in ["panda_reach", "solo_stand"]
+         for r in ["compiled", "sx", "sx_expand"]])
+JIT_TIMEOUT = 600  # seconds for the sx_jit row
 
 
 # --------------------------------------------------------------------------- dynamics providers
@@ -249,50 +253,57 @@ def panda_reach(route, N):
 
 
 def solo_stand(route, N):
+    """examples/quadruped_stand.py's problem: the feet held by point forces (decision variables,
+    world axes, friction pyramid mu = 0.7) passed to forward_dynamics_fext, the feet's positions
+    fixed, the base rising 5 cm in 1 s from a crouch, at rest at both ends, least joint torque."""
     import casadi as cs
     import casadyn
 
     robot = casadyn.Robot(SOLO, floating_base=True)
-    nq, nv, T = robot.nq, robot.nv, 1.0
-    contacts = [f + ":3d" for f in FEET]
-    f = Casadyn(robot, route, [("forward_dynamics_contact", "fdc"), ("integrate", "integrate")],
-                {"contacts": contacts})
-    fdc, integrate = f["fdc"], f["integrate"]
-    legs = lambda hfe, kfe: np.array([0, hfe, kfe] * 2 + [0, -hfe, -kfe] * 2)  # noqa: E731
-    crouch, stand = legs(1.2, -2.4), legs(0.8, -1.6)
-
-    def standing_on_ground(joints):  # the base height that puts the feet at z = 0
-        q = np.concatenate([[0, 0, 0, 0, 0, 0, 1], joints])
-        z = min(np.array(robot.evaluate("pose:" + foot, q)).reshape(4, 4, order="F")[2, 3]
-                for foot in FEET)
-        return np.concatenate([[0, 0, -z, 0, 0, 0, 1], joints])
-
-    q_start, q_stand = standing_on_ground(crouch), standing_on_ground(stand)
-    dt, mu = T / N, 0.7
+    nq, nv, nb, T, mu = robot.nq, robot.nv, robot.nb, 1.0, 0.7
+    frames = {f["name"]: f for f in robot.frames}
+    feet = [frames[name] for name in FEET]
+    names = (["forward_dynamics_fext", "integrate"] + [f"pose:{f['name']}" for f in feet] +
+             [f"pose:{robot.bodies[f['body']]['name']}" for f in feet])
+    f = Casadyn(robot, route, [(name, name) for name in names])
+    fd, integrate = f["forward_dynamics_fext"], f["integrate"]
+    foot_pose = [f[f"pose:{g['name']}"] for g in feet]
+    body_pose = [f[f"pose:{robot.bodies[g['body']]['name']}"] for g in feet]
+    q, forces = cs.MX.sym("q", nq), cs.MX.sym("F", 3, len(feet))
+    columns = [cs.MX.zeros(6, 1) for _ in range(nb)]
+    for k, foot in enumerate(feet):
+        f_body = cs.mtimes(cs.densify(body_pose[k](q))[:3, :3].T, forces[:, k])
+        columns[foot["body"]] += cs.vertcat(f_body, cs.cross(cs.DM(foot["xyz"]), f_body))
+    f_ext = cs.Function("f_ext", [q, forces], [cs.horzcat(*columns)])
+    feet_at = cs.Function("feet_at", [q],
+                          [cs.horzcat(*[cs.densify(P(q))[:3, 3] for P in foot_pose])])
+    q0 = np.concatenate([[0, 0, 0.2, 0, 0, 0, 1], [0, 1.0, -2.0] * 2 + [0, -1.0, 2.0] * 2])
+    feet0 = feet_at(q0).full()
+    dt = T / N
     opti = cs.Opti()
-    Q, V, U = opti.variable(nq, N + 1), opti.variable(nv, N + 1), opti.variable(nv - 6, N)
-    q, v, u = cs.MX.sym("q", nq), cs.MX.sym("v", nv), cs.MX.sym("u", nv - 6)
-    a, lam = fdc(q, v, cs.vertcat(cs.MX(6, 1), u))
+    Q, V = opti.variable(nq, N + 1), opti.variable(nv, N + 1)
+    U, F = opti.variable(nv - 6, N), opti.variable(3 * len(feet), N)
+    v, u, fk = cs.MX.sym("v", nv), cs.MX.sym("u", nv - 6), cs.MX.sym("f", 3 * len(feet))
+    a = fd(q, v, cs.vertcat(cs.MX(6, 1), u), f_ext(q, cs.reshape(fk, 3, len(feet))))
     v_next = v + dt * a
-    step = cs.Function("step", [q, v, u], [integrate(q, v_next * dt), v_next, lam]).map(N)
-    Q_next, V_next, LAM = step(Q[:, :N], V[:, :N], U)
+    step = cs.Function("step", [q, v, u, fk], [integrate(q, dt * v_next), v_next]).map(N)
+    Q_next, V_next = step(Q[:, :N], V[:, :N], U, F)
     opti.subject_to(Q[:, 1:] == Q_next)
     opti.subject_to(V[:, 1:] == V_next)
-    opti.minimize(cs.sumsqr(U) * dt)
-    opti.subject_to(Q[:, 0] == q_start)
+    opti.subject_to(Q[:, 0] == q0)
     opti.subject_to(V[:, 0] == 0)
     opti.subject_to(V[:, N] == 0)
-    opti.subject_to(Q[2, N] == q_stand[2])
-    opti.subject_to(Q[3:7, N] == q_stand[3:7])
-    for k in range(4):
-        fx, fy, fz = LAM[3 * k, :], LAM[3 * k + 1, :], LAM[3 * k + 2, :]
+    opti.subject_to(Q[:7, N] == np.array([0, 0, 0.25, 0, 0, 0, 1]))
+    opti.subject_to(feet_at.map(N)(Q[:, 1:]) == np.tile(feet0, (1, N)))
+    for k in range(len(feet)):
+        fx, fy, fz = F[3 * k, :], F[3 * k + 1, :], F[3 * k + 2, :]
         opti.subject_to(fz >= 0)
         opti.subject_to(opti.bounded(-mu * fz, fx, mu * fz))
         opti.subject_to(opti.bounded(-mu * fz, fy, mu * fz))
-    effort = np.array([j["effort"] for j in robot.joints[1:]])
-    for i in range(nv - 6):
-        opti.subject_to(opti.bounded(-effort[i], U[i, :], effort[i]))
-    opti.set_initial(Q, np.linspace(q_start, q_stand, N + 1).T)
+    opti.minimize(cs.sumsqr(U) * dt)
+    weight = 9.81 * sum(b["mass"] for b in robot.bodies)
+    opti.set_initial(Q, np.tile(q0, (N + 1, 1)).T)
+    opti.set_initial(F, np.tile([0, 0, weight / len(feet)] * len(feet), (N, 1)).T)
     return opti, []
 
 
@@ -345,16 +356,25 @@ def run_all(out_path, timeout, only=None):
         print("row", *key, flush=True)
         start = time.perf_counter()
         try:
-            p = subprocess.run([sys.executable, __file__, "--row", *map(str, key)],
-                               capture_output=True, text=True, timeout=timeout)
+            limit = min(timeout, JIT_TIMEOUT) if key[1] == "sx_jit" else timeout
+            # its own process group: a timeout ends the compilers it started too
+            p = subprocess.Popen([sys.executable, __file__, "--row", *map(str, key)],
+                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                 start_new_session=True)
+            try:
+                stdout, stderr = p.communicate(timeout=limit)
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, 9)
+                p.communicate()
+                raise
             if p.returncode == 0:
-                r = json.loads(p.stdout.strip().splitlines()[-1])
+                r = json.loads(stdout.strip().splitlines()[-1])
             else:
                 r = dict(zip(("problem", "route", "hessian", "N"), key),
-                         status="failed: " + (p.stderr.strip().splitlines() or ["?"])[-1][:300])
+                         status="failed: " + (stderr.strip().splitlines() or ["?"])[-1][:300])
         except subprocess.TimeoutExpired:
             r = dict(zip(("problem", "route", "hessian", "N"), key),
-                     status=f"did not finish in {timeout} s")
+                     status=f"did not finish in {limit:.0f} s")
         r["wall_s"] = time.perf_counter() - start
         r["load_average"] = os.getloadavg()[0]
         print(json.dumps(r), flush=True)

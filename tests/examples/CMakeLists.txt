@@ -4,7 +4,7 @@ foreach(example IN ITEMS cartpole_swingup quadruped_stand)
   add_test(NAME example_${example}
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/${example}.py --quick
             --plot ${CMAKE_CURRENT_BINARY_DIR}/${example}.png)
-  set_tests_properties(example_${example} PROPERTIES TIMEOUT 120
+  set_tests_properties(example_${example} PROPERTIES TIMEOUT 300
     PASS_REGULAR_EXPRESSION "Solve_Succeeded.*plot: ")
 endforeach()
 # The UR5 example on casadyn and on urdf2casadi's functions: each solves and saves its plot, and

@@ -233,3 +233,15 @@ def test_cli_no_derivative_symbols(tmp_path):
     manifest = json.loads((tmp_path / "manifest.json").read_text())
     assert manifest["derivative_symbols"] is False
     assert manifest["functions"][0]["derivative_symbols"] == []
+
+
+def test_the_pages_python_snippet_runs(tmp_path):
+    """docs/derivative_symbols.md's Python snippet, run as written (in a copy of the paths it
+    names, so that its out/ folder lands in tmp_path)."""
+    page = (ROOT / "docs/derivative_symbols.md").read_text()
+    snippet = page.split("```python\n", 1)[1].split("```", 1)[0]
+    (tmp_path / "models").symlink_to(ROOT / "models")
+    r = subprocess.run([os.sys.executable, "-c", snippet], cwd=tmp_path, capture_output=True,
+                       text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "(6, 6)"
