@@ -245,3 +245,14 @@ def test_the_pages_python_snippet_runs(tmp_path):
                        text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "(6, 6)"
+
+
+def test_the_readmes_optimiser_snippet_runs(tmp_path):
+    """The README's quick start of a compiled function inside Opti, run as written."""
+    blocks = (ROOT / "README.md").read_text().split("```python\n")[1:]
+    snippet = [b.split("```", 1)[0] for b in blocks if "opti.solve()" in b][0]
+    (tmp_path / "models").symlink_to(ROOT / "models")
+    r = subprocess.run([os.sys.executable, "-c", snippet], cwd=tmp_path, capture_output=True,
+                       text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "Solve_Succeeded"
