@@ -80,6 +80,7 @@ add_library(casadyn
   src/codegen/process.cpp
   src/codegen/sha256.cpp
   src/symbolic/dynamics.cpp
+  src/symbolic/code_size.cpp
   src/symbolic/derivative_symbols.cpp
   src/symbolic/instantiate_sx.cpp
   src/symbolic/version.cpp)

@@ -39,4 +39,7 @@ cc -shared -fPIC -O2 -o "$build/no_deepbind.so" scripts/sanitize/no_deepbind.c -
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:verify_asan_link_order=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export LD_PRELOAD="$PWD/$build/no_deepbind.so${LD_PRELOAD:+:$LD_PRELOAD}"
-ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -E '^install_consumer$' "$@"
+# Left out: the install test, and the tests that run only the Python package (.venv's, not
+# built with the sanitizers): the derivative symbols' and the optimisation examples'.
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" \
+  -E '^(install_consumer|python_derivative_symbols|example_(cartpole_swingup|quadruped_stand|ur5_min_torque))$' "$@"

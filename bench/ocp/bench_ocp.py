@@ -25,6 +25,10 @@ Problems (fixed here, posed as a user would; not tuned to any route):
                 the feet's forces decision variables in a friction pyramid (mu = 0.7), passed to
                 forward_dynamics_fext, the feet's positions held (pose:FOOT), semi-implicit
                 Euler with `integrate`, least joint torque, at rest at both ends
+  talos_squat   Talos (floating, 38 DOF) lowering its base 5 cm in 1 s, both soles held by 6-D
+                wrenches (decision variables, friction pyramid, centre of pressure in the sole)
+                on forward_dynamics_fext, the soles' poses held; limited-memory Hessian (its
+                forward dynamics' second order is over generate's default limit)
 
     .venv/bin/python bench/ocp/bench_ocp.py --out docs/benchmarks/results/ocp.json [--timeout S]
     .venv/bin/python bench/ocp/bench_ocp.py --row PROBLEM ROUTE HESSIAN N   # one row, JSON
@@ -54,6 +58,7 @@ import robot_data  # noqa: E402
 UR5 = ROOT / "models/paper/ur5_mod.urdf"
 PANDA = robot_data.robot_data("panda_description/urdf/panda.urdf")
 SOLO = robot_data.robot_data("solo_description/robots/solo12.urdf")
+TALOS = robot_data.robot_data("talos_data/robots/talos_reduced.urdf")
 PANDA_LOCK = {"panda_finger_joint1": 0.0, "panda_finger_joint2": 0.0}
 FEET = ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]
 
@@ -68,7 +73,8 @@ ROWS = ([("ur5_p2p", r, "exact", 40)
         [("ur5_p2p", r, "limited-memory", 100)
          for r in ["compiled", "sx", "sx_expand", "pinocchio"]] +
         [(p, r, "exact", 40) for p in ["panda_reach", "solo_stand"]
-         for r in ["compiled", "sx", "sx_expand"]])
+         for r in ["compiled", "sx", "sx_expand"]] +
+        [("talos_squat", r, "limited-memory", 20) for r in ["compiled", "sx", "sx_expand"]])
 JIT_TIMEOUT = 600  # seconds for the sx_jit row
 
 
@@ -307,7 +313,86 @@ def solo_stand(route, N):
     return opti, []
 
 
-PROBLEMS = {"ur5_p2p": ur5_p2p, "panda_reach": panda_reach, "solo_stand": solo_stand}
+def talos_squat(route, N):
+    """Talos (floating, 38 DOF) lowering its base 5 cm in 1 s and coming to rest, both soles held
+    by 6-D wrenches (decision variables in the sole frames: normal force >= 0, friction pyramid
+    mu = 0.7, centre of pressure within 5 x 10 cm) passed to forward_dynamics_fext on the ankle
+    links, the soles' poses held (pose:left_sole_link, pose:right_sole_link), semi-implicit
+    Euler with `integrate`, least joint torque."""
+    import casadi as cs
+    import casadyn
+
+    robot = casadyn.Robot(TALOS, floating_base=True)
+    nq, nv, nb, T, mu = robot.nq, robot.nv, robot.nb, 1.0, 0.7
+    frames = {f["name"]: f for f in robot.frames}
+    soles = [frames["left_sole_link"], frames["right_sole_link"]]
+    names = (["forward_dynamics_fext", "integrate"] + [f"pose:{f['name']}" for f in soles])
+    f = Casadyn(robot, route, [(name, name) for name in names])
+    fd, integrate = f["forward_dynamics_fext"], f["integrate"]
+    sole_pose = [f[f"pose:{s['name']}"] for s in soles]
+    q, w = cs.MX.sym("q", nq), cs.MX.sym("w", 12)
+    columns = [cs.MX.zeros(6, 1) for _ in range(nb)]
+    for k, sole in enumerate(soles):  # the sole frames' axes are their bodies' (rpy 0)
+        force, moment = w[6 * k:6 * k + 3], w[6 * k + 3:6 * k + 6]
+        columns[sole["body"]] += cs.vertcat(force,
+                                            moment + cs.cross(cs.DM(sole["xyz"]), force))
+    f_ext = cs.Function("f_ext", [w], [cs.horzcat(*columns)])
+
+    def sole_error(q, reference):  # position, and the skew part of R0^T R
+        errors = []
+        for P, (p0, R0) in zip(sole_pose, reference):
+            T_ = cs.densify(P(q))
+            M = cs.mtimes(R0.T, T_[:3, :3])
+            errors += [T_[:3, 3] - p0, cs.vertcat(M[2, 1] - M[1, 2], M[0, 2] - M[2, 0],
+                                                  M[1, 0] - M[0, 1])]
+        return cs.vertcat(*errors)
+
+    joints = {j["name"]: j for j in robot.joints}
+    q0 = np.zeros(nq)
+    q0[6] = 1.0
+    for side in ("left", "right"):
+        for name, value in (("3", -0.4), ("4", 0.8), ("5", -0.4)):
+            q0[joints[f"leg_{side}_{name}_joint"]["idx_q"]] = value
+    z = min(np.array(robot.evaluate("pose:" + s["name"], q0)).reshape(4, 4, order="F")[2, 3]
+            for s in soles)
+    q0[2] = -z
+    reference = []
+    for s in soles:
+        T0 = np.array(robot.evaluate("pose:" + s["name"], q0)).reshape(4, 4, order="F")
+        reference.append((T0[:3, 3], T0[:3, :3]))
+    dt = T / N
+    opti = cs.Opti()
+    Q, V = opti.variable(nq, N + 1), opti.variable(nv, N + 1)
+    U, W = opti.variable(nv - 6, N), opti.variable(12, N)
+    v, u, wk = cs.MX.sym("v", nv), cs.MX.sym("u", nv - 6), cs.MX.sym("wk", 12)
+    a = fd(q, v, cs.vertcat(cs.MX(6, 1), u), f_ext(wk))
+    v_next = v + dt * a
+    step = cs.Function("step", [q, v, u, wk], [integrate(q, dt * v_next), v_next]).map(N)
+    Q_next, V_next = step(Q[:, :N], V[:, :N], U, W)
+    held = cs.Function("held", [q], [sole_error(q, reference)]).map(N)
+    opti.subject_to(Q[:, 1:] == Q_next)
+    opti.subject_to(V[:, 1:] == V_next)
+    opti.subject_to(held(Q[:, 1:]) == 0)
+    opti.subject_to(Q[:, 0] == q0)
+    opti.subject_to(V[:, 0] == 0)
+    opti.subject_to(V[:, N] == 0)
+    opti.subject_to(Q[2, N] == q0[2] - 0.05)
+    for k in range(2):
+        fx, fy, fz = W[6 * k, :], W[6 * k + 1, :], W[6 * k + 2, :]
+        nx, ny = W[6 * k + 3, :], W[6 * k + 4, :]
+        opti.subject_to(fz >= 0)
+        opti.subject_to(opti.bounded(-mu * fz, fx, mu * fz))
+        opti.subject_to(opti.bounded(-mu * fz, fy, mu * fz))
+        opti.subject_to(opti.bounded(-0.025 * fz, nx, 0.025 * fz))
+        opti.subject_to(opti.bounded(-0.05 * fz, ny, 0.05 * fz))
+    opti.minimize(cs.sumsqr(U) * dt)
+    weight = 9.81 * sum(b["mass"] for b in robot.bodies)
+    opti.set_initial(Q, np.tile(q0, (N + 1, 1)).T)
+    opti.set_initial(W, np.tile([0, 0, weight / 2, 0, 0, 0] * 2, (N, 1)).T)
+    return opti, []
+
+
+PROBLEMS = {"talos_squat": talos_squat, "ur5_p2p": ur5_p2p, "panda_reach": panda_reach, "solo_stand": solo_stand}
 
 
 # --------------------------------------------------------------------------- one row

@@ -12,6 +12,7 @@
 #include <algorithm>
 
 #include "casadyn/model/jcalc.hxx"
+#include "casadyn/symbolic/code_size.hpp"
 #include "casadyn/symbolic/casadi_scalar.hpp"
 #include "casadyn/symbolic/dynamics.hpp"
 
@@ -87,10 +88,9 @@ std::vector<Sparsity> patterns_out(const Function& g) {
   return p;
 }
 
-// The smaller by n_nodes (SX functions; an MX one, the solve kernels' route, is kept).
+// The smaller by the instructions of its code (code_size: a called kernel counted once).
 bool smaller(const Function& a, const Function& b) {
-  if (!is_sx(a) || !is_sx(b)) return !is_sx(a);
-  return a.n_nodes() < b.n_nodes();
+  return code_size(a).n_instructions < code_size(b).n_instructions;
 }
 
 }  // namespace
@@ -137,7 +137,7 @@ std::vector<SymbolicDynamics::DerivativeSymbol> SymbolicDynamics::derivative_sym
       jac = {finished(g, jac_patterns, is_sx(d), options_.cse, g.name()), "analytical"};
     }
   }
-  if (jac.f.is_null() || (is_sx(jac.f) && jac.f.n_nodes() < kTryAdBelow)) {
+  if (jac.f.is_null() || code_size(jac.f).n_instructions < kTryAdBelow) {
     const Function ad = f.jacobian();
     const Function ad_jac = finished(ad, jac_patterns, true, options_.cse, ad.name());
     if (jac.f.is_null() || smaller(ad_jac, jac.f)) jac = {ad_jac, "ad"};
@@ -168,31 +168,36 @@ std::vector<SymbolicDynamics::DerivativeSymbol> SymbolicDynamics::derivative_sym
   DerivativeSymbol best_adj1 = adj1[0];
   for (const DerivativeSymbol& a : adj1)
     if (smaller(a.f, best_adj1.f)) best_adj1 = a;
-  // jac_adj1_, left out where even an estimate is over the limit (CasADi's AD of adj1_ costs
-  // about its nodes times half its input entries: Talos' forward dynamics 2.5 M nodes, 98 s to
-  // build), or the real count is
-  if (second_order_limit > 0) {
-    double inputs = 0;
-    for (casadi_int i = 0; i < best_adj1.f.n_in(); ++i) inputs += double(best_adj1.f.nnz_in(i));
-    if (is_sx(best_adj1.f) &&
-        double(best_adj1.f.n_nodes()) * inputs / 2 > double(second_order_limit))
-      return {jac, best_adj1};
-  }
-  // jac_adj1_: CasADi's AD of each adj1_, projected onto the intersection of their patterns
-  // (each is structural: an entry outside either is zero), the smaller kept.
+  // jac_adj1_: CasADi's AD of each adj1_ that is an SX function (through the solve kernels'
+  // calls, MX, it is far larger: Talos' forward_dynamics_fext, 37 M instructions), each built
+  // only where an estimate is within the limit (CasADi's AD of adj1_ costs about its
+  // nodes times half its input entries: Talos' forward dynamics 2.5 M nodes, 98 s to
+  // build), projected onto the intersection of their patterns (each is structural: an entry
+  // outside either is zero); the smaller kept, left out where over the limit.
   std::vector<Function> second;
-  for (const DerivativeSymbol& a : adj1) second.push_back(a.f.jacobian());
+  std::vector<std::string> second_methods;
+  for (const DerivativeSymbol& a : adj1) {
+    if (!is_sx(a.f)) continue;
+    double inputs = 0;
+    for (casadi_int i = 0; i < a.f.n_in(); ++i) inputs += double(a.f.nnz_in(i));
+    if (second_order_limit > 0 &&
+        double(a.f.n_nodes()) * inputs / 2 > double(second_order_limit))
+      continue;
+    second.push_back(a.f.jacobian());
+    second_methods.push_back(a.method);
+  }
+  if (second.empty()) return {jac, best_adj1};
   std::vector<Sparsity> second_patterns = patterns_out(second[0]);
   for (std::size_t c = 1; c < second.size(); ++c)
     for (std::size_t k = 0; k < second_patterns.size(); ++k)
       second_patterns[k] = second_patterns[k] * second[c].sparsity_out(casadi_int(k));
   DerivativeSymbol jac_adj1;
   for (std::size_t c = 0; c < second.size(); ++c) {
-    const Function g = finished(second[c], second_patterns, is_sx(second[c]) || is_sx(adj1[c].f),
-                                options_.cse, "jac_" + adj1_name);
-    if (jac_adj1.f.is_null() || smaller(g, jac_adj1.f)) jac_adj1 = {g, adj1[c].method};
+    const Function g =
+        finished(second[c], second_patterns, true, options_.cse, "jac_" + adj1_name);
+    if (jac_adj1.f.is_null() || smaller(g, jac_adj1.f)) jac_adj1 = {g, second_methods[c]};
   }
-  if (second_order_limit > 0 && is_sx(jac_adj1.f) && jac_adj1.f.n_nodes() > second_order_limit)
+  if (second_order_limit > 0 && code_size(jac_adj1.f).n_nodes > second_order_limit)
     return {jac, best_adj1};
   return {jac, best_adj1, jac_adj1};
 }

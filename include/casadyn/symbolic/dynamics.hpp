@@ -90,9 +90,10 @@ class SymbolicDynamics {
   // CasADi's structural one. Each is the smaller (n_nodes) of the ways built: jac_ from the
   // analytical tangent derivatives chained to raw q (method "analytical") or CasADi's AD of f
   // ("ad"); adj1_ as J^T lambda of that jac_ or CasADi's reverse mode of f; jac_adj1_ as CasADi's
-  // AD of either adj1_. f is function_as(name, ...): an SX function of the catalogue. Without
-  // jac_adj1_ (two symbols returned) where it would be over second_order_limit nodes, by an
-  // estimate before it is built or by its count after (0: no limit).
+  // AD of either adj1_ (an SX one). f is function_as(name, ...): an SX function of the
+  // catalogue. Without jac_adj1_ (two symbols returned) where it would be over
+  // second_order_limit nodes (code_size: each called function once), by an estimate before it
+  // is built or by its count after (0: no limit).
   struct DerivativeSymbol {
     casadi::Function f;
     std::string method;  // "analytical": built from the analytical derivatives; "ad": CasADi's
