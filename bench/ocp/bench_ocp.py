@@ -27,8 +27,8 @@ Problems (fixed here, posed as a user would; not tuned to any route):
                 Euler with `integrate`, least joint torque, at rest at both ends
   talos_squat   Talos (floating, 38 DOF) lowering its base 5 cm in 1 s, both soles held by 6-D
                 wrenches (decision variables, friction pyramid, centre of pressure in the sole)
-                on forward_dynamics_fext, the soles' poses held; limited-memory Hessian (its
-                forward dynamics' second order is over generate's default limit)
+                on forward_dynamics_fext, the soles' poses held (--row only: not in the run,
+                see ROWS)
 
     .venv/bin/python bench/ocp/bench_ocp.py --out docs/benchmarks/results/ocp.json [--timeout S]
     .venv/bin/python bench/ocp/bench_ocp.py --row PROBLEM ROUTE HESSIAN N   # one row, JSON
@@ -73,8 +73,10 @@ ROWS = ([("ur5_p2p", r, "exact", 40)
         [("ur5_p2p", r, "limited-memory", 100)
          for r in ["compiled", "sx", "sx_expand", "pinocchio"]] +
         [(p, r, "exact", 40) for p in ["panda_reach", "solo_stand"]
-         for r in ["compiled", "sx", "sx_expand"]] +
-        [("talos_squat", r, "limited-memory", 20) for r in ["compiled", "sx", "sx_expand"]])
+         for r in ["compiled", "sx", "sx_expand"]])
+# talos_squat is not in the run: with the limited-memory Hessian IPOPT stops at its 1000
+# iterations unconverged (N = 10, compiled route), and the exact Hessian needs Talos'
+# forward_dynamics_fext second order, which generate's default limit leaves out.
 JIT_TIMEOUT = 600  # seconds for the sx_jit row
 
 
