@@ -42,6 +42,7 @@ import argparse
 import json
 import os
 import platform
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -90,7 +91,7 @@ class Casadyn:
         self.functions = {}
         options = options or {}
         if route == "compiled":
-            self.dir = tempfile.mkdtemp(prefix="casadyn-ocp-")
+            self.dir = tempfile.mkdtemp(prefix="casadyn-ocp-", dir=os.getcwd())
             lib = robot.generate(self.dir, functions=[f for f, _ in functions], **options)
             for name, key in functions:  # the plain name: pose:panda_hand is pose_panda_hand
                 self.functions[key] = lib[name.replace(":", "_")]
@@ -444,10 +445,12 @@ def run_all(out_path, timeout, only=None):
         start = time.perf_counter()
         try:
             limit = min(timeout, JIT_TIMEOUT) if key[1] == "sx_jit" else timeout
-            # its own process group: a timeout ends the compilers it started too
+            # its own process group (a timeout ends the compilers it started too), in a scratch
+            # folder (CasADi's jit and urdf2casadi write their C files into the current one)
+            scratch = tempfile.mkdtemp(prefix="casadyn-ocp-row-")
             p = subprocess.Popen([sys.executable, __file__, "--row", *map(str, key)],
                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                                 start_new_session=True)
+                                 start_new_session=True, cwd=scratch)
             try:
                 stdout, stderr = p.communicate(timeout=limit)
             except subprocess.TimeoutExpired:
@@ -462,6 +465,7 @@ def run_all(out_path, timeout, only=None):
         except subprocess.TimeoutExpired:
             r = dict(zip(("problem", "route", "hessian", "N"), key),
                      status=f"did not finish in {limit:.0f} s")
+        shutil.rmtree(scratch, ignore_errors=True)
         r["wall_s"] = time.perf_counter() - start
         r["load_average"] = os.getloadavg()[0]
         print(json.dumps(r), flush=True)
