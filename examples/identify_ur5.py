@@ -61,8 +61,9 @@ def cli_path(given):
 
 def load(urdf, cli, workdir):
     """The functions (package or CLI), the URDF's pi and K from `casadyn generate`'s manifest."""
-    run = subprocess.run([cli, "generate", "--no-derivative-symbols", str(urdf), "--out", workdir, "--no-compile",
-                          "--functions", ",".join(FUNCTIONS)], stdout=subprocess.DEVNULL,
+    run = subprocess.run([cli, "generate", "--no-derivative-symbols", str(urdf), "--out", workdir,
+                          "--no-compile", "--functions", ",".join(FUNCTIONS)],
+                         stdout=subprocess.DEVNULL,
                          stderr=subprocess.PIPE, text=True)
     if run.returncode != 0:
         sys.exit(run.stderr.strip() or f"error: {cli} generate failed ({run.returncode})")
