@@ -506,7 +506,9 @@ NEWER = ("Measured since, on their own pages: the tangent-space analytical deriv
          "([derivatives-kernel.md](derivatives-kernel.md)); the peers Pinocchio on CasADi, "
          "Pinocchio's CppADCodeGen and adam ([peers.md](peers.md)); the C compilers "
          "([compilers.md](compilers.md)); the cost per node from 1 to 60 DOF "
-         "([large_models.md](large_models.md)). Where this page's tables (casadyn 0.1.0) "
+         "([large_models.md](large_models.md)); optimal control through IPOPT on every "
+         "route ([ocp.md](ocp.md)) and the sizes of the derivative symbols "
+         "([derivative_symbols.md](derivative_symbols.md)). Where this page's tables (casadyn 0.1.0) "
          "disagree with those, the newer page holds.\n")
 
 
