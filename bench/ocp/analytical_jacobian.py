@@ -5,7 +5,10 @@ of its graph, and (b) an MX function calling it whose Jacobian is casadyn's anal
 (CasADi's `custom_jacobian`: forward_dynamics_derivatives, tangent = raw on this fixed-base
 arm), each in plain Opti and with expand=True. One process per row; prints JSON lines.
 
-    .venv/bin/python bench/ocp/analytical_jacobian.py [--intervals 40]
+    .venv/bin/python bench/ocp/analytical_jacobian.py [--intervals 40] \
+        [--out docs/benchmarks/results/ocp_analytical_jacobian.json]
+
+bench_ocp.py --render adds its table to docs/benchmarks/ocp.md.
 """
 import argparse
 import json
@@ -61,15 +64,21 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--intervals", type=int, default=40)
     ap.add_argument("--row", nargs=2)
+    ap.add_argument("--out", default=str(Path(__file__).resolve().parents[2] /
+                                         "docs/benchmarks/results/ocp_analytical_jacobian.json"))
     args = ap.parse_args()
     if args.row:
         print(json.dumps(row(args.row[0], args.row[1] == "expand", args.intervals)))
         return
+    rows = []
     for kind in ("sx", "custom"):
         for expand in ("plain", "expand"):
             p = subprocess.run([sys.executable, __file__, "--intervals", str(args.intervals),
                                 "--row", kind, expand], capture_output=True, text=True)
             print(p.stdout.strip() or p.stderr.strip().splitlines()[-1], flush=True)
+            rows.append(json.loads(p.stdout.strip().splitlines()[-1]) if p.returncode == 0
+                        else {"fd": kind, "expand": expand == "expand", "status": "failed"})
+    Path(args.out).write_text(json.dumps({"rows": rows}, indent=1) + "\n")
 
 
 if __name__ == "__main__":

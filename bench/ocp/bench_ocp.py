@@ -433,11 +433,11 @@ def row(problem, route, hessian, N):
 
 
 # --------------------------------------------------------------------------- the run
-def run_all(out_path, timeout, only=None):
+def run_all(out_path, timeout, only=None, routes=None):
     results = json.loads(Path(out_path).read_text()) if Path(out_path).exists() else {"rows": []}
     done = {(r["problem"], r["route"], r["hessian"], r["N"]) for r in results["rows"]}
     for key in ROWS:
-        if only and key[0] not in only:
+        if (only and key[0] not in only) or (routes and key[1] not in routes):
             continue
         if key in done:
             continue
@@ -468,6 +468,8 @@ def run_all(out_path, timeout, only=None):
         shutil.rmtree(scratch, ignore_errors=True)
         r["wall_s"] = time.perf_counter() - start
         r["load_average"] = os.getloadavg()[0]
+        r["commit"] = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
+                                     capture_output=True, text=True).stdout.strip()
         print(json.dumps(r), flush=True)
         results["rows"].append(r)
         results["machine"] = f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores"
@@ -482,6 +484,7 @@ def main():
     ap.add_argument("--row", nargs=4, metavar=("PROBLEM", "ROUTE", "HESSIAN", "N"))
     ap.add_argument("--out", help="results JSON (rows already in it are kept)")
     ap.add_argument("--only", nargs="*", help="problems to run")
+    ap.add_argument("--routes", nargs="*", help="routes to run")
     ap.add_argument("--timeout", type=float, default=900, help="seconds per row")
     ap.add_argument("--render", help="write docs/benchmarks/ocp.md and ocp.png from this JSON")
     args = ap.parse_args()
@@ -489,7 +492,7 @@ def main():
         p, r, h, n = args.row
         print(json.dumps(row(p, r, h, int(n))))
     elif args.out:
-        run_all(args.out, args.timeout, args.only)
+        run_all(args.out, args.timeout, args.only, args.routes)
     elif args.render:
         import render_ocp
 

@@ -19,6 +19,11 @@ def fmt(x, digits=2):
     return "–" if x is None else f"{x:.{digits}f}"
 
 
+def compiled_commit(rows):
+    commits = sorted({r.get("commit", "?") for r in rows if r["route"] == "compiled"})
+    return ", ".join(commits)
+
+
 def problems(rows):
     seen = []
     for r in rows:
@@ -32,7 +37,9 @@ def render(results_path: Path):
     results = json.loads(results_path.read_text())
     rows = results["rows"]
     lines = [f"# Optimal control through each route (`bench/ocp/bench_ocp.py`)", "",
-             f"Measured {results['date']} at {results['commit']} on {results['machine']}; one "
+             f"Measured {results['date']} on {results['machine']}; casadyn's compiled rows "
+             f"at {compiled_commit(rows)} (every row's commit is in the JSON; the other "
+             "routes do not run casadyn's generated code); one "
              "process per row, rows one after another (`load` is the 1-minute load average "
              "when the row ended). Seconds of wall time. Written by "
              "`bench/ocp/bench_ocp.py --render`; the problems and routes are described in the "
@@ -88,8 +95,37 @@ def render(results_path: Path):
             lines.append(f"| {key[0]} | {key[1]} | {key[2]} | {ROUTE_NAMES[route]} | "
                          f"{ratio:.1f} | {target:g} ({met}) | {first} | "
                          f"{'yes' if agree else 'no: %d against %d iterations, cost %.10g' % (r['iterations'], base['iterations'], r['cost'])} |")
+    lines += analytical_jacobian_lines(rows)
     PAGE.write_text("\n".join(lines) + "\n" + notes_text())
     plot(rows)
+
+
+def analytical_jacobian_lines(rows):
+    """The symbolic route with casadyn's analytical Jacobian (analytical_jacobian.py's JSON)."""
+    path = ROOT / "docs/benchmarks/results/ocp_analytical_jacobian.json"
+    if not path.exists():
+        return []
+    compiled = [r for r in rows if (r["problem"], r["route"], r["hessian"], r["N"]) ==
+                ("ur5_p2p", "compiled", "exact", 40) and "warm_solve_s" in r]
+    out = ["", "## The symbolic route with casadyn's analytical Jacobian", "",
+           "`bench/ocp/analytical_jacobian.py`: ur5_p2p, N = 40, exact Hessian; forward "
+           "dynamics as the SX function (CasADi's AD of its graph) or as an MX function calling "
+           "it whose Jacobian is casadyn's analytical one (CasADi's `custom_jacobian`), in plain "
+           "`Opti` and with `expand=True` (which inlines the SX graph, so the custom Jacobian "
+           "is not used). Warm solve seconds; the compiled route of the table above beside them.",
+           "", "| forward dynamics | Opti | warm solve s | iterations | cost | against the SX "
+           "function | compiled is faster by |", "|---|---|---|---|---|---|---|"]
+    data = json.loads(path.read_text())["rows"]
+    base = {r["expand"]: r for r in data if r["fd"] == "sx" and "warm_solve_s" in r}
+    for r in data:
+        if "warm_solve_s" not in r:
+            continue
+        ratio = base[r["expand"]]["warm_solve_s"] / r["warm_solve_s"]
+        faster = (f"{r['warm_solve_s'] / compiled[0]['warm_solve_s']:.1f}" if compiled else "–")
+        out.append(f"| {'SX function' if r['fd'] == 'sx' else 'custom Jacobian'} | "
+                   f"{'expand' if r['expand'] else 'plain'} | {r['warm_solve_s']:.3f} | "
+                   f"{r['iterations']} | {r['cost']:.10g} | {ratio:.2f} | {faster} |")
+    return out
 
 
 def notes_text():
