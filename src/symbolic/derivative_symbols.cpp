@@ -12,8 +12,8 @@
 #include <algorithm>
 
 #include "casadyn/model/jcalc.hxx"
-#include "casadyn/symbolic/code_size.hpp"
 #include "casadyn/symbolic/casadi_scalar.hpp"
+#include "casadyn/symbolic/code_size.hpp"
 #include "casadyn/symbolic/dynamics.hpp"
 
 namespace casadyn {
@@ -180,8 +180,7 @@ std::vector<SymbolicDynamics::DerivativeSymbol> SymbolicDynamics::derivative_sym
     if (!is_sx(a.f)) continue;
     double inputs = 0;
     for (casadi_int i = 0; i < a.f.n_in(); ++i) inputs += double(a.f.nnz_in(i));
-    if (second_order_limit > 0 &&
-        double(a.f.n_nodes()) * inputs / 2 > double(second_order_limit))
+    if (second_order_limit > 0 && double(a.f.n_nodes()) * inputs / 2 > double(second_order_limit))
       continue;
     second.push_back(a.f.jacobian());
     second_methods.push_back(a.method);
@@ -193,8 +192,7 @@ std::vector<SymbolicDynamics::DerivativeSymbol> SymbolicDynamics::derivative_sym
       second_patterns[k] = second_patterns[k] * second[c].sparsity_out(casadi_int(k));
   DerivativeSymbol jac_adj1;
   for (std::size_t c = 0; c < second.size(); ++c) {
-    const Function g =
-        finished(second[c], second_patterns, true, options_.cse, "jac_" + adj1_name);
+    const Function g = finished(second[c], second_patterns, true, options_.cse, "jac_" + adj1_name);
     if (jac_adj1.f.is_null() || smaller(g, jac_adj1.f)) jac_adj1 = {g, second_methods[c]};
   }
   if (second_order_limit > 0 && code_size(jac_adj1.f).n_nodes > second_order_limit)
