@@ -154,7 +154,8 @@ class Generator {
     symbolic.symbolic_gravity = options_.symbolic_gravity;
     symbolic.dense = options_.dense;
     const SymbolicDynamics dynamics(model_, symbolic);
-    long long total_instructions = 0;  // of the functions kept so far
+    long long total_instructions = 0;   // of the functions kept so far
+    long long symbol_instructions = 0;  // of their derivative symbols
     for (std::size_t i = 0; i < functions_.size(); ++i) {
       const FunctionName& name = functions_[i];
       const std::string plain = names_.plain(name);
@@ -194,38 +195,51 @@ class Generator {
       if (options_.compile) compile_unit(plain, f, cflags);
       built_.push_back({plain, names_.spelled(name), method, f, cflags, estimates_[i], {}});
       if (options_.derivative_symbols && name.derivative == DerivativeForm::none)
-        total_instructions += build_symbols(dynamics, name, built_.back(), total_instructions);
+        symbol_instructions +=
+            build_symbols(dynamics, name, built_.back(), total_instructions + symbol_instructions);
     }
   }
 
   // The derivative symbols of b (the function `name`) into b.symbols, each compiled in its own
-  // translation unit; returns their instructions (counted against max_instructions).
+  // translation unit; returns their instructions. They never make generate refuse: where they
+  // would take the instructions of the functions and symbols kept so far (`total_before`) over
+  // max_instructions, the second-order one, then all three, are left out, with a message.
   long long build_symbols(const SymbolicDynamics& dynamics, const FunctionName& name, Built& b,
                           long long total_before) {
     const Clock::time_point t = Clock::now();
-    long long instructions = 0;
-    const std::vector<SymbolicDynamics::DerivativeSymbol> symbols =
+    std::vector<SymbolicDynamics::DerivativeSymbol> symbols =
         dynamics.derivative_symbols(name, b.f, options_.max_second_order_nodes);
     if (symbols.size() < 3)
       result_.left_out.push_back("jac_adj1_" + b.f.name() + " (the second order of " + b.name +
                                  ") is over the limit of " +
                                  std::to_string(options_.max_second_order_nodes) +
                                  " nodes; --max-second-order-nodes 0 builds it");
-    for (const SymbolicDynamics::DerivativeSymbol& s : symbols) {
-      instructions += code_size(s.f).n_instructions;
-      if (options_.max_instructions > 0 && total_before + instructions > options_.max_instructions)
-        throw InstructionLimitError(
-            codegen::limit_message("at least " + std::to_string(total_before + instructions),
-                                   options_.max_instructions) +
-            " (counted after building " + s.f.name() +
-            "; --no-derivative-symbols leaves the derivative symbols out)");
-      const std::string cflags = function_cflags(s.f, policy_);
-      b.symbols.push_back({s.f, s.method, cflags});
+    auto instructions = [&symbols] {
+      long long n = 0;
+      for (const SymbolicDynamics::DerivativeSymbol& s : symbols)
+        n += code_size(s.f).n_instructions;
+      return n;
+    };
+    const auto over = [&] {
+      return options_.max_instructions > 0 &&
+             total_before + instructions() > options_.max_instructions;
+    };
+    while (!symbols.empty() && over()) {
+      const bool second_order = symbols.size() == 3;
+      result_.left_out.push_back(
+          (second_order ? symbols.back().f.name() : "the derivative symbols of " + b.name) +
+          " would take the functions over --max-instructions " +
+          std::to_string(options_.max_instructions) + " (" +
+          std::to_string(total_before + instructions()) + " instructions); left out");
+      if (second_order) symbols.pop_back();
+      else symbols.clear();
     }
+    for (const SymbolicDynamics::DerivativeSymbol& s : symbols)
+      b.symbols.push_back({s.f, s.method, function_cflags(s.f, policy_)});
     report("building the derivative symbols of " + b.name, seconds_since(t));
     for (const BuiltSymbol& s : b.symbols)
       if (options_.compile) compile_unit(s.f.name(), s.f, s.cflags);
-    return instructions;
+    return instructions();
   }
 
   // The symbol, with the smallest free _k (k >= 2) where two functions' plain names are the

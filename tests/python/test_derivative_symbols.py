@@ -256,3 +256,74 @@ def test_the_readmes_optimiser_snippet_runs(tmp_path):
                        text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "Solve_Succeeded"
+
+
+def floating_statics(robot, id_function, kind, expand):
+    """A floating-base NLP: the UR5 on a free base, the configuration q (raw, the quaternion's
+    four entries free) that least needs joint torques to hold still, near a reference, its
+    quaternion of unit norm; IPOPT with the exact Hessian through Opti or nlpsol."""
+    nq, nv = robot.nq, robot.nv
+    reference = np.array([0.1, -0.2, 0.3, 0.0, 0.0, 0.0, 1.0, 0.3, -0.6, 0.9, -0.2, 0.4, 0.1])
+    q = cs.MX.sym("q", nq)
+    tau = id_function(q, cs.DM.zeros(nv), cs.DM.zeros(nv))
+    f = cs.sumsqr(tau[6:]) + 10 * cs.sumsqr(q - reference)
+    g = cs.sumsqr(q[3:7]) - 1
+    options = {"print_time": False, "expand": expand,
+               "ipopt": {"print_level": 0, "sb": "yes", "tol": 1e-10}}
+    if kind == "nlpsol":
+        solver = cs.nlpsol("s", "ipopt", {"x": q, "f": f, "g": g}, options)
+        r = solver(x0=reference + 0.05, lbg=0, ubg=0)
+        return float(r["f"]), solver.stats()["iter_count"], solver.stats()["return_status"]
+    opti = cs.Opti()
+    x = opti.variable(nq)
+    opti.minimize(cs.substitute(f, q, x))
+    opti.subject_to(cs.substitute(g, q, x) == 0)
+    opti.set_initial(x, reference + 0.05)
+    opti.solver("ipopt", {"print_time": False, "expand": expand},
+                {"print_level": 0, "sb": "yes", "tol": 1e-10})
+    sol = opti.solve()
+    return sol.value(opti.f), sol.stats()["iter_count"], sol.stats()["return_status"]
+
+
+@pytest.fixture(scope="module")
+def ur5_floating_id(tmp_path_factory):
+    robot = casadyn.Robot(UR5, floating_base=True)
+    lib = robot.generate(tmp_path_factory.mktemp("ur5_floating_id"),
+                         functions=["inverse_dynamics"])
+    return robot, lib
+
+
+@pytest.mark.parametrize("kind", ["opti", "nlpsol"])
+@pytest.mark.parametrize("expand", [False, True], ids=["mx", "expand"])
+def test_ipopt_on_a_floating_base(ur5_floating_id, kind, expand):
+    robot, lib = ur5_floating_id
+    cost_sx, iterations_sx, status_sx = floating_statics(
+        robot, robot.function("inverse_dynamics"), kind, expand)
+    cost, iterations, status = floating_statics(robot, lib["inverse_dynamics"], kind, expand)
+    assert status == status_sx == "Solve_Succeeded"
+    assert iterations == iterations_sx
+    assert abs(cost - cost_sx) <= 1e-8 * abs(cost_sx)
+
+
+def test_symbols_left_out_under_max_instructions_never_refuse(tmp_path):
+    """Symbols that would take the functions over max_instructions are left out (second order
+    first), with a message; the functions are generated."""
+    robot = casadyn.Robot(UR5)
+    full = robot.generate(tmp_path / "full", functions=["forward_dynamics"], compile=False)
+    sizes = full.manifest["functions"][0]["derivative_symbol_sizes"]
+    # the function itself, or the estimate generate checks before building it where larger
+    function = max(full.manifest["functions"][0]["n_instructions"],
+                   full.manifest["functions"][0]["n_instructions_estimate"])
+    first_order = function + sizes[0]["n_instructions"] + sizes[1]["n_instructions"]
+    limit = first_order + sizes[2]["n_instructions"] // 2  # room for jac_ and adj1_ only
+    lib = robot.generate(tmp_path / "limited", functions=["forward_dynamics"], compile=False,
+                         max_instructions=limit)
+    f = lib.manifest["functions"][0]
+    assert f["derivative_symbols"] == ["jac_forward_dynamics", "adj1_forward_dynamics"]
+    assert any("jac_adj1_forward_dynamics would take the functions over --max-instructions"
+               in m for m in lib.left_out)
+    none = robot.generate(tmp_path / "none", functions=["forward_dynamics"], compile=False,
+                          max_instructions=function + 10)
+    assert none.manifest["functions"][0]["derivative_symbols"] == []
+    assert any("the derivative symbols of forward_dynamics would take" in m
+               for m in none.left_out)
