@@ -10,6 +10,7 @@ execute_process(COMMAND "${Python_EXECUTABLE}" -m nanobind --cmake_dir
 find_package(nanobind CONFIG REQUIRED PATHS "${_nanobind_dir}" NO_DEFAULT_PATH)
 
 nanobind_add_module(_casadyn NB_STATIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/batch.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/module.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/robot.cpp)
 target_link_libraries(_casadyn PRIVATE casadyn)

@@ -24,6 +24,7 @@ class GeneratedFunctions(dict[str, casadi.Function]):
     library: Optional[Path]
     cached: bool
     left_out: list[str]
+    def evaluate_batch(self, name: str, *arrays: Any, threads: int = ...) -> list[np.ndarray]: ...
 
 class Robot:
     def __init__(self, path: _PathLike, floating_base: bool = ...,

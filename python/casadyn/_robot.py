@@ -112,6 +112,41 @@ class GeneratedFunctions(dict):
     cached: bool
     left_out: list
 
+    def evaluate_batch(self, name: str, *arrays: Any, threads: int = 1) -> list:
+        """The compiled function `name` (a key of this dict) on N samples at once: one array
+        per input, in the function's input order, each (N, rows, cols), or (N, n) for an
+        n x 1 input; returns a list of its outputs, (N, rows, cols) for matrices and (N, n)
+        for vectors and scalars, dense (structural zeros written as 0). The loop over the
+        samples runs in C++ on the library's code, with the GIL released, in `threads`
+        threads (each with its own work buffers). Raises ValueError for an unknown name,
+        wrong shapes or sample counts, threads < 1, or a folder generated with compile=False;
+        RuntimeError where the function fails on a sample."""
+        if name not in self:
+            raise ValueError(f"no function {name!r} in this library: {sorted(self)}")
+        if self.library is None:
+            raise ValueError("evaluate_batch needs the compiled library (compile=True)")
+        if int(threads) < 1:
+            raise ValueError(f"threads must be 1 or more, not {threads}")
+        f = self[name]
+        if len(arrays) != f.n_in():
+            raise ValueError(f"{name} takes {f.n_in()} inputs ({', '.join(f.name_in())}), "
+                             f"not {len(arrays)}")
+        inputs = []
+        for i, a in enumerate(arrays):
+            x = np.ascontiguousarray(a, dtype=np.float64)
+            rows, cols = f.size_in(i)
+            if x.ndim == 2 and cols == 1:
+                x = x.reshape(x.shape[0], x.shape[1], 1)
+            if x.ndim != 3 or x.shape[1:] != (rows, cols):
+                want = f"(N, {rows})" if cols == 1 else f"(N, {rows}, {cols})"
+                raise ValueError(f"input {f.name_in(i)} of {name}: an array {want}, not "
+                                 f"shape {np.shape(a)}")
+            inputs.append(x)
+        symbol = f.name()
+        outputs = _casadyn.evaluate_batch(os.fspath(self.library), symbol, inputs,
+                                          int(threads))
+        return [y.reshape(y.shape[0], y.shape[1]) if y.shape[2] == 1 else y for y in outputs]
+
 
 class Robot:
     """A robot model read from a URDF, and its catalogue of dynamics functions.

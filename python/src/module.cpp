@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "batch.hpp"
 #include "casadyn/symbolic/version.hpp"
 #include "casadyn/version.hpp"
 #include "robot.hpp"
@@ -189,6 +190,35 @@ nb::dict generate(const Robot& robot, const std::string& out_dir,
   return d;
 }
 
+// A generated library's function on (n, rows, cols) C-contiguous float64 inputs: outputs
+// (n, rows, cols), dense; the loop in C++ with the GIL released (batch.hpp).
+nb::list evaluate_batch(const std::string& library, const std::string& symbol,
+                        const std::vector<InArray>& in, int threads) {
+  if (threads < 1)
+    throw std::invalid_argument("threads must be 1 or more, not " + std::to_string(threads));
+  const BatchFunction f(library, symbol);
+  std::vector<BatchArray> inputs;
+  for (const InArray& a : in)
+    inputs.push_back(
+        {const_cast<double*>(a.data()), long(a.shape(0)), long(a.shape(1)), long(a.shape(2))});
+  f.check(inputs);
+  const long n = inputs.empty() ? 1 : inputs[0].n;
+  std::vector<BatchArray> outputs;
+  nb::list result;
+  for (const auto& [rows, cols] : f.outputs()) {
+    const std::size_t size = std::size_t(n) * std::size_t(rows) * std::size_t(cols);
+    auto* data = new double[size > 0 ? size : 1]();
+    nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<double*>(p); });
+    result.append(OutArray(data, {std::size_t(n), std::size_t(rows), std::size_t(cols)}, owner));
+    outputs.push_back({data, n, rows, cols});
+  }
+  {
+    nb::gil_scoped_release release;
+    f.run(inputs, outputs, threads);
+  }
+  return result;
+}
+
 }  // namespace
 }  // namespace casadyn::python
 
@@ -237,4 +267,6 @@ NB_MODULE(_casadyn, m) {
            nb::arg("derivatives_method"), nb::arg("compile"), nb::arg("cflags"),
            nb::arg("cflags_given"), nb::arg("march"), nb::arg("prefix"), nb::arg("cse"),
            nb::arg("max_instructions"), nb::arg("jobs"), nb::arg("options"));
+  m.def("evaluate_batch", &evaluate_batch, nb::arg("library"), nb::arg("symbol"), nb::arg("inputs"),
+        nb::arg("threads"));
 }

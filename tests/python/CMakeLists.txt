@@ -5,7 +5,8 @@
 add_test(NAME python
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -c ${PROJECT_SOURCE_DIR}/tests/pytest.ini
     ${CMAKE_CURRENT_SOURCE_DIR}/test_functions.py ${CMAKE_CURRENT_SOURCE_DIR}/test_options.py
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_api.py ${CMAKE_CURRENT_SOURCE_DIR}/test_api_doc.py)
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_api.py ${CMAKE_CURRENT_SOURCE_DIR}/test_api_doc.py
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_evaluate_batch.py)
 add_test(NAME python_package
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -c ${PROJECT_SOURCE_DIR}/tests/pytest.ini
     ${CMAKE_CURRENT_SOURCE_DIR}/test_package.py)

@@ -255,7 +255,7 @@ def test_the_readmes_optimiser_snippet_runs(tmp_path):
     r = subprocess.run([os.sys.executable, "-c", snippet], cwd=tmp_path, capture_output=True,
                        text=True, timeout=300)
     assert r.returncode == 0, r.stderr
-    assert r.stdout.strip() == "Solve_Succeeded"
+    assert r.stdout.split() == ["Solve_Succeeded", "(1000,", "6)"]
 
 
 def floating_statics(robot, id_function, kind, expand):
