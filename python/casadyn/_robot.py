@@ -531,7 +531,7 @@ class Robot:
                  friction_parameters: bool = False,
                  march: Optional[str] = None,
                  derivative_symbols: bool = True,
-                 max_second_order_nodes: int = 3_000_000) -> GeneratedFunctions:
+                 max_second_order_nodes: int = 1_000_000) -> GeneratedFunctions:
         """`casadyn generate` in-process (the library's casadyn::generate, not the CLI):
         writes manifest.json, <robot>.c/.h, lib<robot>.so (compile) and <symbol>.casadi into
         out_dir, with the CLI's options: functions (names, any spelling; None: the default

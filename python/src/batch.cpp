@@ -117,14 +117,13 @@ void BatchFunction::check(const std::vector<BatchArray>& inputs) const {
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const BatchArray& a = inputs[i];
     if (a.rows != inputs_[i].first || a.cols != inputs_[i].second)
-      throw std::invalid_argument(
-          "input " + std::to_string(i) + " of " + symbol_ + " is " +
-          std::to_string(inputs_[i].first) + " x " + std::to_string(inputs_[i].second) +
-          " per sample, not " + std::to_string(a.rows) + " x " + std::to_string(a.cols));
+      throw std::invalid_argument("input " + std::to_string(i) + " of " + symbol_ + " is " +
+                                  std::to_string(inputs_[i].first) + " x " +
+                                  std::to_string(inputs_[i].second) + " per sample, not " +
+                                  std::to_string(a.rows) + " x " + std::to_string(a.cols));
     if (a.n != inputs[0].n)
       throw std::invalid_argument("every input needs the same number of samples: " +
-                                  std::to_string(a.n) + " against " +
-                                  std::to_string(inputs[0].n));
+                                  std::to_string(a.n) + " against " + std::to_string(inputs[0].n));
   }
 }
 

@@ -106,6 +106,7 @@ class Generator {
 
     const Clock::time_point t_all = Clock::now();
     build_all();
+    report_symbols_over_limit();
     report("building " + std::to_string(built_.size()) + " functions", seconds_since(t_all));
     if (built_.empty()) throw std::invalid_argument("no function to generate");
     write_sources();
@@ -224,15 +225,13 @@ class Generator {
       return options_.max_instructions > 0 &&
              total_before + instructions() > options_.max_instructions;
     };
-    while (!symbols.empty() && over()) {
-      const bool second_order = symbols.size() == 3;
-      result_.left_out.push_back(
-          (second_order ? symbols.back().f.name() : "the derivative symbols of " + b.name) +
-          " would take the functions over --max-instructions " +
-          std::to_string(options_.max_instructions) + " (" +
-          std::to_string(total_before + instructions()) + " instructions); left out");
-      if (second_order) symbols.pop_back();
-      else symbols.clear();
+    if (symbols.size() == 3 && over()) {
+      symbols.pop_back();
+      over_limit_second_order_.push_back(b.name);
+    }
+    if (!symbols.empty() && over()) {
+      symbols.clear();
+      over_limit_all_.push_back(b.name);
     }
     for (const SymbolicDynamics::DerivativeSymbol& s : symbols)
       b.symbols.push_back({s.f, s.method, function_cflags(s.f, policy_)});
@@ -240,6 +239,22 @@ class Generator {
     for (const BuiltSymbol& s : b.symbols)
       if (options_.compile) compile_unit(s.f.name(), s.f, s.cflags);
     return instructions();
+  }
+
+  // One message for the derivative symbols left out by max_instructions.
+  void report_symbols_over_limit() {
+    auto join = [](const std::vector<std::string>& names) {
+      std::string s;
+      for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+      return s;
+    };
+    if (over_limit_second_order_.empty() && over_limit_all_.empty()) return;
+    std::string m = "derivative symbols that would take the functions over --max-instructions " +
+                    std::to_string(options_.max_instructions) + ": ";
+    if (!over_limit_second_order_.empty())
+      m += "jac_adj1_ of " + join(over_limit_second_order_) + (over_limit_all_.empty() ? "" : "; ");
+    if (!over_limit_all_.empty()) m += "all three of " + join(over_limit_all_);
+    result_.left_out.push_back(m);
   }
 
   // The symbol, with the smallest free _k (k >= 2) where two functions' plain names are the
@@ -436,6 +451,8 @@ class Generator {
   CompilePolicy policy_ = options_.policy;  // with the compiler's rules (CompilePolicy::clang)
   std::vector<Built> built_;
   std::vector<std::string> symbols_;
+  // functions whose jac_adj1_, or all of whose symbols, max_instructions left out
+  std::vector<std::string> over_limit_second_order_, over_limit_all_;
   Clock::time_point t_compile_;
   GenerateResult result_;
 };

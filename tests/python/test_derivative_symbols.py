@@ -320,10 +320,9 @@ def test_symbols_left_out_under_max_instructions_never_refuse(tmp_path):
                          max_instructions=limit)
     f = lib.manifest["functions"][0]
     assert f["derivative_symbols"] == ["jac_forward_dynamics", "adj1_forward_dynamics"]
-    assert any("jac_adj1_forward_dynamics would take the functions over --max-instructions"
-               in m for m in lib.left_out)
+    assert any("would take the functions over --max-instructions" in m and
+               "jac_adj1_ of forward_dynamics" in m for m in lib.left_out), lib.left_out
     none = robot.generate(tmp_path / "none", functions=["forward_dynamics"], compile=False,
                           max_instructions=function + 10)
     assert none.manifest["functions"][0]["derivative_symbols"] == []
-    assert any("the derivative symbols of forward_dynamics would take" in m
-               for m in none.left_out)
+    assert any("all three of forward_dynamics" in m for m in none.left_out), none.left_out

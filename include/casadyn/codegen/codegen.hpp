@@ -43,9 +43,10 @@ struct GenerateOptions {
   bool derivative_symbols = true;
   // A jac_adj1_ symbol over this many nodes (an estimate before building it, then its count)
   // is left out, with a message (left_out), the other two kept; IPOPT then needs
-  // hessian_approximation=limited-memory for that function. Solo12's forward_dynamics_contact
-  // on four feet: 2.1 M nodes, 18 s to build and 70 s to compile. 0: no limit.
-  long long max_second_order_nodes = 3000000;
+  // hessian_approximation=limited-memory for that function. Left out by default: Talos'
+  // forward dynamics (2.5 M nodes), Solo12's forward_dynamics_contact on four feet (2.1 M;
+  // 18 s to build and 70 s to compile at -O0). 0: no limit.
+  long long max_second_order_nodes = 1000000;
   bool compile = true;  // lib<robot>.so, loaded back and checked
   bool cse = true;      // CasADi's common subexpression elimination on every function
   // Every output dense; otherwise matrix outputs store their structural nonzeros in CCS order
