@@ -35,13 +35,13 @@ def members(cls) -> list:
     return out
 
 
-def signature(name: str, value) -> str:
+def signature(name: str, value, owner: str = "Robot") -> str:
     if isinstance(value, property):
-        return f"Robot.{name}"
+        return f"{owner}.{name}"
     fn = value.__func__ if isinstance(value, (classmethod, staticmethod)) else value
     sig = str(inspect.signature(fn)).replace("(self, ", "(").replace("(self)", "()")
     sig = sig.replace("(cls, ", "(").replace("'", "")  # annotations are strings (PEP 563)
-    return f"Robot{sig}" if name == "__init__" else f"Robot.{name}{sig}"
+    return f"{owner}{sig}" if name == "__init__" else f"{owner}.{name}{sig}"
 
 
 def render() -> str:
@@ -60,6 +60,9 @@ def render() -> str:
         lines += [f"### `{signature(name, value)}`", "", doc(target) or "(no docstring)", ""]
     lines += ["## `casadyn._robot.GeneratedFunctions` (what `Robot.generate` returns)", "",
               doc(GeneratedFunctions), ""]
+    for name, value in members(GeneratedFunctions):
+        lines += [f"### `{signature(name, value, 'GeneratedFunctions')}`", "",
+                  doc(value) or "(no docstring)", ""]
     return "\n".join(lines)
 
 
