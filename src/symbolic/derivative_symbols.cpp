@@ -170,17 +170,19 @@ std::vector<SymbolicDynamics::DerivativeSymbol> SymbolicDynamics::derivative_sym
     if (smaller(a.f, best_adj1.f)) best_adj1 = a;
   // jac_adj1_: CasADi's AD of each adj1_ that is an SX function (through the solve kernels'
   // calls, MX, it is far larger: Talos' forward_dynamics_fext, 37 M instructions), each built
-  // only where an estimate is within the limit (CasADi's AD of adj1_ costs about its
-  // nodes times half its input entries: Talos' forward dynamics 2.5 M nodes, 98 s to
-  // build), projected onto the intersection of their patterns (each is structural: an entry
-  // outside either is zero); the smaller kept, left out where over the limit.
+  // only where an estimate is within the limit (CasADi's AD of adj1_ costs about its nodes
+  // times half the entries of its inputs or of its outputs, the fewer: Talos' forward dynamics
+  // 2.5 M nodes, 98 s to build), projected onto the intersection of their patterns (each is
+  // structural: an entry outside either is zero); the smaller kept, left out where over the limit.
   std::vector<Function> second;
   std::vector<std::string> second_methods;
   for (const DerivativeSymbol& a : adj1) {
     if (!is_sx(a.f)) continue;
-    double inputs = 0;
+    double inputs = 0, outputs = 0;  // the directions of forward and of reverse mode
     for (casadi_int i = 0; i < a.f.n_in(); ++i) inputs += double(a.f.nnz_in(i));
-    if (second_order_limit > 0 && double(a.f.n_nodes()) * inputs / 2 > double(second_order_limit))
+    for (casadi_int o = 0; o < a.f.n_out(); ++o) outputs += double(a.f.nnz_out(o));
+    if (second_order_limit > 0 &&
+        double(a.f.n_nodes()) * std::min(inputs, outputs) / 2 > double(second_order_limit))
       continue;
     second.push_back(a.f.jacobian());
     second_methods.push_back(a.method);
