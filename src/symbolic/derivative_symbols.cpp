@@ -11,8 +11,6 @@
 // external loaded from a library is differentiable as the SX function is.
 #include <algorithm>
 
-#include "casadyn/model/jcalc.hxx"
-#include "casadyn/symbolic/casadi_scalar.hpp"
 #include "casadyn/symbolic/code_size.hpp"
 #include "casadyn/symbolic/dynamics.hpp"
 
@@ -25,8 +23,6 @@ using casadi::SX;
 
 namespace {
 
-constexpr casadi_int kTryAdBelow = 20000;  // nodes of the analytical jac_ (dynamics.cpp's rule)
-
 // f's inputs, then out_<o> for each output with no nonzeros: the first inputs of CasADi's
 // jacobian() and reverse() functions of f.
 std::vector<MX> nominal_inputs(const Function& f) {
@@ -35,18 +31,6 @@ std::vector<MX> nominal_inputs(const Function& f) {
   for (casadi_int o = 0; o < f.n_out(); ++o)
     in.push_back(MX::sym("out_" + f.name_out(o), Sparsity(f.size1_out(o), f.size2_out(o))));
   return in;
-}
-
-std::vector<std::string> names_in(const Function& f) {
-  std::vector<std::string> names;
-  for (casadi_int i = 0; i < f.n_in(); ++i) names.push_back(f.name_in(i));
-  return names;
-}
-
-std::vector<std::string> names_out(const Function& f) {
-  std::vector<std::string> names;
-  for (casadi_int i = 0; i < f.n_out(); ++i) names.push_back(f.name_out(i));
-  return names;
 }
 
 bool is_sx(const Function& g) { return g.is_a("SXFunction"); }
@@ -74,12 +58,12 @@ Function finished(const Function& g, const std::vector<Sparsity>& patterns, bool
     std::vector<SX> out = e(in);
     for (std::size_t k = 0; k < out.size(); ++k) out[k] = SX::project(out[k], patterns.at(k));
     if (cse) out = SX::cse(out);
-    return Function(name, in, out, names_in(g), names_out(g));
+    return Function(name, in, out, g.name_in(), g.name_out());
   }
   const std::vector<MX> in = g.mx_in();
   std::vector<MX> out = g(in);
   for (std::size_t k = 0; k < out.size(); ++k) out[k] = MX::project(out[k], patterns.at(k));
-  return Function(name, in, out, names_in(g), names_out(g));
+  return Function(name, in, out, g.name_in(), g.name_out());
 }
 
 std::vector<Sparsity> patterns_out(const Function& g) {
@@ -120,18 +104,16 @@ std::vector<SymbolicDynamics::DerivativeSymbol> SymbolicDynamics::derivative_sym
       const std::vector<MX> x(in.begin(), in.begin() + n_in);
       const std::vector<MX> dt = d(x), y = f(x);
       std::vector<MX> blocks;
+      std::vector<std::string> out_names;
       for (casadi_int o = 0; o < n_out; ++o)
         for (casadi_int i = 0; i < n_in; ++i) {
           MX block = dt.at(std::size_t(o * n_in + i));
           if (ins[std::size_t(i)].configuration && !m.additive())
             block = raw_columns(block, MX::vec(y[std::size_t(o)]), x[std::size_t(i)]);
           blocks.push_back(block);
-        }
-      std::vector<std::string> out_names;
-      for (casadi_int o = 0; o < n_out; ++o)
-        for (casadi_int i = 0; i < n_in; ++i)
           out_names.push_back("jac_" + f.name_out(o) + "_" + f.name_in(i));
-      std::vector<std::string> in_names = names_in(f);
+        }
+      std::vector<std::string> in_names = f.name_in();
       for (casadi_int o = 0; o < n_out; ++o) in_names.push_back("out_" + f.name_out(o));
       const Function g("jac_" + symbol, in, blocks, in_names, out_names);
       jac = {finished(g, jac_patterns, is_sx(d), options_.cse, g.name()), "analytical"};
@@ -161,7 +143,7 @@ std::vector<SymbolicDynamics::DerivativeSymbol> SymbolicDynamics::derivative_sym
                           MX::vec(in[std::size_t(n_in + n_out + o)]));
       out.push_back(MX::reshape(sum, f.size1_in(i), f.size2_in(i)));
     }
-    const Function g(adj1_name, in, out, names_in(ad_reverse), names_out(ad_reverse));
+    const Function g(adj1_name, in, out, ad_reverse.name_in(), ad_reverse.name_out());
     adj1.push_back({finished(g, patterns_out(ad_reverse), is_sx(jac.f), options_.cse, adj1_name),
                     "analytical"});
   }
@@ -200,58 +182,6 @@ std::vector<SymbolicDynamics::DerivativeSymbol> SymbolicDynamics::derivative_sym
   if (second_order_limit > 0 && code_size(jac_adj1.f).n_nodes > second_order_limit)
     return {jac, best_adj1};
   return {jac, best_adj1, jac_adj1};
-}
-
-// The raw-q form of tangent columns J_t (rows x nv) of an output y: J_t d integrate/d dv at 0
-// inverted joint by joint, J_raw = J_t T^-1 on the joints whose q and v have the same size
-// (tangent_map_inverse: exact for revolute, prismatic and planar joints) and on a floating
-// joint's position (R(quat)^-1: R of a non-unit quaternion is not orthogonal); the columns of a
-// floating joint's quaternion by CasADi's forward mode through y, four directions, exact at any
-// quaternion (the analytical ones give only the three tangent directions, and those at unit
-// quaternions).
-MX SymbolicDynamics::raw_columns(const MX& tangent, const MX& y, const MX& q) const {
-  const Model& m = model_;
-  const SX qs = SX::sym("q", m.nq);
-  const std::vector<SX> qe = [&] {
-    std::vector<SX> e;
-    for (int k = 0; k < m.nq; ++k) e.push_back(qs(k));
-    return e;
-  }();
-  SX inverse(m.nv, m.nq);
-  std::vector<casadi_int> quaternion;  // the q entries of floating joints' quaternions
-  for (const Body& body : m.bodies) {
-    const JointModel& joint = body.joint;
-    if (joint.nv == 0) continue;  // a mimic joint of --mimic
-    const casadi::Slice rows(joint.idx_v, joint.idx_v + joint.nv);
-    if (joint.kind == JointKind::floating) {
-      const Mat3<SX> R = detail::rotation_of_quaternion(
-          qe[std::size_t(joint.idx_q + 3)], qe[std::size_t(joint.idx_q + 4)],
-          qe[std::size_t(joint.idx_q + 5)], qe[std::size_t(joint.idx_q + 6)]);
-      SX r(3, 3);
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) r(i, j) = R(i, j);
-      inverse(casadi::Slice(joint.idx_v, joint.idx_v + 3),
-              casadi::Slice(joint.idx_q, joint.idx_q + 3)) = SX::inv_minor(r);
-      for (int k = 3; k < 7; ++k) quaternion.push_back(joint.idx_q + k);
-      continue;
-    }
-    std::vector<SX> block(std::size_t(joint.nq * joint.nv));
-    tangent_map_inverse(joint, qe, block.data());
-    inverse(rows, casadi::Slice(joint.idx_q, joint.idx_q + joint.nq)) =
-        SX::reshape(SX::vertcat(block), joint.nv, joint.nq);
-  }
-  const Function to_raw("to_raw", {qs}, {SX::sparsify(inverse)});
-  MX raw = MX::mtimes(tangent, to_raw(std::vector<MX>{q})[0]);
-  if (!quaternion.empty()) {
-    // seeds e_k for each quaternion entry k; the forward derivatives are those columns
-    const casadi_int n = casadi_int(quaternion.size());
-    std::vector<casadi_int> column(std::size_t(n + 1));
-    for (casadi_int c = 0; c <= n; ++c) column[std::size_t(c)] = c;
-    const casadi::DM seeds(Sparsity(m.nq, n, column, quaternion), 1.0);
-    const MX columns = MX::jtimes(y, q, MX(seeds));
-    raw += MX::mtimes(columns, MX(casadi::DM(seeds.T())));
-  }
-  return raw;
 }
 
 }  // namespace casadyn

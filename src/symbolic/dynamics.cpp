@@ -339,10 +339,6 @@ casadi::Function SymbolicDynamics::forward_dynamics_derivatives_by_kernel(
   return casadi::Function(name, mx_in, out, parts.in_names, out_names);
 }
 
-namespace {
-constexpr casadi_int kTryAdBelow = 20000;  // nodes of the analytical derivative
-}  // namespace
-
 bool solves_by_kernel(const Model& model, const FunctionName& f, double above) {
   using K = FunctionKind;
   if (f.kind != K::forward_dynamics && f.kind != K::forward_dynamics_fext &&
@@ -430,6 +426,56 @@ void SymbolicDynamics::to_tangent(const FunctionName& f, Expressions& d) const {
     if (outs[o].configuration) d.out[k] = SX::mtimes(blocks(d.base_out.at(o), true), d.out[k]);
     d.out[k] = SX::densify(d.out[k]);
   }
+}
+
+// The raw-q form of tangent columns J_t (rows x nv) of an output y: J_t d integrate/d dv at 0
+// inverted joint by joint, J_raw = J_t T^-1 on the joints whose q and v have the same size
+// (tangent_map_inverse: exact for revolute, prismatic and planar joints) and on a floating
+// joint's position (R(quat)^-1: R of a non-unit quaternion is not orthogonal); the columns of a
+// floating joint's quaternion by CasADi's forward mode through y, four directions, exact at any
+// quaternion (the analytical ones give only the three tangent directions, and those at unit
+// quaternions).
+casadi::MX SymbolicDynamics::raw_columns(const casadi::MX& tangent, const casadi::MX& y,
+                                         const casadi::MX& q) const {
+  const Model& m = model_;
+  const SX qs = SX::sym("q", m.nq);
+  const std::vector<SX> qe = elements(qs);
+  SX inverse(m.nv, m.nq);
+  std::vector<casadi_int> quaternion;  // the q entries of floating joints' quaternions
+  for (const Body& body : m.bodies) {
+    const JointModel& joint = body.joint;
+    if (joint.nv == 0) continue;  // a mimic joint of --mimic
+    const casadi::Slice rows(joint.idx_v, joint.idx_v + joint.nv);
+    if (joint.kind == JointKind::floating) {
+      const Mat3<SX> R = detail::rotation_of_quaternion(
+          qe[std::size_t(joint.idx_q + 3)], qe[std::size_t(joint.idx_q + 4)],
+          qe[std::size_t(joint.idx_q + 5)], qe[std::size_t(joint.idx_q + 6)]);
+      SX r(3, 3);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) r(i, j) = R(i, j);
+      inverse(casadi::Slice(joint.idx_v, joint.idx_v + 3),
+              casadi::Slice(joint.idx_q, joint.idx_q + 3)) = SX::inv_minor(r);
+      for (int k = 3; k < 7; ++k) quaternion.push_back(joint.idx_q + k);
+      continue;
+    }
+    std::vector<SX> block(std::size_t(joint.nq * joint.nv));
+    tangent_map_inverse(joint, qe, block.data());
+    inverse(rows, casadi::Slice(joint.idx_q, joint.idx_q + joint.nq)) =
+        matrix(block, joint.nv, joint.nq);
+  }
+  const casadi::Function to_raw("to_raw", {qs}, {SX::sparsify(inverse)});
+  using casadi::MX;
+  MX raw = MX::mtimes(tangent, to_raw(std::vector<MX>{q})[0]);
+  if (!quaternion.empty()) {
+    // seeds e_k for each quaternion entry k; the forward derivatives are those columns
+    const casadi_int n = casadi_int(quaternion.size());
+    std::vector<casadi_int> column(std::size_t(n + 1));
+    for (casadi_int c = 0; c <= n; ++c) column[std::size_t(c)] = c;
+    const casadi::DM seeds(casadi::Sparsity(m.nq, n, column, quaternion), 1.0);
+    const MX columns = MX::jtimes(y, q, MX(seeds));
+    raw += MX::mtimes(columns, MX(casadi::DM(seeds.T())));
+  }
+  return raw;
 }
 
 casadi::Function SymbolicDynamics::function(const std::string& name,

@@ -106,6 +106,9 @@ class SymbolicDynamics {
   const FunctionNames& names() const { return names_; }
 
  private:
+  // AD is tried too where an analytical derivative (or jac_ symbol) is under this many nodes:
+  // on small functions it is sometimes smaller (UR5's gravity: 170 nodes against 409).
+  static constexpr casadi_int kTryAdBelow = 20000;
   struct Expressions;
   static std::vector<std::vector<casadi::SX>> add_inputs(const Model& m, const FunctionName& f,
                                                          const FunctionOptions& options,
