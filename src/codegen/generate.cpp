@@ -208,37 +208,39 @@ class Generator {
   long long build_symbols(const SymbolicDynamics& dynamics, const FunctionName& name, Built& b,
                           long long total_before) {
     const Clock::time_point t = Clock::now();
-    std::vector<SymbolicDynamics::DerivativeSymbol> symbols =
+    const std::vector<SymbolicDynamics::DerivativeSymbol> symbols =
         dynamics.derivative_symbols(name, b.f, options_.max_second_order_nodes);
     if (symbols.size() < 3)
       result_.left_out.push_back("jac_adj1_" + b.f.name() + " (the second order of " + b.name +
                                  ") is over the limit of " +
                                  std::to_string(options_.max_second_order_nodes) +
                                  " nodes; --max-second-order-nodes 0 builds it");
-    auto instructions = [&symbols] {
-      long long n = 0;
-      for (const SymbolicDynamics::DerivativeSymbol& s : symbols)
-        n += code_size(s.f).n_instructions;
-      return n;
+    std::vector<long long> sizes;  // instructions of each symbol
+    for (const SymbolicDynamics::DerivativeSymbol& s : symbols)
+      sizes.push_back(code_size(s.f).n_instructions);
+    auto over = [&] {
+      long long n = total_before;
+      for (long long size : sizes) n += size;
+      return options_.max_instructions > 0 && n > options_.max_instructions;
     };
-    const auto over = [&] {
-      return options_.max_instructions > 0 &&
-             total_before + instructions() > options_.max_instructions;
-    };
-    if (symbols.size() == 3 && over()) {
-      symbols.pop_back();
+    if (sizes.size() == 3 && over()) {
+      sizes.pop_back();
       over_limit_second_order_.push_back(b.name);
     }
-    if (!symbols.empty() && over()) {
-      symbols.clear();
+    if (!sizes.empty() && over()) {
+      sizes.clear();
       over_limit_all_.push_back(b.name);
     }
-    for (const SymbolicDynamics::DerivativeSymbol& s : symbols)
+    long long instructions = 0;
+    for (std::size_t k = 0; k < sizes.size(); ++k) {
+      const SymbolicDynamics::DerivativeSymbol& s = symbols[k];
       b.symbols.push_back({s.f, s.method, function_cflags(s.f, policy_)});
+      instructions += sizes[k];
+    }
     report("building the derivative symbols of " + b.name, seconds_since(t));
     for (const BuiltSymbol& s : b.symbols)
       if (options_.compile) compile_unit(s.f.name(), s.f, s.cflags);
-    return instructions();
+    return instructions;
   }
 
   // One message for the derivative symbols left out by max_instructions.
