@@ -45,6 +45,21 @@ MU = 0.7
 Q_LEGS = [0, 1.0, -2.0, 0, 1.0, -2.0, 0, -1.0, 2.0, 0, -1.0, 2.0]
 
 
+def feet_functions(robot, feet, foot_pose, body_pose):
+    """f_ext(q, F) (6 x nb, [f; n] in each body's frame about its origin) from world forces F
+    (3 x feet) at the feet, and feet_at(q) (3 x feet), the feet's positions; foot_pose and
+    body_pose are each foot's and its body's pose functions."""
+    q, forces = cs.MX.sym("q", robot.nq), cs.MX.sym("F", 3, len(feet))
+    columns = [cs.MX.zeros(6, 1) for _ in range(robot.nb)]
+    for k, foot in enumerate(feet):
+        f_body = cs.mtimes(cs.densify(body_pose[k](q))[:3, :3].T, forces[:, k])
+        columns[foot["body"]] += cs.vertcat(f_body, cs.cross(cs.DM(foot["xyz"]), f_body))
+    f_ext = cs.Function("f_ext", [q, forces], [cs.horzcat(*columns)])
+    feet_at = cs.Function("feet_at", [q],
+                          [cs.horzcat(*[cs.densify(T(q))[:3, 3] for T in foot_pose])])
+    return f_ext, feet_at
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--intervals", type=int, default=40)
@@ -63,7 +78,7 @@ def main():
         p.error("--intervals must be at least 1")
 
     robot = casadyn.Robot(args.urdf, floating_base=True)
-    nq, nv, nb = robot.nq, robot.nv, robot.nb
+    nq, nv = robot.nq, robot.nv
     frames = {f["name"]: f for f in robot.frames}
     feet = [frames[name] for name in FEET]
     # a = fd(q, v, tau, f_ext), q_next = integrate(q, dv), the feet's and lower legs' poses
@@ -77,15 +92,7 @@ def main():
     fd, integrate = functions[:2]
     foot_pose, body_pose = functions[2:2 + len(feet)], functions[2 + len(feet):]
 
-    # f_ext (6 x nb, [f; n] in each body's frame about its origin) from world forces at the feet
-    q, forces = cs.MX.sym("q", nq), cs.MX.sym("F", 3, len(feet))
-    columns = [cs.MX.zeros(6, 1) for _ in range(nb)]
-    for k, foot in enumerate(feet):
-        f_body = cs.mtimes(cs.densify(body_pose[k](q))[:3, :3].T, forces[:, k])
-        columns[foot["body"]] += cs.vertcat(f_body, cs.cross(cs.DM(foot["xyz"]), f_body))
-    f_ext = cs.Function("f_ext", [q, forces], [cs.horzcat(*columns)])
-    feet_at = cs.Function("feet_at", [q],
-                          [cs.horzcat(*[cs.densify(T(q))[:3, 3] for T in foot_pose])])
+    f_ext, feet_at = feet_functions(robot, feet, foot_pose, body_pose)
 
     q0 = np.concatenate([[0, 0, 0.2, 0, 0, 0, 1], Q_LEGS])
     feet0 = feet_at(q0).full()

@@ -39,13 +39,7 @@ def row(kind, expand, N):
 
     robot = casadyn.Robot(bench_ocp.UR5)
     fd = robot.function("forward_dynamics") if kind == "sx" else custom_fd(robot)
-
-    class Provider(dict):  # what ur5_p2p takes from Casadyn(...)["fd"]
-        def __init__(self, *args, **kwargs):
-            dict.__init__(self, fd=fd)
-
-    bench_ocp.Casadyn = Provider
-    opti, _ = bench_ocp.ur5_p2p("sx", N)
+    opti, _ = bench_ocp.ur5_p2p("sx", N, fd)
     opti.solver("ipopt", {"print_time": False, "expand": expand},
                 {"print_level": 0, "sb": "yes", "max_iter": 1000})
     out = {"fd": kind, "expand": expand, "N": N}

@@ -53,7 +53,9 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "scripts"))
+sys.path.insert(0, str(ROOT / "examples"))
 
+import quadruped_stand  # noqa: E402  (its feet_functions: the same problem as the example)
 import robot_data  # noqa: E402
 
 UR5 = ROOT / "models/paper/ur5_mod.urdf"
@@ -129,64 +131,53 @@ def pinocchio_fd(path):
     data = model.createData()
     n = model.nv
 
-    class Jacobian(cs.Callback):
-        def __init__(self):
+    class Numeric(cs.Callback):
+        """numpy code as a casadi.Callback: its sparsities, its evaluation, its Jacobian."""
+
+        def __init__(self, name, sparsity_in, sparsity_out, evaluate, jacobian=None):
             cs.Callback.__init__(self)
-            self.construct("pin_jac_fd", {"enable_fd": False})
+            self.sp_in, self.sp_out = sparsity_in, sparsity_out
+            self.evaluate, self.jac = evaluate, jacobian
+            self.construct(name, {"enable_fd": False})
 
         def get_n_in(self):
-            return 4
+            return len(self.sp_in)
 
         def get_n_out(self):
-            return 3
+            return len(self.sp_out)
 
         def get_sparsity_in(self, i):
-            return cs.Sparsity.dense(n, 1) if i < 3 else cs.Sparsity(n, 1)
+            return self.sp_in[i]
 
         def get_sparsity_out(self, i):
-            return cs.Sparsity.dense(n, n)
+            return self.sp_out[i]
 
         def eval(self, arg):
-            q, v, tau = (np.array(a).ravel() for a in arg[:3])
-            pin.computeABADerivatives(model, data, q, v, tau)
-            minv = np.triu(data.Minv)
-            minv = minv + minv.T - np.diag(np.diag(minv))
-            return [data.ddq_dq.copy(), data.ddq_dv.copy(), minv]
-
-    class ForwardDynamics(cs.Callback):
-        def __init__(self):
-            cs.Callback.__init__(self)
-            self.jac = Jacobian()
-            self.construct("pin_fd", {"enable_fd": False})
-
-        def get_n_in(self):
-            return 3
-
-        def get_n_out(self):
-            return 1
-
-        def get_sparsity_in(self, i):
-            return cs.Sparsity.dense(n, 1)
-
-        def get_sparsity_out(self, i):
-            return cs.Sparsity.dense(n, 1)
-
-        def eval(self, arg):
-            q, v, tau = (np.array(a).ravel() for a in arg)
-            return [pin.aba(model, data, q, v, tau).copy()]
+            return self.evaluate(*(np.array(a).ravel() for a in arg))
 
         def has_jacobian(self):
-            return True
+            return self.jac is not None
 
         def get_jacobian(self, name, inames, onames, opts):
             return self.jac
 
-    f = ForwardDynamics()
-    return f, [f, f.jac]
+    def derivatives(q, v, tau, _out_a):
+        pin.computeABADerivatives(model, data, q, v, tau)
+        minv = np.triu(data.Minv)
+        minv = minv + minv.T - np.diag(np.diag(minv))
+        return [data.ddq_dq.copy(), data.ddq_dv.copy(), minv]
+
+    vector = cs.Sparsity.dense(n, 1)
+    jac = Numeric("pin_jac_fd", [vector] * 3 + [cs.Sparsity(n, 1)], [cs.Sparsity.dense(n, n)] * 3,
+                  derivatives)
+    f = Numeric("pin_fd", [vector] * 3, [vector],
+                lambda q, v, tau: [pin.aba(model, data, q, v, tau).copy()], jac)
+    return f, [f, jac]
 
 
 # --------------------------------------------------------------------------- problems
-def ur5_p2p(route, N):
+def ur5_p2p(route, N, fd=None):
+    """fd: a forward-dynamics function to use instead of the route's (analytical_jacobian.py)."""
     import casadi as cs
     import casadyn
 
@@ -196,13 +187,13 @@ def ur5_p2p(route, N):
     upper = np.array([j["upper"] for j in robot.joints])
     effort = np.array([j["effort"] for j in robot.joints])
     keep = []
-    if route in ("compiled", "sx", "sx_expand", "sx_jit"):
-        fd = Casadyn(robot, route, [("forward_dynamics", "fd")])["fd"]
-    elif route == "urdf2casadi":
+    if fd is None and route == "urdf2casadi":
         fd = urdf2casadi_parser(UR5).get_forward_dynamics_aba("base_link", "tool0",
                                                               gravity=[0, 0, -9.81])
-    else:
+    elif fd is None and route == "pinocchio":
         fd, keep = pinocchio_fd(UR5)
+    elif fd is None:
+        fd = Casadyn(robot, route, [("forward_dynamics", "fd")])["fd"]
     q_start, q_goal = np.zeros(n), np.array([1.2, -1.0, 1.5, -0.5, 1.0, 0.5])
     dt = T / N
     opti = cs.Opti()
@@ -269,7 +260,7 @@ def solo_stand(route, N):
     import casadyn
 
     robot = casadyn.Robot(SOLO, floating_base=True)
-    nq, nv, nb, T, mu = robot.nq, robot.nv, robot.nb, 1.0, 0.7
+    nq, nv, T, mu = robot.nq, robot.nv, 1.0, 0.7
     frames = {f["name"]: f for f in robot.frames}
     feet = [frames[name] for name in FEET]
     names = (["forward_dynamics_fext", "integrate"] + [f"pose:{f['name']}" for f in feet] +
@@ -278,14 +269,8 @@ def solo_stand(route, N):
     fd, integrate = f["forward_dynamics_fext"], f["integrate"]
     foot_pose = [f[f"pose:{g['name']}"] for g in feet]
     body_pose = [f[f"pose:{robot.bodies[g['body']]['name']}"] for g in feet]
-    q, forces = cs.MX.sym("q", nq), cs.MX.sym("F", 3, len(feet))
-    columns = [cs.MX.zeros(6, 1) for _ in range(nb)]
-    for k, foot in enumerate(feet):
-        f_body = cs.mtimes(cs.densify(body_pose[k](q))[:3, :3].T, forces[:, k])
-        columns[foot["body"]] += cs.vertcat(f_body, cs.cross(cs.DM(foot["xyz"]), f_body))
-    f_ext = cs.Function("f_ext", [q, forces], [cs.horzcat(*columns)])
-    feet_at = cs.Function("feet_at", [q],
-                          [cs.horzcat(*[cs.densify(P(q))[:3, 3] for P in foot_pose])])
+    f_ext, feet_at = quadruped_stand.feet_functions(robot, feet, foot_pose, body_pose)
+    q = cs.MX.sym("q", nq)
     q0 = np.concatenate([[0, 0, 0.2, 0, 0, 0, 1], [0, 1.0, -2.0] * 2 + [0, -1.0, 2.0] * 2])
     feet0 = feet_at(q0).full()
     dt = T / N
