@@ -176,16 +176,36 @@ def pinocchio_fd(path):
 
 
 # --------------------------------------------------------------------------- problems
+def least_torque_rk4(fd, n, N, duration, q_start):
+    """An Opti of x = (q, v) at N + 1 knots and torques on N intervals, RK4 multiple shooting
+    on fd, least sum |tau|^2 dt, starting at rest at q_start: (opti, X, U)."""
+    import casadi as cs
+
+    dt = duration / N
+    opti = cs.Opti()
+    X, U = opti.variable(2 * n, N + 1), opti.variable(n, N)
+    x, u = cs.MX.sym("x", 2 * n), cs.MX.sym("u", n)
+    ode = cs.Function("ode", [x, u], [cs.vertcat(x[n:], fd(x[:n], x[n:], u))])
+    step = cs.Function("step", [x, u], [rk4(ode, x, u, dt)]).map(N)
+    opti.subject_to(X[:, 1:] == step(X[:, :N], U))
+    opti.minimize(cs.sumsqr(U) * dt)
+    opti.subject_to(X[:, 0] == np.concatenate([q_start, np.zeros(n)]))
+    return opti, X, U
+
+
+def within_limits(opti, robot, X, U):
+    """Torques within the URDF's efforts, q within its joint limits."""
+    for i, joint in enumerate(robot.joints):
+        opti.subject_to(opti.bounded(-joint["effort"], U[i, :], joint["effort"]))
+        opti.subject_to(opti.bounded(joint["lower"], X[i, :], joint["upper"]))
+
+
 def ur5_p2p(route, N, fd=None):
     """fd: a forward-dynamics function to use instead of the route's (analytical_jacobian.py)."""
-    import casadi as cs
     import casadyn
 
     robot = casadyn.Robot(UR5)
     n, T = 6, 2.0
-    lower = np.array([j["lower"] for j in robot.joints])
-    upper = np.array([j["upper"] for j in robot.joints])
-    effort = np.array([j["effort"] for j in robot.joints])
     keep = []
     if fd is None and route == "urdf2casadi":
         fd = urdf2casadi_parser(UR5).get_forward_dynamics_aba("base_link", "tool0",
@@ -195,19 +215,9 @@ def ur5_p2p(route, N, fd=None):
     elif fd is None:
         fd = Casadyn(robot, route, [("forward_dynamics", "fd")])["fd"]
     q_start, q_goal = np.zeros(n), np.array([1.2, -1.0, 1.5, -0.5, 1.0, 0.5])
-    dt = T / N
-    opti = cs.Opti()
-    X, U = opti.variable(2 * n, N + 1), opti.variable(n, N)
-    x, u = cs.MX.sym("x", 2 * n), cs.MX.sym("u", n)
-    ode = cs.Function("ode", [x, u], [cs.vertcat(x[n:], fd(x[:n], x[n:], u))])
-    step = cs.Function("step", [x, u], [rk4(ode, x, u, dt)]).map(N)
-    opti.subject_to(X[:, 1:] == step(X[:, :N], U))
-    opti.minimize(cs.sumsqr(U) * dt)
-    opti.subject_to(X[:, 0] == np.concatenate([q_start, np.zeros(n)]))
+    opti, X, U = least_torque_rk4(fd, n, N, T, q_start)
     opti.subject_to(X[:, N] == np.concatenate([q_goal, np.zeros(n)]))
-    for i in range(n):
-        opti.subject_to(opti.bounded(-effort[i], U[i, :], effort[i]))
-        opti.subject_to(opti.bounded(lower[i], X[i, :], upper[i]))
+    within_limits(opti, robot, X, U)
     opti.set_initial(X[:n, :], np.linspace(q_start, q_goal, N + 1).T)
     return opti, keep
 
@@ -218,9 +228,6 @@ def panda_reach(route, N):
 
     robot = casadyn.Robot(PANDA, lock=PANDA_LOCK)
     n, T = 7, 1.5
-    lower = np.array([j["lower"] for j in robot.joints])
-    upper = np.array([j["upper"] for j in robot.joints])
-    effort = np.array([j["effort"] for j in robot.joints])
     q0 = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])
     T0 = np.array(robot.evaluate("pose:panda_hand", q0)).reshape(4, 4, order="F")
     target = T0[:3, 3] + 0.2
@@ -231,23 +238,13 @@ def panda_reach(route, N):
     else:
         f = Casadyn(robot, route, [("forward_dynamics", "fd"), ("pose:panda_hand", "pose")])
         fd, pose = f["fd"], f["pose"]
-    dt = T / N
-    opti = cs.Opti()
-    X, U = opti.variable(2 * n, N + 1), opti.variable(n, N)
-    x, u = cs.MX.sym("x", 2 * n), cs.MX.sym("u", n)
-    ode = cs.Function("ode", [x, u], [cs.vertcat(x[n:], fd(x[:n], x[n:], u))])
-    step = cs.Function("step", [x, u], [rk4(ode, x, u, dt)]).map(N)
-    opti.subject_to(X[:, 1:] == step(X[:, :N], U))
-    opti.minimize(cs.sumsqr(U) * dt)
-    opti.subject_to(X[:, 0] == np.concatenate([q0, np.zeros(n)]))
+    opti, X, U = least_torque_rk4(fd, n, N, T, q0)
     opti.subject_to(X[n:, N] == 0)
     hand = cs.densify(pose(X[:n, N]))
     opti.subject_to(hand[:3, 3] == target)
     # orientation within 0.1 rad of the start's: trace(R0^T R) >= 1 + 2 cos(0.1)
     opti.subject_to(cs.trace(cs.mtimes(T0[:3, :3].T, hand[:3, :3])) >= 1 + 2 * np.cos(0.1))
-    for i in range(n):
-        opti.subject_to(opti.bounded(-effort[i], U[i, :], effort[i]))
-        opti.subject_to(opti.bounded(lower[i], X[i, :], upper[i]))
+    within_limits(opti, robot, X, U)
     opti.set_initial(X[:n, :], np.tile(q0, (N + 1, 1)).T)
     return opti, []
 
