@@ -22,10 +22,12 @@ DEB_PACKAGES=(build-essential cmake pkg-config python3-venv ca-certificates
 # cmeel-urdfdom-headers: the headers Pinocchio's C++ API needs (the pin wheel does not bring
 # them); its version matches the urdfdom_headers libpinocchio was built against.
 # scikit-build-core and nanobind: the build of the Python package (pyproject.toml), below.
+# mujoco, gymnasium: the MJCF oracle and the MuJoCo models its tests read (gymnasium/envs/
+# mujoco/assets/).
 # cmeel-cppadcodegen, cmeel-cppad: the headers of the benchmark's Pinocchio CppADCodeGen
 # worker (Pinocchio 4.1's codegen/cppadcg-algo.hpp compiles with these two).
 PY_PACKAGES=(casadi==3.8.2 pin==4.1.0 cmeel-urdfdom-headers==3.0.0 example-robot-data==6.0.0
-  pybullet==3.2.7 urdf2casadi==1.0.0 numpy matplotlib pytest
+  pybullet==3.2.7 urdf2casadi==1.0.0 mujoco==4.0.0 gymnasium==1.4.0 numpy matplotlib pytest
   scikit-build-core==1.2.0 nanobind==3.1.0 cmeel-cppadcodegen==2.4.3 cmeel-cppad==20250000.2)
 
 log=build/setup.log

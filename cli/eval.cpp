@@ -26,7 +26,7 @@ struct EvalOptions {
   std::vector<std::string> fext_frames;  // link names
   std::vector<std::string> contacts;     // LINK:3d, LINK:6d
   bool floating = false;
-  std::vector<double> gravity{0.0, 0.0, -9.81};
+  std::vector<double> gravity;  // empty: the model's (MJCF's <option gravity>, or 0 0 -9.81)
   std::vector<std::string> payloads;
   bool symbolic_parameters = false, symbolic_gravity = false, friction_parameters = false;
   ModelCliOptions model;
@@ -183,7 +183,8 @@ bool blank(const std::string& line) {
 int run_eval(const EvalOptions& options) {
   ModelOptions model_options;
   model_options.floating_base = options.floating;
-  model_options.gravity = {options.gravity[0], options.gravity[1], options.gravity[2]};
+  if (!options.gravity.empty())
+    model_options.gravity = {options.gravity[0], options.gravity[1], options.gravity[2]};
   options.model.apply(model_options);
   const Model model = load_model(options.urdf, model_options);
   Data<double> data(model);
@@ -291,7 +292,8 @@ Command add_eval(CLI::App& app) {
                  "every function that depends on inertia (CasADi's virtual machine)");
   add_parameter_options(eval, options->payloads, options->friction_parameters,
                         options->symbolic_gravity);
-  eval->add_option("--gravity", options->gravity, "Gravity in the world frame (default 0 0 -9.81)")
+  eval->add_option("--gravity", options->gravity,
+                   "Gravity in the world frame (default: MJCF's <option gravity>, or 0 0 -9.81)")
       ->expected(3);
   options->model.add(eval);
   return {eval, [options] { return run_eval(*options); }};

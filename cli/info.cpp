@@ -47,26 +47,44 @@ constexpr int kMaxIndent = 40;
 
 void print_tree(const Model& model, std::ostream& out) {
   // Bodies are in topological order: a parent is printed before its children.
-  std::vector<int> depth(model.bodies.size(), 0);
   out << "tree:\n  world\n";
+  if (!model.public_bodies.empty()) {  // MJCF: MuJoCo's bodies
+    std::vector<int> depth(model.public_bodies.size(), 0);
+    for (std::size_t i = 0; i < model.public_bodies.size(); ++i) {
+      const PublicBody& body = model.public_bodies[i];
+      depth[i] = body.parent < 0 ? 1 : depth[std::size_t(body.parent)] + 1;
+      out << std::string(2 * std::min(depth[i], kMaxIndent), ' ') << "  ";
+      if (depth[i] > kMaxIndent) out << "[depth " << depth[i] << "] ";
+      std::string joints;
+      for (const std::string& j : body.joints) joints += (joints.empty() ? "" : ", ") + j;
+      out << body.name << "  (" << (joints.empty() ? "welded" : "joints " + joints) << ")\n";
+    }
+    return;
+  }
+  std::vector<int> depth(model.bodies.size(), 0);
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     const Body& body = model.bodies[i];
     depth[i] = body.parent < 0 ? 1 : depth[body.parent] + 1;
     out << std::string(2 * std::min(depth[i], kMaxIndent), ' ') << "  ";
     if (depth[i] > kMaxIndent) out << "[depth " << depth[i] << "] ";
-    out << body.name << "  (joint " << body.joint.name << ", "
-        << urdf::to_string(body.joint.urdf_type) << ")\n";
+    out << body.name << "  (joint " << body.joint.name << ", " << body.joint.type << ")\n";
   }
 }
 
 void print_layout(const Model& model, std::ostream& out) {
   out << "q/v layout:\n  " << pad("joint", 24) << pad("type", 12)
       << "idx_q nq idx_v nv  lower      upper      velocity   effort     damping  friction\n";
-  for (const Body& body : model.bodies) {
-    const JointModel& j = body.joint;
+  std::vector<const JointModel*> joints;
+  for (const Body& body : model.bodies) joints.push_back(&body.joint);
+  if (!model.public_bodies.empty()) {  // MJCF: MuJoCo's joints
+    joints.clear();
+    for (const JointModel& joint : model.public_joints) joints.push_back(&joint);
+  }
+  for (const JointModel* joint : joints) {
+    const JointModel& j = *joint;
     char slots[40];
     std::snprintf(slots, sizeof slots, "%5d %2d %5d %2d  ", j.idx_q, j.nq, j.idx_v, j.nv);
-    out << "  " << pad(j.name, 24) << pad(urdf::to_string(j.urdf_type), 12) << slots
+    out << "  " << pad(j.name, 24) << pad(j.type, 12) << slots
         << pad(optional_number(j.limit.lower), 11) << pad(optional_number(j.limit.upper), 11)
         << pad(optional_number(j.limit.velocity), 11) << pad(optional_number(j.limit.effort), 11)
         << pad(number(j.damping), 9) << number(j.friction) << '\n';
@@ -76,9 +94,16 @@ void print_layout(const Model& model, std::ostream& out) {
 void print_masses(const Model& model, std::ostream& out) {
   out << "masses (kg):\n";
   double total = 0;
-  for (const Body& body : model.bodies) {
-    out << "  " << pad(body.name, 24) << number(body.mass) << '\n';
-    total += body.mass;
+  if (model.public_bodies.empty()) {
+    for (const Body& body : model.bodies) {
+      out << "  " << pad(body.name, 24) << number(body.mass) << '\n';
+      total += body.mass;
+    }
+  } else {  // MJCF: MuJoCo's bodies, those welded to the world apart
+    for (const PublicBody& body : model.public_bodies) {
+      out << "  " << pad(body.name, 24) << number(body.mass) << '\n';
+      if (body.body >= 0) total += body.mass;
+    }
   }
   out << "  " << pad("total (moving)", 24) << number(total) << '\n';
   if (model.world_inertia.mass != 0)
@@ -97,10 +122,11 @@ void print_frames(const Model& model, std::ostream& out) {
 
 void print_info(const Model& model, std::ostream& out) {
   out << "robot: " << model.name << '\n'
-      << "urdf: " << model.urdf_file << '\n'
+      << model.format << ": " << model.urdf_file << '\n'
       << "floating base: " << (model.floating_base ? "yes" : "no") << '\n'
       << "gravity: " << triple(model.gravity[0], model.gravity[1], model.gravity[2]) << '\n'
-      << "nq = " << model.nq << ", nv = " << model.nv << ", bodies = " << model.nb() << '\n';
+      << "nq = " << model.nq << ", nv = " << model.nv << ", bodies = " << model.n_public_bodies()
+      << '\n';
   print_tree(model, out);
   print_layout(model, out);
   if (model.mimic) {  // their q and v slices are empty: they follow their targets

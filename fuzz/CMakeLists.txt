@@ -1,6 +1,7 @@
-# The libFuzzer build of the URDF reader and model builder (scripts/fuzz.sh configures it
-# with clang). Separate from the main build: everything here carries the fuzzer's coverage
-# instrumentation and ASan + UBSan, with UBSan reports fatal so that libFuzzer sees them.
+# The libFuzzer builds of the URDF reader and model builder (fuzz_urdf) and of the MJCF reader
+# (fuzz_mjcf); scripts/fuzz.sh configures them with clang. Separate from the main build:
+# everything here carries the fuzzer's coverage instrumentation and ASan + UBSan, with UBSan
+# reports fatal so that libFuzzer sees them.
 cmake_minimum_required(VERSION 3.22)
 project(casadyn_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
@@ -26,3 +27,10 @@ target_compile_options(fuzz_urdf PRIVATE ${SANITIZE} -g -O1)
 target_link_options(fuzz_urdf PRIVATE ${SANITIZE} -fsanitize=fuzzer)
 target_link_libraries(fuzz_urdf PRIVATE fuzz_core)
 casadyn_strict_warnings(fuzz_urdf)
+
+add_executable(fuzz_mjcf fuzz_mjcf.cpp)
+target_compile_definitions(fuzz_mjcf PRIVATE FUZZ_MJCF_DIRECTORY="${ROOT}/tests/models/mjcf")
+target_compile_options(fuzz_mjcf PRIVATE ${SANITIZE} -g -O1)
+target_link_options(fuzz_mjcf PRIVATE ${SANITIZE} -fsanitize=fuzzer)
+target_link_libraries(fuzz_mjcf PRIVATE fuzz_core)
+casadyn_strict_warnings(fuzz_mjcf)

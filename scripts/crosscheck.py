@@ -511,6 +511,8 @@ class PinocchioRobot:
             return self.parameter_cols(pin.computeKineticEnergyRegressor(m, d, q, v))
         if function == "potential_energy_regressor":
             return self.parameter_cols(pin.computePotentialEnergyRegressor(m, d, q))
+        if function == "passive_forces":  # Pinocchio's model.damping is the URDF's <dynamics>
+            return self.vec(-np.asarray(m.damping) * v)
         raise KeyError(function)
 
     # --- inertial parameters: 10 per body (casadyn's bodies order, link frame) against 10 per

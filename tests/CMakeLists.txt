@@ -56,6 +56,7 @@ function(casadyn_add_pytest name folder)
 endfunction()
 
 add_subdirectory(urdf)
+add_subdirectory(mjcf)
 add_subdirectory(model)
 add_subdirectory(algorithms)
 add_subdirectory(catalogue)

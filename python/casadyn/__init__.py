@@ -1,7 +1,8 @@
-"""casadyn: the rigid-body dynamics of a URDF robot as CasADi functions and generated C code.
+"""casadyn: the rigid-body dynamics of a URDF or MJCF robot as CasADi functions and generated C
+code.
 
     import casadyn
-    robot = casadyn.Robot("ur5.urdf")                  # also Robot.from_string(xml)
+    robot = casadyn.Robot("ur5.urdf")                  # or MJCF ("ant.xml"); Robot.from_string(xml)
     robot.nq, robot.nv, robot.joints, robot.frames     # the model (manifest.json's fields)
     fd = robot.function("forward_dynamics")            # a casadi.Function (SX): a = fd(q, v, tau)
     lib = robot.generate("out/ur5", derivatives=True)  # generated C, compiled: casadi.external

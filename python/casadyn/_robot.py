@@ -13,7 +13,6 @@ from . import _casadyn
 
 PathLike = Union[str, "os.PathLike[str]"]
 
-_DEFAULT_GRAVITY = (0.0, 0.0, -9.81)
 
 
 def _options(floating_base: bool, gravity: Optional[Sequence[float]], mimic: bool = False,
@@ -21,10 +20,11 @@ def _options(floating_base: bool, gravity: Optional[Sequence[float]], mimic: boo
     options = _casadyn.RobotOptions()
     options.mimic = bool(mimic)
     options.floating_base = bool(floating_base)
-    g = _DEFAULT_GRAVITY if gravity is None else tuple(float(x) for x in gravity)
-    if len(g) != 3:
-        raise ValueError(f"gravity must have 3 entries [gx, gy, gz], got {len(g)}")
-    options.gravity = g
+    if gravity is not None:  # None: the model's (MJCF's <option gravity>, or 0 0 -9.81)
+        g = tuple(float(x) for x in gravity)
+        if len(g) != 3:
+            raise ValueError(f"gravity must have 3 entries [gx, gy, gz], got {len(g)}")
+        options.gravity = g
     if lock is not None:
         if not isinstance(lock, Mapping):
             raise TypeError(f"lock must be a dict {{joint: value}}, not {type(lock).__name__}")
@@ -149,15 +149,17 @@ class GeneratedFunctions(dict):
 
 
 class Robot:
-    """A robot model read from a URDF, and its catalogue of dynamics functions.
+    """A robot model read from a URDF or MJCF file, and its catalogue of dynamics functions.
 
     Robot(path, floating_base=False, gravity=None, mimic=False, lock=None) reads the URDF file
-    `path`; Robot.from_string(xml, ...) reads URDF text. `floating_base` adds a floating joint
-    `root_joint` between the world and the root link (q: `[x y z qx qy qz qw]`, v: the body-frame
-    twist `[v_linear, v_angular]`, first in q and v); `gravity` is the gravity vector in the
-    world frame (default `[0, 0, -9.81]`). `lock` {joint: value} holds revolute, continuous
-    and prismatic joints at those values (angle in rad, displacement in m), the CLI's `--lock`:
-    they become fixed joints and leave q, v, `joints` and `bodies`; a value outside the joint's
+    `path`, or the MJCF file (MuJoCo's XML, root element <mujoco>: q is MuJoCo's qpos, v its
+    qvel; bodies, joints and sites are MuJoCo's, docs/mjcf.md; floating_base, mimic and lock
+    raise ModelError there); Robot.from_string(xml, ...) reads URDF text. `floating_base`
+    adds a floating joint `root_joint` between the world and the root link (q: `[x y z qx qy
+    qz qw]`, v: the body-frame twist `[v_linear, v_angular]`, first in q and v); `gravity` is
+    the gravity vector in the world frame (default `[0, 0, -9.81]`; MJCF: the file's <option
+    gravity>). `lock` {joint: value} holds revolute, continuous and prismatic joints at those
+    values (angle in rad, displacement in m), the CLI's `--lock`: they become fixed joints and leave q, v, `joints` and `bodies`; a value outside the joint's
     limits is a warning. An unknown joint, a fixed, floating or planar joint raise ModelError (a
     ValueError). `mimic=True` (the CLI's `--mimic`) resolves mimic joints: q_mimic =
     multiplier · q_target + offset, v and a likewise, torques mapped back (tau_target +=
@@ -199,7 +201,8 @@ class Robot:
     def __init__(self, path: PathLike, floating_base: bool = False,
                  gravity: Optional[Sequence[float]] = None, mimic: bool = False,
                  lock: Optional[Mapping[str, float]] = None):
-        """Reads the URDF file `path` (str or path-like); options as in the class's text."""
+        """Reads the URDF or MJCF file `path` (str or path-like); options as in the class's
+        text."""
         self._init(_casadyn.Robot.from_file(os.fspath(path),
                                             _options(floating_base, gravity, mimic, lock)),
                    Path(path))
@@ -493,6 +496,11 @@ class Robot:
     def potential_energy(self, q):
         """U = -m_total g^T com(q) of the moving bodies."""
         return self.evaluate("potential_energy", q)
+
+    def passive_forces(self, q, v):
+        """The joints' springs and dampers, -stiffness (q - q_spring) - damping v (MuJoCo's
+        qfrc_spring + qfrc_damper; URDF: -damping v), (nv,). Not in ID or FD."""
+        return self.evaluate("passive_forces", q, v)
 
     def center_of_mass(self, q):
         """The centre of mass of the moving bodies in the world frame, (3,)."""

@@ -4,6 +4,7 @@
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/array.h>
+#include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/unique_ptr.h>
 #include <nanobind/stl/vector.h>
@@ -252,7 +253,7 @@ NB_MODULE(_casadyn, m) {
       .def_prop_ro("name", [](const Robot& r) { return r.model().name; })
       .def_prop_ro("nq", [](const Robot& r) { return r.model().nq; })
       .def_prop_ro("nv", [](const Robot& r) { return r.model().nv; })
-      .def_prop_ro("nb", [](const Robot& r) { return r.model().nb(); })
+      .def_prop_ro("nb", [](const Robot& r) { return r.model().n_public_bodies(); })
       .def_prop_ro("floating_base", [](const Robot& r) { return r.model().floating_base; })
       .def_prop_ro("urdf_file", [](const Robot& r) { return r.model().urdf_file; })
       .def("manifest_json", &Robot::manifest_json)

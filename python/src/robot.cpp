@@ -18,7 +18,10 @@ namespace {
 ModelOptions model_options(const RobotOptions& options) {
   ModelOptions out;
   out.floating_base = options.floating_base;
-  out.gravity = {options.gravity[0], options.gravity[1], options.gravity[2]};
+  if (options.gravity) {
+    const std::array<double, 3>& g = *options.gravity;
+    out.gravity = Vec3<double>{g[0], g[1], g[2]};
+  }
   if (options.lock_joints.size() != options.lock_values.size())
     throw std::invalid_argument("RobotOptions: lock_joints and lock_values differ in length");
   out.mimic = options.mimic;

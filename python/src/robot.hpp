@@ -7,6 +7,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,7 +21,7 @@ namespace casadyn::python {
 
 struct RobotOptions {
   bool floating_base = false;
-  std::array<double, 3> gravity{0.0, 0.0, -9.81};
+  std::optional<std::array<double, 3>> gravity;  // absent: the model's (ModelOptions::gravity)
   // ModelOptions::lock: joint i held at lock_values[i]
   std::vector<std::string> lock_joints;
   std::vector<double> lock_values;

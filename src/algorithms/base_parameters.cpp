@@ -87,6 +87,15 @@ std::vector<double> random_q(const Model& model, Random& random) {
       case JointKind::prismatic:
         x[0] = random.uniform(-1, 1);
         break;
+      case JointKind::translation:
+        for (int k = 0; k < 3; ++k) x[k] = random.uniform(-1, 1);
+        break;
+      case JointKind::spherical: {  // w x y z
+        for (int k = 0; k < 4; ++k) x[k] = random.uniform(-1, 1);
+        const double n = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3]);
+        for (int k = 0; k < 4; ++k) x[k] = n > 0 ? x[k] / n : (k == 0 ? 1.0 : 0.0);
+        break;
+      }
       case JointKind::planar:
         x[0] = random.uniform(-1, 1), x[1] = random.uniform(-1, 1);
         x[2] = random.uniform(-M_PI, M_PI);

@@ -31,13 +31,13 @@ int Dim::resolve(const Model& model, const FunctionOptions& options) const {
     case nv:
       return model.nv;
     case nb:
-      return model.nb();
+      return model.n_public_bodies();
     case fext_frames:
       return int(options.fext_frames.size());
     case contact_rows:
       return options.contact_rows();
     case per_body:
-      return value * model.nb();
+      return value * model.n_public_bodies();
     case parameters:
       return parameter_count(model, options.parameters);
     case base:  // base_regressor is refused under --mimic
@@ -181,6 +181,13 @@ const std::vector<FunctionSpec>& catalogue() {
        {pi},
        false,
        false},
+      {K::passive_forces,
+       "passive_forces",
+       false,
+       {q, v},
+       {{"tau_passive", kNv, k1}},
+       false,
+       false},
   };
   return table;
 }
@@ -256,6 +263,25 @@ void check_options(const FunctionName& f, const FunctionOptions& options) {
                                   " needs contacts (--contacts FRAME:3d,FRAME:6d,...)");
 }
 
+void check_model_options(const Model& model, const FunctionName& f,
+                         const FunctionOptions& options) {
+  if (model.public_bodies.empty()) return;
+  using K = FunctionKind;
+  const bool regressor = f.kind == K::regressor || f.kind == K::kinetic_energy_regressor ||
+                         f.kind == K::potential_energy_regressor || f.kind == K::base_regressor;
+  if (regressor)
+    throw std::invalid_argument(std::string(f.spec().name) +
+                                " is not available for MJCF models yet");
+  if (!(options.parameters == ParameterOptions{}))
+    throw std::invalid_argument(
+        "--payload and --friction-parameters are not available for MJCF models yet");
+}
+
+void check_model_options(const Model& model, bool symbolic_parameters) {
+  if (symbolic_parameters && !model.public_bodies.empty())
+    throw std::invalid_argument("--symbolic-parameters is not available for MJCF models yet");
+}
+
 int FunctionOptions::contact_rows() const {
   int m = 0;
   for (const Contact& c : contacts) m += c.dim;
@@ -277,10 +303,11 @@ void check_contacts(const Model& model, const std::vector<Contact>& contacts) {
     const JointModel& j = body.joint;
     for (int k = 0; k < j.nq; ++k)
       q[std::size_t(j.idx_q + k)] = 0.3 + 0.17 * double(j.idx_q + k) / model.nq;
-    if (j.kind == JointKind::floating) {
-      const double w[4] = {0.1, -0.2, 0.3, 0.9}, n = std::sqrt(0.01 + 0.04 + 0.09 + 0.81);
+    const double w[4] = {0.1, -0.2, 0.3, 0.9}, n = std::sqrt(0.01 + 0.04 + 0.09 + 0.81);
+    if (j.kind == JointKind::floating)
       for (int k = 0; k < 4; ++k) q[std::size_t(j.idx_q + 3 + k)] = w[k] / n;
-    }
+    if (j.kind == JointKind::spherical)  // w first
+      for (int k = 0; k < 4; ++k) q[std::size_t(j.idx_q + k)] = w[(k + 3) % 4] / n;
   }
   Data<double> data(model);
   detail::contact_rows(model, data, q, &v, contacts);

@@ -25,7 +25,8 @@ TreeSize::TreeSize(const Model& model) {
 namespace {
 int floating_joints(const Model& model) {
   int n = 0;
-  for (const Body& body : model.bodies) n += body.joint.kind == JointKind::floating;
+  for (const Body& body : model.bodies)
+    n += body.joint.kind == JointKind::floating || body.joint.kind == JointKind::spherical;
   return n;
 }
 }  // namespace
@@ -117,6 +118,9 @@ double estimate(const Model& model, const TreeSize& t, const FunctionName& name,
     case K::integrate:
     case K::difference:  // per floating joint about 150 instructions, per other joint 1 to 20
       f = 2 * t.nq + 150 * floating_joints(model), inputs = 1, ratio = 1;
+      break;
+    case K::passive_forces:  // per dof a spring and a damper, a quaternion's log per ball joint
+      f = 4 * t.nv + 150 * floating_joints(model), inputs = 1, ratio = 1;
       break;
     case K::pose:
     case K::jacobian:

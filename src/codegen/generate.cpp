@@ -95,7 +95,11 @@ class Generator {
     codegen::fs::create_directories(dir);
     // The file the model was read from (options.urdf_path is only what the manifest says).
     const std::string urdf_file = !model_.urdf_file.empty() ? model_.urdf_file : options_.urdf_path;
-    urdf_sha256_ = sha256_hex(urdf_file.empty() ? std::string() : codegen::read_file(urdf_file));
+    // the model's file and every file it includes (MJCF), each its path and its text
+    std::string sources = urdf_file.empty() ? std::string() : codegen::read_file(urdf_file);
+    for (const std::string& included : model_.included_files)
+      sources += "\n" + included + "\n" + codegen::read_file(included);
+    urdf_sha256_ = sha256_hex(sources);
     compiler_ = options_.compile ? codegen::compiler_version(options_.compiler, scratch_.path) : "";
     policy_.clang = is_clang(compiler_);
     std::vector<std::string> plain_names;

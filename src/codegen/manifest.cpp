@@ -22,7 +22,7 @@ Json vec3(const Vec3<double>& x) { return vec3(x[0], x[1], x[2]); }
 
 Json joint_json(const JointModel& joint) {
   return {{"name", joint.name},
-          {"type", urdf::to_string(joint.urdf_type)},
+          {"type", joint.type},
           {"idx_q", joint.idx_q},
           {"nq", joint.nq},
           {"idx_v", joint.idx_v},
@@ -32,7 +32,8 @@ Json joint_json(const JointModel& joint) {
           {"velocity", optional_number(joint.limit.velocity)},
           {"effort", optional_number(joint.limit.effort)},
           {"damping", joint.damping},
-          {"friction", joint.friction}};
+          {"friction", joint.friction},
+          {"armature", joint.armature}};
 }
 
 Json io_json(const casadi::Function& f, bool inputs) {
@@ -126,16 +127,28 @@ Json model_options_json(const Model& model) {
 Json model_manifest(const Model& model, const ParameterOptions& parameters) {
   Json bodies = Json::array(), joints = Json::array(), frames = Json::array();
   std::vector<const JointModel*> joints_in_q_order;
-  for (const Body& body : model.bodies) {
-    if (body.joint.nv > 0) joints_in_q_order.push_back(&body.joint);  // not --mimic's mimics
-    bodies.push_back({{"name", body.name},
-                      {"parent", body.parent},
-                      {"joint", body.joint.name},
-                      {"mass", body.mass}});
+  if (model.public_bodies.empty()) {
+    for (const Body& body : model.bodies) {
+      if (body.joint.nv > 0) joints_in_q_order.push_back(&body.joint);  // not --mimic's mimics
+      bodies.push_back({{"name", body.name},
+                        {"parent", body.parent},
+                        {"joint", body.joint.name},
+                        {"joints", Json::array({body.joint.name})},
+                        {"mass", body.mass}});
+    }
+  } else {  // MJCF: MuJoCo's bodies and joints
+    for (const PublicBody& body : model.public_bodies)
+      bodies.push_back({{"name", body.name},
+                        {"parent", body.parent},
+                        {"joint", body.joints.empty() ? Json(nullptr) : Json(body.joints.front())},
+                        {"joints", body.joints},
+                        {"mass", body.mass}});
+    for (const JointModel& joint : model.public_joints) joints_in_q_order.push_back(&joint);
   }
   std::stable_sort(joints_in_q_order.begin(), joints_in_q_order.end(),
                    [](const JointModel* a, const JointModel* b) { return a->idx_q < b->idx_q; });
   for (const JointModel* joint : joints_in_q_order) joints.push_back(joint_json(*joint));
+  const bool mjcf = !model.public_bodies.empty();
 
   const FunctionNames names(model);
   for (std::size_t i = 0; i < model.frames.size(); ++i) {
@@ -151,19 +164,22 @@ Json model_manifest(const Model& model, const ParameterOptions& parameters) {
   for (const urdf::Diagnostic& warning : model.warnings)
     warnings.push_back(warning.format("warning"));
 
-  return {
-      {"robot", model.name},
-      {"floating_base", model.floating_base},
-      {"gravity", vec3(model.gravity)},
-      {"model_options", model_options_json(model)},
-      {"nq", model.nq},
-      {"nv", model.nv},
-      {"joints", std::move(joints)},
-      {"bodies", std::move(bodies)},
-      {"frames", std::move(frames)},
-      {"warnings", std::move(warnings)},
-      {"inertial_parameters", identified_parameters(model, parameters)},
-      {"base_parameters", model.mimic ? Json(nullptr) : base_parameters_json(model, parameters)}};
+  return {{"robot", model.name},
+          {"format", model.format},
+          {"floating_base", model.floating_base},
+          {"gravity", vec3(model.gravity)},
+          {"model_options", model_options_json(model)},
+          {"nq", model.nq},
+          {"nv", model.nv},
+          {"joints", std::move(joints)},
+          {"bodies", std::move(bodies)},
+          {"frames", std::move(frames)},
+          {"warnings", std::move(warnings)},
+          // MJCF: not yet those of MuJoCo's bodies (check_model_options)
+          {"inertial_parameters",
+           mjcf ? Json(nullptr) : Json(identified_parameters(model, parameters))},
+          {"base_parameters",
+           model.mimic || mjcf ? Json(nullptr) : base_parameters_json(model, parameters)}};
 }
 
 }  // namespace casadyn

@@ -4,6 +4,7 @@
 #include <unordered_map>
 
 #include "../urdf/numbers.hpp"
+#include "build.hpp"
 #include "casadyn/model/jcalc.hxx"
 
 namespace casadyn {
@@ -104,6 +105,59 @@ std::vector<LockedJoint> parse_lock_list(const std::string& list) {
   return out;
 }
 
+namespace detail {
+
+namespace {
+
+// Why d = S^T IA S vanishes at every configuration, or "".
+std::string singular_reason(const Body& b, const Inertia<double>& Yc, bool leaf) {
+  const ArticulatedInertia<double> I = ArticulatedInertia<double>::from(Yc);
+  const double scale =
+      1.0 + std::abs(Yc.mass) + std::abs(Yc.I.xx) + std::abs(Yc.I.yy) + std::abs(Yc.I.zz);
+  const double tol = 1e-12 * scale;
+  if (std::abs(Yc.mass) <= tol && std::abs(Yc.I.xx) + std::abs(Yc.I.yy) + std::abs(Yc.I.zz) <= tol)
+    return "its subtree has no mass and no inertia";
+  if (!leaf) return "";
+  // A leaf is one rigid body: its d is S^T I S, the same at every configuration.
+  for (int k = 0; k < b.joint.nv; ++k) {
+    const double d = dot(b.joint.S[k], I * b.joint.S[k]);
+    if (d + b.joint.armature <= tol) {
+      return b.joint.kind == JointKind::revolute
+                 ? "body '" + b.name +
+                       "' has no inertia about the joint axis (a point mass on the axis)"
+                 : "body '" + b.name + "' has no inertia along joint direction " +
+                       std::to_string(k);
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+std::vector<std::string> singular_joints(const Model& model) {
+  const int nb = model.nb();
+  // Composite rigid inertia of each subtree at q = 0, expressed in its body frame.
+  std::vector<Inertia<double>> composite(nb);
+  std::vector<bool> leaf(nb, true);
+  for (int i = nb - 1; i >= 0; --i) {
+    composite[i] += model.bodies[i].inertia;
+    const int p = model.bodies[i].parent;
+    if (p >= 0) {
+      composite[p] += model.bodies[i].X_parent_joint.act(composite[i]);
+      leaf[p] = false;
+    }
+  }
+  std::vector<std::string> singular;
+  for (int i = 0; i < nb; ++i) {
+    const Body& b = model.bodies[i];
+    const std::string why = singular_reason(b, composite[i], leaf[i]);
+    if (!why.empty()) singular.push_back("joint '" + b.joint.name + "': " + why);
+  }
+  return singular;
+}
+
+}  // namespace detail
+
 // Builds a Model from a URDF description: one depth-first pass (iterative, so a chain of
 // tens of thousands of links cannot overflow the stack) that merges fixed joints.
 class ModelBuilder {
@@ -115,7 +169,7 @@ class ModelBuilder {
     model_.name = robot_.name;
     model_.urdf_file = robot_.file;
     model_.floating_base = options_.floating_base;
-    model_.gravity = options_.gravity;
+    model_.gravity = options_.gravity.value_or(Vec3<double>{0.0, 0.0, -9.81});
     model_.warnings = robot_.warnings;
     model_.locked = options_.lock;
     index_links();
@@ -247,19 +301,7 @@ class ModelBuilder {
 
   // Massless-body warnings, and the structurally singular joints.
   void finish() {
-    const int nb = model_.nb();
-    // Composite rigid inertia of each subtree at q = 0, expressed in its body frame.
-    std::vector<Inertia<double>> composite(nb);
-    std::vector<bool> leaf(nb, true);
-    for (int i = nb - 1; i >= 0; --i) {
-      composite[i] += model_.bodies[i].inertia;
-      const int p = model_.bodies[i].parent;
-      if (p >= 0) {
-        composite[p] += model_.bodies[i].X_parent_joint.act(composite[i]);
-        leaf[p] = false;
-      }
-    }
-    for (int i = 0; i < nb; ++i) {
+    for (int i = 0; i < model_.nb(); ++i) {
       const Body& b = model_.bodies[i];
       const Inertia<double>& Y = b.inertia;
       const double scale =
@@ -267,33 +309,8 @@ class ModelBuilder {
       if (scale == 0.0) {
         warn(i, "body '" + b.name + "' of joint '" + b.joint.name + "' has no mass and no inertia");
       }
-      const std::string why = singular_reason(b, composite[i], leaf[i]);
-      if (!why.empty()) model_.singular_.push_back("joint '" + b.joint.name + "': " + why);
     }
-  }
-
-  // Why d = S^T IA S vanishes at every configuration, or "".
-  static std::string singular_reason(const Body& b, const Inertia<double>& Yc, bool leaf) {
-    const ArticulatedInertia<double> I = ArticulatedInertia<double>::from(Yc);
-    const double scale =
-        1.0 + std::abs(Yc.mass) + std::abs(Yc.I.xx) + std::abs(Yc.I.yy) + std::abs(Yc.I.zz);
-    const double tol = 1e-12 * scale;
-    if (std::abs(Yc.mass) <= tol &&
-        std::abs(Yc.I.xx) + std::abs(Yc.I.yy) + std::abs(Yc.I.zz) <= tol)
-      return "its subtree has no mass and no inertia";
-    if (!leaf) return "";
-    // A leaf is one rigid body: its d is S^T I S, the same at every configuration.
-    for (int k = 0; k < b.joint.nv; ++k) {
-      const double d = dot(b.joint.S[k], I * b.joint.S[k]);
-      if (d <= tol) {
-        return b.joint.kind == JointKind::revolute
-                   ? "body '" + b.name +
-                         "' has no inertia about the joint axis (a point mass on the axis)"
-                   : "body '" + b.name + "' has no inertia along joint direction " +
-                         std::to_string(k);
-      }
-    }
-    return "";
+    model_.singular_ = detail::singular_joints(model_);
   }
 
   void warn(int body, std::string message) {
@@ -325,6 +342,11 @@ Model Model::from_urdf(const urdf::Robot& robot, const ModelOptions& options) {
 }
 
 Model Model::from_file(const std::string& path, const ModelOptions& options) {
+  if (mjcf::is_mjcf_file(path)) {
+    mjcf::ReadOptions read;
+    read.strict = options.strict;
+    return from_mjcf(mjcf::read_file(path, read), options);
+  }
   urdf::ReadOptions read;
   read.strict = options.strict;
   return from_urdf(urdf::read_file(path, read), options);

@@ -35,7 +35,8 @@ std::vector<MX> nominal_inputs(const Function& f) {
 
 bool is_sx(const Function& g) { return g.is_a("SXFunction"); }
 
-// Whether every floating joint hangs from the world. The analytical derivatives are the
+// Whether every floating joint hangs from the world (and no spherical joint, whose R(quat)
+// enters the velocities of its subtree). The analytical derivatives are the
 // derivatives of f only at unit quaternions (they take R(quat) for a rotation); at a root
 // joint that R enters the functions only through the gravity in the root's frame, so there
 // they are exact at any quaternion, as jac_ must be (its own derivative, jac_adj1_, is taken
@@ -43,7 +44,8 @@ bool is_sx(const Function& g) { return g.is_a("SXFunction"); }
 // tree, |quat| = 1.3, errors of order 1 in its descendants' columns).
 bool floating_joints_at_root(const Model& m) {
   return std::all_of(m.bodies.begin(), m.bodies.end(), [](const Body& b) {
-    return b.joint.kind != JointKind::floating || b.parent < 0;
+    return b.joint.kind != JointKind::spherical &&
+           (b.joint.kind != JointKind::floating || b.parent < 0);
   });
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "casadyn/algorithms/frame_kinematics.hxx"
 #include "casadyn/algorithms/identification.hxx"
 #include "casadyn/algorithms/inertial_parameters.hxx"
 #include "casadyn/model/jcalc.hxx"
@@ -86,7 +87,9 @@ struct SymbolicDynamics::Expressions {
 };
 
 SymbolicDynamics::SymbolicDynamics(Model model, SymbolicOptions options)
-    : model_(std::move(model)), names_(model_), options_(options) {}
+    : model_(std::move(model)), names_(model_), options_(options) {
+  check_model_options(model_, options_.symbolic_parameters);
+}
 
 SymbolicDynamics::Expressions SymbolicDynamics::build(const FunctionName& f,
                                                       bool for_derivatives) const {
@@ -154,9 +157,10 @@ SymbolicDynamics::Expressions SymbolicDynamics::forward_dynamics_derivatives_by_
   d.in_names = fd.in_names, d.in = fd.in;
   add_parameters(f, d, data);
   const std::vector<SX> qe = elements(q), ve = elements(v), ae = elements(a);
-  std::vector<SX> fe;
+  std::vector<SX> fe, f_bodies;
   if (fext) fe = elements(fd.in[3]);
-  const SX id = SX::vertcat(rnea(m, data, qe, ve, ae, fext ? &fe : nullptr));
+  const SX id = SX::vertcat(rnea(
+      m, data, qe, ve, ae, fext ? body_wrenches_of_public_wrenches(m, fe, f_bodies) : nullptr));
   crba(m, data, qe);
   ltdl_factor(m, data);
   auto solve = [&](const SX& B, double sign) {  // sign * M^-1 B, column by column
@@ -441,7 +445,8 @@ casadi::MX SymbolicDynamics::raw_columns(const casadi::MX& tangent, const casadi
   const SX qs = SX::sym("q", m.nq);
   const std::vector<SX> qe = elements(qs);
   SX inverse(m.nv, m.nq);
-  std::vector<casadi_int> quaternion;  // the q entries of floating joints' quaternions
+  std::vector<casadi_int>
+      quaternion;  // the q entries of floating and spherical joints' quaternions
   for (const Body& body : m.bodies) {
     const JointModel& joint = body.joint;
     if (joint.nv == 0) continue;  // a mimic joint of --mimic
@@ -456,6 +461,10 @@ casadi::MX SymbolicDynamics::raw_columns(const casadi::MX& tangent, const casadi
       inverse(casadi::Slice(joint.idx_v, joint.idx_v + 3),
               casadi::Slice(joint.idx_q, joint.idx_q + 3)) = SX::inv_minor(r);
       for (int k = 3; k < 7; ++k) quaternion.push_back(joint.idx_q + k);
+      continue;
+    }
+    if (joint.kind == JointKind::spherical) {  // its quaternion as a floating joint's
+      for (int k = 0; k < 4; ++k) quaternion.push_back(joint.idx_q + k);
       continue;
     }
     std::vector<SX> block(std::size_t(joint.nq * joint.nv));

@@ -77,7 +77,7 @@ def test_info_json_ur5(ur5_info):
     for i, j in enumerate(info["joints"]):
         assert (j["type"], j["idx_q"], j["nq"], j["idx_v"], j["nv"]) == ("revolute", i, 1, i, 1)
         assert set(j) == {"name", "type", "idx_q", "nq", "idx_v", "nv", "lower", "upper",
-                          "velocity", "effort", "damping", "friction"}
+                          "velocity", "effort", "damping", "friction", "armature"}
     pan = info["joints"][0]
     assert pan["lower"] == pytest.approx(-2 * math.pi)
     assert pan["upper"] == pytest.approx(2 * math.pi)
@@ -85,7 +85,8 @@ def test_info_json_ur5(ur5_info):
     assert [b["parent"] for b in info["bodies"]] == [-1, 0, 1, 2, 3, 4]
     assert [b["joint"] for b in info["bodies"]] == UR5_JOINTS
     assert info["bodies"][0] == {"name": "shoulder_link", "parent": -1,
-                                 "joint": "shoulder_pan_joint", "mass": 3.7}
+                                 "joint": "shoulder_pan_joint",
+                                 "joints": ["shoulder_pan_joint"], "mass": 3.7}
     frames = {f["name"]: f for f in info["frames"]}
     assert frames["base_link"]["body"] == -1
     assert frames["tool0"]["body"] == 5

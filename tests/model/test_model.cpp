@@ -185,9 +185,9 @@ TEST(Model, SingularForwardDynamicsNamesTheJoint) {
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("joint 'j'"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(
-      Model::from_urdf(urdf::read_string(massless), ModelOptions{false, {0, 0, -9.81}, true, {}}),
-      urdf::ParseError);
+  EXPECT_THROW(Model::from_urdf(urdf::read_string(massless),
+                                ModelOptions{false, Vec3<double>{0, 0, -9.81}, true, {}}),
+               urdf::ParseError);
   // a point mass on a revolute axis
   const std::string point =
       "<robot name='r'>" + link("base") +

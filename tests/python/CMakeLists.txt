@@ -15,7 +15,11 @@ add_test(NAME python_package
 add_test(NAME python_derivative_symbols
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -c ${PROJECT_SOURCE_DIR}/tests/pytest.ini
     ${CMAKE_CURRENT_SOURCE_DIR}/test_derivative_symbols.py)
-set_tests_properties(python python_package python_derivative_symbols PROPERTIES TIMEOUT 900
+# MJCF models against MuJoCo itself (the gymnasium wheel's models and tests/models/mjcf/).
+add_test(NAME python_mjcf
+  COMMAND ${Python3_EXECUTABLE} -m pytest -q -c ${PROJECT_SOURCE_DIR}/tests/pytest.ini
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_mjcf_mujoco.py)
+set_tests_properties(python python_package python_derivative_symbols python_mjcf PROPERTIES TIMEOUT 900
   ENVIRONMENT "CASADYN_BIN=$<TARGET_FILE:casadyn_cli>;CASADYN_BUILD_DIR=${PROJECT_BINARY_DIR};CASADYN_ROBOT_DATA=${CASADYN_ROBOT_DATA}")
 # One wheel build at a time in build/python: not beside setup.sh's (it has finished) nor another.
 set_tests_properties(python_package PROPERTIES RUN_SERIAL ON)

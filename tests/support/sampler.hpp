@@ -39,6 +39,15 @@ class Sampler {
         case JointKind::planar:
           x[0] = uniform(-1, 1), x[1] = uniform(-1, 1), x[2] = uniform(-kPi, kPi);
           break;
+        case JointKind::translation:
+          for (int k = 0; k < 3; ++k) x[k] = uniform(-1, 1);
+          break;
+        case JointKind::spherical: {  // w x y z: the unit quaternion of x y z w, rotated
+          double xyzw[4];
+          unit_quaternion(xyzw);
+          x[0] = xyzw[3], x[1] = xyzw[0], x[2] = xyzw[1], x[3] = xyzw[2];
+          break;
+        }
         case JointKind::revolute:
         case JointKind::prismatic: {
           const bool limited = j.limit.lower && j.limit.upper && *j.limit.lower < *j.limit.upper;

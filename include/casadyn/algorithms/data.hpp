@@ -67,17 +67,18 @@ struct Data {
   std::vector<std::array<Force<Scalar>, 6>> oYcrb_dot;
 
   // Outputs, one meaning each: vectors of size nv, matrices nv x nv column-major.
-  std::vector<Scalar> tau;   // rnea, coriolis, gravity
-  std::vector<Scalar> ddq;   // aba, forward_dynamics_crba
-  std::vector<Scalar> bias;  // forward_dynamics_crba: C(q, v) v + g(q)
-  std::vector<Scalar> M;     // crba: H, the joint-space inertia matrix
-  std::vector<Scalar> ltdl;  // ltdl_factor: M = L^T D L (RBDA table 6.3), read by ltdl_solve
-  std::vector<Scalar> C;     // coriolis_matrix
-  std::vector<Scalar> J;     // frame_jacobian: 6 x nv
-  std::vector<Scalar> dJ;    // frame_jacobian_time_variation: 6 x nv
-  std::vector<Scalar> Jcom;  // center_of_mass_jacobian: 3 x nv
-  std::vector<Scalar> Ag;    // centroidal_momentum_matrix: 6 x nv
-  std::vector<Scalar> dAg;   // centroidal_momentum_matrix_dot: 6 x nv
+  std::vector<Scalar> tau;          // rnea, coriolis, gravity
+  std::vector<Scalar> tau_passive;  // passive_forces
+  std::vector<Scalar> ddq;          // aba, forward_dynamics_crba
+  std::vector<Scalar> bias;         // forward_dynamics_crba: C(q, v) v + g(q)
+  std::vector<Scalar> M;            // crba: H, the joint-space inertia matrix
+  std::vector<Scalar> ltdl;         // ltdl_factor: M = L^T D L (RBDA table 6.3), read by ltdl_solve
+  std::vector<Scalar> C;            // coriolis_matrix
+  std::vector<Scalar> J;            // frame_jacobian: 6 x nv
+  std::vector<Scalar> dJ;           // frame_jacobian_time_variation: 6 x nv
+  std::vector<Scalar> Jcom;         // center_of_mass_jacobian: 3 x nv
+  std::vector<Scalar> Ag;           // centroidal_momentum_matrix: 6 x nv
+  std::vector<Scalar> dAg;          // centroidal_momentum_matrix_dot: 6 x nv
   std::vector<Scalar> f_ext_of_frames;  // body_wrenches_of_frame_wrenches: 6 x nb, as f_ext
   // Contacts (contact.hxx): the contact rows J (m x nv) and drift J-dot v (m), Y = M^-1 J^T
   // (nv x m), the L D L^T factor of G = J Y (m x m), the contact forces or impulses (m), and

@@ -150,4 +150,29 @@ const Vector<Scalar>& body_wrenches_of_frame_wrenches(const Model& model, Data<S
   return data.f_ext_of_frames;
 }
 
+// f_ext as the interface gives it (6 x Model::n_public_bodies(), column b the wrench on public
+// body b in its frame about its origin) on the algorithms' bodies (6 x nb): the same vector
+// where the bodies are the interface's (URDF), else each public body's wrench moved into the
+// body it moves with (one on a body welded to the world acts on nothing), into `storage`.
+template <class Scalar>
+const Vector<Scalar>* body_wrenches_of_public_wrenches(const Model& model, const Vector<Scalar>& f,
+                                                       Vector<Scalar>& storage) {
+  if (model.public_bodies.empty()) return &f;
+  detail::check_size("f_ext", f.size(), 6 * model.n_public_bodies());
+  storage.assign(std::size_t(6) * model.nb(), Scalar(0.0));
+  for (std::size_t b = 0; b < model.public_bodies.size(); ++b) {
+    const PublicBody& pub = model.public_bodies[b];
+    if (pub.body < 0) continue;
+    const Scalar* w = f.data() + 6 * b;
+    const Force<Scalar> moved = Transform<Scalar>::cast(pub.X_body_public)
+                                    .act(Force<Scalar>{{w[0], w[1], w[2]}, {w[3], w[4], w[5]}});
+    Scalar* out = storage.data() + 6 * pub.body;
+    for (int k = 0; k < 3; ++k) {
+      out[k] = out[k] + moved.lin[k];
+      out[3 + k] = out[3 + k] + moved.ang[k];
+    }
+  }
+  return &storage;
+}
+
 }  // namespace casadyn

@@ -42,6 +42,9 @@ void set_friction_parameters(const Model& model, Data<Scalar>& data, const Scala
   const std::size_t nv = std::size_t(model.nv), nd = friction_dofs(model).size();
   data.viscous.assign(nv, Scalar(0.0)), data.coulomb.assign(nv, Scalar(0.0));
   data.armature.assign(nv, Scalar(0.0));
+  for (const Body& body : model.bodies)  // the model's, where pi does not give it
+    for (int d = 0; d < body.joint.nv; ++d)
+      data.armature[std::size_t(body.joint.idx_v + d)] = Scalar(body.joint.armature);
   std::size_t k = 0;  // the friction dof (friction_dofs' order: the 1-dof joints in q order)
   for (const Body& body : model.bodies) {
     if (body.joint.nv != 1) continue;
@@ -72,14 +75,13 @@ void set_identified_parameters(const Model& model, Data<Scalar>& data,
     set_friction_parameters(model, data, pi, 10 * (nb + int(options.payloads.size())));
 }
 
-// tau += Ia a + fv v + fc tanh(v / eps) (sign = 1), or tau -= fv v + fc tanh(v / eps) (sign =
-// -1, a null: the torque forward dynamics has left for the bodies).
+// tau += fv v + fc tanh(v / eps) (sign = 1), or tau -= fv v + fc tanh(v / eps) (sign = -1:
+// the torque forward dynamics has left for the bodies). The armature's Ia a is rnea's.
 template <class Scalar>
-void add_joint_friction(const Data<Scalar>& data, const Vector<Scalar>& v, const Vector<Scalar>* a,
-                        double sign, Vector<Scalar>& tau) {
+void add_joint_friction(const Data<Scalar>& data, const Vector<Scalar>& v, double sign,
+                        Vector<Scalar>& tau) {
   for (std::size_t i = 0; i < tau.size(); ++i) {
-    Scalar t = data.viscous[i] * v[i] + data.coulomb[i] * coulomb_sign(v[i]);
-    if (a) t = t + data.armature[i] * (*a)[i];
+    const Scalar t = data.viscous[i] * v[i] + data.coulomb[i] * coulomb_sign(v[i]);
     tau[i] = tau[i] + Scalar(sign) * t;
   }
 }

@@ -47,6 +47,9 @@ const Vector<Scalar>& rnea(const Model& model, Data<Scalar>& data, const Vector<
     const int parent = model.bodies[i].parent;
     if (parent >= 0) data.f[parent] += data.X_parent_body[i].act(data.f[i]);
   }
+  // + Ia a: the armature's torque, as its M + Ia (crba)
+  for (std::size_t k = 0; a && k < data.armature.size(); ++k)
+    data.tau[k] = data.tau[k] + data.armature[k] * (*a)[k];
   return data.tau;
 }
 

@@ -13,19 +13,25 @@ namespace casadyn {
 
 namespace detail {
 
-// dtau/df_ext (nv x 6 nb): column 6 j + k is -J^T of the unit wrench e_k on body j (body
-// frame), the axes of j's ancestors against that wrench in rnea_derivatives' frame o.
+// dtau/df_ext (nv x 6 nb, nb the interface's bodies): column 6 j + k is -J^T of the unit
+// wrench e_k on body j (body frame), the axes of j's ancestors against that wrench in
+// rnea_derivatives' frame o (zero for a public body welded to the world).
 template <class Scalar>
 void torque_by_wrench(const Model& model, const Data<Scalar>& data, Vector<Scalar>& out) {
-  const int nv = model.nv;
-  out.assign(std::size_t(nv) * 6 * model.nb(), Scalar(0.0));
-  for (int j = 0; j < model.nb(); ++j) {
+  const int nv = model.nv, nb = model.n_public_bodies();
+  out.assign(std::size_t(nv) * 6 * nb, Scalar(0.0));
+  for (int b = 0; b < nb; ++b) {
+    const bool own = model.public_bodies.empty();
+    const int j = own ? b : model.public_bodies[std::size_t(b)].body;
+    if (j < 0) continue;
     const JointModel& joint = model.bodies[j].joint;
     for (int k = 0; k < 6; ++k) {
       Force<Scalar> e;
       e[k] = Scalar(-1.0);
+      if (!own)
+        e = Transform<Scalar>::cast(model.public_bodies[std::size_t(b)].X_body_public).act(e);
       const Force<Scalar> f = data.X_world_body[j].act(e);
-      Scalar* column = out.data() + std::size_t(6 * j + k) * nv;
+      Scalar* column = out.data() + std::size_t(6 * b + k) * nv;
       for (int r = joint.idx_v + joint.nv - 1; r >= 0; r = data.parent_dof[r])
         column[r] = dot(data.oJ[r], f);
     }
@@ -108,7 +114,10 @@ void forward_dynamics_derivatives_numeric(const Model& model, Data<Scalar>& data
   using K = FunctionKind;
   check_size("inputs", in.size(), int(f.spec().inputs.size()));
   model.require_forward_dynamics();
-  const Vector<Scalar>* f_ext = f.kind == K::forward_dynamics_fext ? &in[3] : nullptr;
+  Vector<Scalar> f_bodies;  // f_ext on the algorithms' bodies
+  const Vector<Scalar>* f_ext = f.kind == K::forward_dynamics_fext
+                                    ? body_wrenches_of_public_wrenches(model, in[3], f_bodies)
+                                    : nullptr;
   const Vector<Scalar>&q = in[0], &v = in[1], &tau = in[2];
   const std::size_t nv = std::size_t(model.nv);
   crba(model, data, q);
@@ -160,7 +169,10 @@ void forward_dynamics_derivative_columns(const Model& model, Data<Scalar>& data,
   using K = FunctionKind;
   detail::check_size("inputs", in.size(), int(f.spec().inputs.size()));
   model.require_forward_dynamics();
-  const Vector<Scalar>* f_ext = f.kind == K::forward_dynamics_fext ? &in[3] : nullptr;
+  Vector<Scalar> f_bodies;  // f_ext on the algorithms' bodies
+  const Vector<Scalar>* f_ext = f.kind == K::forward_dynamics_fext
+                                    ? body_wrenches_of_public_wrenches(model, in[3], f_bodies)
+                                    : nullptr;
   const Vector<Scalar>&q = in[0], &v = in[1], &tau = in[2];
   // M and its factor (for M^-1), then a = M^-1 (tau - ID(q, v, 0)) with them, for every form
   // (the same function): fewer operations than ABA's articulated inertias beside them
@@ -183,7 +195,9 @@ void evaluate_derivatives(const Model& model, Data<Scalar>& data, const Function
   const FunctionSpec& s = f.spec();
   detail::check_size("inputs", in.size(), int(s.inputs.size()));
   if (s.needs_forward_dynamics) model.require_forward_dynamics();
-  const Vector<Scalar>* f_ext = in.size() > 3 ? &in[3] : nullptr;
+  Vector<Scalar> f_bodies;  // f_ext on the algorithms' bodies
+  const Vector<Scalar>* f_ext =
+      in.size() > 3 ? body_wrenches_of_public_wrenches(model, in[3], f_bodies) : nullptr;
   const Vector<Scalar>* none = nullptr;
   auto zero = [&model] { return Vector<Scalar>(std::size_t(model.nv), Scalar(0.0)); };
   constexpr bool numeric = ScalarTraits<Scalar>::is_numeric;

@@ -10,6 +10,7 @@
 #include "casadyn/algorithms/checks.hpp"
 #include "casadyn/algorithms/identification.hxx"
 #include "casadyn/algorithms/inertial_parameters.hxx"
+#include "casadyn/algorithms/passive_forces.hxx"
 #include "casadyn/catalogue/catalogue.hpp"
 
 namespace casadyn {
@@ -73,7 +74,7 @@ template <class Scalar>
 Vector<Scalar> tau_without_friction(const Data<Scalar>& data, const Vector<Scalar>& v,
                                     const Vector<Scalar>& tau) {
   Vector<Scalar> t = tau;
-  add_joint_friction<Scalar>(data, v, nullptr, -1.0, t);
+  add_joint_friction<Scalar>(data, v, -1.0, t);
   return t;
 }
 
@@ -97,10 +98,11 @@ template <class Scalar>
 void per_body_parameters(const Model& model, FunctionKind kind, const Vector<Scalar>& x,
                          Vector<Scalar>& y) {
   const bool pseudo = kind == FunctionKind::pseudo_inertia;
-  check_size(pseudo ? "pi" : "theta", x.size(), 10 * model.nb());
+  const std::size_t nb = std::size_t(model.n_public_bodies());
+  check_size(pseudo ? "pi" : "theta", x.size(), 10 * int(nb));
   const std::size_t per = pseudo ? 16 : 10;
-  y.resize(per * std::size_t(model.nb()));
-  for (std::size_t i = 0; i < std::size_t(model.nb()); ++i) {
+  y.resize(per * nb);
+  for (std::size_t i = 0; i < nb; ++i) {
     if (pseudo) pseudo_inertia(x.data() + 10 * i, y.data() + per * i);
     else parameters_of_log_cholesky(x.data() + 10 * i, y.data() + per * i);
   }
@@ -115,12 +117,15 @@ void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
   const FunctionSpec& s = f.spec();
   detail::check_size("inputs", in.size(), int(s.inputs.size()));
   check_options(f, options);
+  check_model_options(model, f, options);
   if (s.needs_forward_dynamics) model.require_forward_dynamics();
   if (model.mimic) return detail::evaluate_mimic(model, data, f, in, out, options);
   out.resize(s.outputs.size());
   Vector<Scalar>& y = out[0];
   auto scalar = [&y](const Scalar& x) { y.assign(1, x); };
-  const Vector<Scalar>* f_ext = in.size() > 3 ? &in[3] : nullptr;  // the _fext variants
+  Vector<Scalar> f_bodies_storage;  // f_ext on the algorithms' bodies (model.public_bodies)
+  const Vector<Scalar>* f_ext =
+      in.size() > 3 ? body_wrenches_of_public_wrenches(model, in[3], f_bodies_storage) : nullptr;
   // --friction-parameters: joint friction and armature, the URDF's values unless a caller
   // (symbolic parameters) has set them; the forward kinds take the friction from tau
   const bool friction = options.parameters.friction;
@@ -137,7 +142,7 @@ void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
     case K::inverse_dynamics:
     case K::inverse_dynamics_fext:
       y = rnea(model, data, in[0], in[1], in[2], f_ext);
-      if (friction) add_joint_friction(data, in[1], &in[2], 1.0, y);
+      if (friction) add_joint_friction(data, in[1], 1.0, y);
       break;
     case K::forward_dynamics:
     case K::forward_dynamics_fext:
@@ -160,7 +165,7 @@ void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
       break;
     case K::kinetic_energy: {
       Scalar T = kinetic_energy(model, data, in[0], in[1]);
-      for (std::size_t i = 0; friction && i < in[1].size(); ++i)  // + 1/2 Ia v^2, as M + Ia
+      for (std::size_t i = 0; i < data.armature.size(); ++i)  // + 1/2 Ia v^2, as M + Ia
         T = T + Scalar(0.5) * data.armature[i] * in[1][i] * in[1][i];
       scalar(T);
       break;
@@ -234,7 +239,7 @@ void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
       y = f.kind == K::inverse_dynamics_fext_frames
               ? rnea(model, data, in[0], in[1], in[2], &f_bodies)
               : aba(model, data, in[0], in[1], tau, &f_bodies);
-      if (friction && !forward) add_joint_friction(data, in[1], &in[2], 1.0, y);
+      if (friction && !forward) add_joint_friction(data, in[1], 1.0, y);
       break;
     }
     case K::forward_dynamics_contact:
@@ -256,6 +261,9 @@ void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
     case K::pseudo_inertia:
     case K::inertial_parameters_from_log_cholesky:
       detail::per_body_parameters(model, f.kind, in[0], y);
+      break;
+    case K::passive_forces:
+      y = passive_forces(model, data, in[0], in[1]);
       break;
   }
 }

@@ -55,6 +55,14 @@ Mat3<Scalar> rotation_of_quaternion(const Scalar& x, const Scalar& y, const Scal
   return R;
 }
 
+// The translation of X_J = T(anchor) R T(-anchor): anchor - R anchor (zero where the anchor is).
+template <class Scalar>
+Vec3<Scalar> anchor_offset(const Vec3<double>& anchor, const Mat3<Scalar>& R) {
+  if (anchor[0] == 0.0 && anchor[1] == 0.0 && anchor[2] == 0.0) return {};
+  const Vec3<Scalar> a = Vec3<Scalar>::cast(anchor);
+  return a - R * a;
+}
+
 }  // namespace detail
 
 // X_J: the child frame in the joint frame at joint position q.
@@ -66,6 +74,7 @@ Transform<Scalar> jcalc(const JointModel& joint, const std::vector<Scalar>& q) {
     case JointKind::revolute:
       X.R = detail::rotation_about(joint.axis, ScalarTraits<Scalar>::cos(qj[0]),
                                    ScalarTraits<Scalar>::sin(qj[0]));
+      X.p = detail::anchor_offset(joint.anchor, X.R);
       break;
     case JointKind::prismatic:
       X.p = qj[0] * Vec3<Scalar>::cast(joint.axis);
@@ -73,6 +82,13 @@ Transform<Scalar> jcalc(const JointModel& joint, const std::vector<Scalar>& q) {
     case JointKind::floating:
       X.p = {qj[0], qj[1], qj[2]};
       X.R = detail::rotation_of_quaternion(qj[3], qj[4], qj[5], qj[6]);
+      break;
+    case JointKind::spherical:
+      X.R = detail::rotation_of_quaternion(qj[1], qj[2], qj[3], qj[0]);
+      X.p = detail::anchor_offset(joint.anchor, X.R);
+      break;
+    case JointKind::translation:
+      X.p = {qj[0], qj[1], qj[2]};
       break;
     case JointKind::planar:
       X.p = qj[0] * Vec3<Scalar>::cast(joint.e1) + qj[1] * Vec3<Scalar>::cast(joint.e2);
@@ -98,6 +114,21 @@ void tangent_map(const JointModel& joint, const std::vector<Scalar>& q, Scalar* 
     case JointKind::prismatic:
       at(0, 0) = Scalar(1.0);
       break;
+    case JointKind::translation:
+      for (int k = 0; k < 3; ++k) at(k, k) = Scalar(1.0);
+      break;
+    case JointKind::spherical: {  // the floating joint's quaternion block, w first
+      const Scalar half(0.5), w = qj[0], x = qj[1], y = qj[2], z = qj[3];
+      const Scalar xyz[3] = {x, y, z};
+      for (int c = 0; c < 3; ++c) {
+        at(1 + c, c) = half * w;
+        at(0, c) = Scalar(-1.0) * half * xyz[c];
+      }
+      at(1, 1) = Scalar(-1.0) * half * z, at(1, 2) = half * y;
+      at(2, 0) = half * z, at(2, 2) = Scalar(-1.0) * half * x;
+      at(3, 0) = Scalar(-1.0) * half * y, at(3, 1) = half * x;
+      break;
+    }
     case JointKind::floating: {
       const Mat3<Scalar> R = detail::rotation_of_quaternion(qj[3], qj[4], qj[5], qj[6]);
       for (int r = 0; r < 3; ++r)
@@ -136,6 +167,16 @@ void joint_integrate(const JointModel& joint, const std::vector<Scalar>& q,
     case JointKind::prismatic:
       out[0] = qj[0] + d[0];
       break;
+    case JointKind::translation:
+      for (int k = 0; k < 3; ++k) out[k] = qj[k] + d[k];
+      break;
+    case JointKind::spherical: {  // quat exp3(omega), as MuJoCo's mju_quatIntegrate
+      const Quaternion<Scalar> quat{{qj[1], qj[2], qj[3]}, qj[0]};
+      const Quaternion<Scalar> next = quat * lie::exp3(Vec3<Scalar>{d[0], d[1], d[2]});
+      out[0] = next.w;
+      for (int k = 0; k < 3; ++k) out[1 + k] = next.xyz[k];
+      break;
+    }
     case JointKind::floating: {
       const Quaternion<Scalar> quat{{qj[3], qj[4], qj[5]}, qj[6]};
       const Vec3<Scalar> omega{d[3], d[4], d[5]};
@@ -174,6 +215,15 @@ void joint_difference(const JointModel& joint, const std::vector<Scalar>& q0,
     case JointKind::prismatic:
       out[0] = b[0] - a[0];
       break;
+    case JointKind::translation:
+      for (int k = 0; k < 3; ++k) out[k] = b[k] - a[k];
+      break;
+    case JointKind::spherical: {
+      const Quaternion<Scalar> quat0{{a[1], a[2], a[3]}, a[0]}, quat1{{b[1], b[2], b[3]}, b[0]};
+      const Vec3<Scalar> omega = lie::log3(quat0.conjugate() * quat1);
+      for (int k = 0; k < 3; ++k) out[k] = omega[k];
+      break;
+    }
     case JointKind::floating: {
       const Quaternion<Scalar> quat0{{a[3], a[4], a[5]}, a[6]}, quat1{{b[3], b[4], b[5]}, b[6]};
       const Vec3<Scalar> omega = lie::log3(quat0.conjugate() * quat1);
@@ -203,7 +253,8 @@ void joint_difference(const JointModel& joint, const std::vector<Scalar>& q0,
 // The tangent variation of a raw variation dq of q along the manifold, for one joint: the
 // nv x nq block P with dv = P dq (column-major into `block`), the left inverse of
 // tangent_map: R^T for a floating joint's position, 2 vec(conj(quat) dquat) = 4 Q^T dquat
-// for its unit quaternion (Q its 4 x 3 block of tangent_map), R2(theta)^T for a planar
+// for its unit quaternion (Q its 4 x 3 block of tangent_map) and a spherical joint's,
+// R2(theta)^T for a planar
 // joint's [x, y]: tangent_map's block transposed, the quaternion's scaled by 4.
 template <class Scalar>
 void tangent_map_inverse(const JointModel& joint, const std::vector<Scalar>& q, Scalar* block) {
@@ -212,7 +263,8 @@ void tangent_map_inverse(const JointModel& joint, const std::vector<Scalar>& q, 
   const int nq = joint.nq, nv = joint.nv;
   for (int r = 0; r < nv; ++r)
     for (int c = 0; c < nq; ++c) {
-      const bool quaternion = joint.kind == JointKind::floating && c >= 3;
+      const bool quaternion =
+          (joint.kind == JointKind::floating && c >= 3) || joint.kind == JointKind::spherical;
       block[c * nv + r] = quaternion ? Scalar(4.0) * Q[r * nq + c] : Q[r * nq + c];
     }
 }

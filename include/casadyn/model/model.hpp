@@ -1,4 +1,4 @@
-// Layer 3: the kinematic tree the algorithms run on, built from a URDF description.
+// Layer 3: the kinematic tree the algorithms run on, built from a URDF or MJCF description.
 // Bodies are in topological order (parent index < own index), fixed joints are merged
 // (the child link stays a frame), and every moving joint owns a slice of q and v.
 // Immutable after construction; the mutable scratch space is algorithms' Data.
@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "casadyn/mjcf/mjcf.hpp"
 #include "casadyn/model/joint.hpp"
 #include "casadyn/spatial/spatial.hpp"
 #include "casadyn/urdf/urdf.hpp"
@@ -33,6 +34,20 @@ struct Frame {
   int parent = -1;  // the frame of the parent link in the URDF tree, -1 for the root link
 };
 
+// A body as the model's interface numbers them (f_ext columns, inertial parameters, the
+// manifest's bodies) where that is not Model::bodies: MJCF's, one per MuJoCo body, each moving
+// with one of the algorithms' bodies. Those add a massless body before each joint of a MuJoCo
+// body but its last (a body with several joints; a free joint is a translation and a
+// spherical joint), and a MuJoCo body without joints moves with its parent's.
+struct PublicBody {
+  std::string name;
+  int parent = -1;                  // index in Model::public_bodies, -1 for the world
+  std::vector<std::string> joints;  // its joints, in q order (none: welded to its parent)
+  int body = -1;                    // the algorithms' body it moves with, -1 for the world
+  Transform<double> X_body_public;  // its frame in that body's
+  double mass = 0;
+};
+
 struct BaseParameters;      // algorithms/base_parameters.hpp
 struct BaseParameterCache;  // algorithms/base_parameters.cpp
 
@@ -45,7 +60,8 @@ struct LockedJoint {
 
 struct ModelOptions {
   bool floating_base = false;  // a floating joint "root_joint" between the world and the root
-  Vec3<double> gravity{0.0, 0.0, -9.81};
+  // in the world frame; absent: MJCF's <option gravity>, or (0, 0, -9.81)
+  std::optional<Vec3<double>> gravity;
   bool strict = false;  // model warnings become errors
   // Reduced model (docs/design.md "Reduced models"): revolute, continuous and prismatic
   // joints of the URDF held at these values, each named once.
@@ -104,10 +120,15 @@ class Model {
   // Builds the tree. Throws urdf::ParseError where the description cannot be a model, or
   // (strict) where it has warnings.
   static Model from_urdf(const urdf::Robot& robot, const ModelOptions& options = {});
+  // MJCF (docs/mjcf.md): q is MuJoCo's qpos, v its qvel (model/mjcf.cpp).
+  static Model from_mjcf(const mjcf::Model& description, const ModelOptions& options = {});
+  // A file whose root element is <mujoco> is read as MJCF, any other as URDF.
   static Model from_file(const std::string& path, const ModelOptions& options = {});
 
   std::string name;
-  std::string urdf_file;
+  std::string urdf_file;                    // the model's file, URDF or MJCF
+  std::string format = "urdf";              // "urdf" or "mjcf"
+  std::vector<std::string> included_files;  // MJCF: its includes (hashed with the file)
   bool floating_base = false;
   Vec3<double> gravity;
   int nq = 0, nv = 0;
@@ -121,7 +142,19 @@ class Model {
   // model's meaning does not change); reset it after changing a copy's inertias
   mutable std::shared_ptr<const BaseParameterCache> base_parameters_cache;
 
+  // MJCF: MuJoCo's bodies and joints (a free joint is one joint of 7 q and 6 v entries);
+  // empty for URDF, whose interface bodies and joints are `bodies` and their joints
+  std::vector<PublicBody> public_bodies;
+  std::vector<JointModel> public_joints;
+  // MJCF: the configuration where the joints' springs rest (MuJoCo's qpos_spring, nq); empty
+  // for URDF (no springs)
+  std::vector<double> q_spring;
+
   int nb() const { return static_cast<int>(bodies.size()); }
+  // The interface's bodies: f_ext has this many columns, pi ten entries per body
+  int n_public_bodies() const {
+    return public_bodies.empty() ? nb() : static_cast<int>(public_bodies.size());
+  }
   // -1 where there is none
   int frame_index(const std::string& frame_name) const;
   // Links that are no joint's parent, in file order.
@@ -140,6 +173,7 @@ class Model {
  private:
   std::vector<std::string> singular_;
   friend class ModelBuilder;
+  friend class MjcfModelBuilder;
 };
 
 // URDF rpy of a rotation matrix (R = Rz(yaw) Ry(pitch) Rx(roll)), and back.

@@ -1,0 +1,275 @@
+// Model::from_mjcf: MuJoCo's bodies and joints as the algorithms' tree (docs/mjcf.md).
+//
+// The algorithms' joints have a motion subspace S that is constant in the child frame (c_J = 0,
+// model/jcalc.hxx). A MuJoCo body's joints are each of that kind, so a body with n joints
+// becomes n bodies, the first n - 1 massless: each joint turns the body about its anchor in
+// the frame the joints before it have left (mj_kinematics). A free joint is a translation
+// (q = position, v = its rate, world axes) then a spherical joint (body-frame angular
+// velocity), which is MuJoCo's qvel. A MuJoCo body without joints moves with its parent.
+// Model::public_bodies keeps MuJoCo's bodies for the interface.
+#include <cmath>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "build.hpp"
+#include "casadyn/model/jcalc.hxx"
+#include "casadyn/model/model.hpp"
+
+namespace casadyn {
+
+namespace {
+
+Vec3<double> vec(const mjcf::Vec3& v) { return {v[0], v[1], v[2]}; }
+
+// pos and quat (w x y z) as the child frame in its parent's; the identity stays exact.
+Transform<double> placement(const mjcf::Vec3& pos, const mjcf::Quat& quat) {
+  Transform<double> X;
+  if (quat != mjcf::Quat{1, 0, 0, 0})
+    X.R = detail::rotation_of_quaternion(quat[1], quat[2], quat[3], quat[0]);
+  X.p = vec(pos);
+  return X;
+}
+
+std::string stem_of(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::size_t dot = name.rfind('.');
+  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
+}  // namespace
+
+class MjcfModelBuilder {
+ public:
+  MjcfModelBuilder(const mjcf::Model& description, const ModelOptions& options)
+      : d_(description), options_(options) {}
+
+  Model build() {
+    if (options_.floating_base)
+      throw ModelOptionError(
+          "--floating does not apply to MJCF: the file says which bodies are free (<freejoint>)");
+    if (!options_.lock.empty()) throw ModelOptionError("--lock is not available for MJCF yet");
+    if (options_.mimic) throw ModelOptionError("--mimic does not apply to MJCF (no mimic joints)");
+    model_.name = d_.name.empty() ? stem_of(d_.file) : d_.name;
+    model_.urdf_file = d_.file;
+    model_.format = "mjcf";
+    for (const std::string& f : d_.files)
+      if (f != d_.file) model_.included_files.push_back(f);
+    model_.gravity = options_.gravity.value_or(vec(d_.gravity));
+    model_.warnings = d_.warnings;
+    name_bodies();
+    for (std::size_t i = 0; i < d_.bodies.size(); ++i) add_body(int(i));
+    add_sites();
+    set_q_spring();
+    model_.singular_ = detail::singular_joints(model_);
+    return std::move(model_);
+  }
+
+ private:
+  // Unnamed bodies are body<i> (i the MuJoCo id); a site named like a body is <name>_site.
+  void name_bodies() {
+    for (std::size_t i = 0; i < d_.bodies.size(); ++i) {
+      const std::string& name = d_.bodies[i].name;
+      body_names_.push_back(name.empty() ? "body" + std::to_string(i + 1) : name);
+      taken_.insert(body_names_.back());
+    }
+  }
+
+  void add_body(int i) {
+    const mjcf::Body& b = d_.bodies[std::size_t(i)];
+    PublicBody pub;
+    pub.name = body_names_[std::size_t(i)];
+    pub.parent = b.parent;
+    pub.mass = b.mass;
+    // where the MuJoCo body's frame sits at qpos0: in the algorithms' body its parent moves with
+    const int parent_body = b.parent < 0 ? -1 : model_.public_bodies[std::size_t(b.parent)].body;
+    const Transform<double> X_parent_public =
+        b.parent < 0 ? Transform<double>()
+                     : model_.public_bodies[std::size_t(b.parent)].X_body_public;
+    Transform<double> X_parent_joint = X_parent_public * placement(b.pos, b.quat);
+    int body = parent_body;
+    for (std::size_t k = 0; k < b.joints.size(); ++k) {
+      const mjcf::Joint& j = b.joints[k];
+      const bool last = k + 1 == b.joints.size();
+      JointModel joint = joint_model(j);
+      pub.joints.push_back(joint.name);
+      add_public_joint(j, joint);
+      if (j.type == mjcf::JointType::free) {
+        // xpos and xquat are qpos itself (the body's pos and quat are only its qpos0)
+        JointModel translation = make_joint(JointKind::translation, {1, 0, 0}, {0, 0, 0},
+                                            model_.nq, model_.nv);
+        copy_parameters(joint, translation);
+        body = push_body(pub.name + "/" + joint.name + ":translation", -1, Transform<double>(),
+                         std::move(translation));
+        joint.idx_q = model_.nq, joint.idx_v = model_.nv;
+        X_parent_joint = Transform<double>();
+      }
+      if (j.type == mjcf::JointType::hinge || j.type == mjcf::JointType::slide) {
+        // qpos0 = ref is the XML pose: X_J(q - ref) = X_J(-ref) X_J(q), the first factor constant
+        const std::vector<double> minus_ref(std::size_t(joint.idx_q + 1), -j.ref);
+        if (j.ref != 0.0) X_parent_joint = X_parent_joint * jcalc(joint, minus_ref);
+      }
+      body = push_body(last ? pub.name : pub.name + "/" + joint.name, body, X_parent_joint,
+                       std::move(joint));
+      X_parent_joint = Transform<double>();
+    }
+    pub.body = body;
+    pub.X_body_public = b.joints.empty() ? X_parent_joint : Transform<double>();
+    // the body's inertia, about its centre of mass in the frame iquat, joins its algorithms' body
+    const Transform<double> X_com = placement(b.ipos, b.iquat);
+    const Sym3<double> I_principal(b.inertia[0], b.inertia[1], b.inertia[2], 0, 0, 0);
+    const Inertia<double> Y =
+        pub.X_body_public.act(Inertia<double>::from_com(b.mass, X_com.p, I_principal.rotated(X_com.R)));
+    if (body < 0) {
+      model_.world_inertia += Y;
+    } else {
+      model_.bodies[std::size_t(body)].inertia += Y;
+      model_.bodies[std::size_t(body)].mass += b.mass;
+    }
+    Frame frame;
+    frame.name = pub.name;
+    frame.body = body;
+    frame.X_body_frame = pub.X_body_public;
+    frame.parent = b.parent < 0 ? -1 : frame_of_body_[std::size_t(b.parent)];
+    frame_of_body_.push_back(int(model_.frames.size()));
+    model_.frames.push_back(std::move(frame));
+    model_.public_bodies.push_back(std::move(pub));
+  }
+
+  int push_body(std::string name, int parent, const Transform<double>& X_parent_joint,
+                JointModel joint) {
+    model_.nq += joint.nq;
+    model_.nv += joint.nv;
+    Body body;
+    body.name = std::move(name);
+    body.parent = parent;
+    body.X_parent_joint = X_parent_joint;
+    body.joint = std::move(joint);
+    model_.bodies.push_back(std::move(body));
+    return model_.nb() - 1;
+  }
+
+  JointModel joint_model(const mjcf::Joint& j) {
+    const int id = joint_count_++;
+    JointModel joint;
+    switch (j.type) {
+      case mjcf::JointType::hinge:
+        joint = make_joint(JointKind::revolute, vec(j.axis), vec(j.pos), model_.nq, model_.nv);
+        break;
+      case mjcf::JointType::slide:
+        joint = make_joint(JointKind::prismatic, vec(j.axis), vec(j.pos), model_.nq, model_.nv);
+        break;
+      case mjcf::JointType::ball:
+        joint = make_joint(JointKind::spherical, {1, 0, 0}, vec(j.pos), model_.nq, model_.nv);
+        break;
+      case mjcf::JointType::free:  // its rotation; add_body puts a translation before it
+        joint = make_joint(JointKind::spherical, {1, 0, 0}, {0, 0, 0}, model_.nq, model_.nv);
+        break;
+    }
+    joint.name = j.name.empty() ? "joint" + std::to_string(id) : j.name;
+    joint.type = mjcf::to_string(j.type);
+    joint.urdf_type = j.type == mjcf::JointType::slide   ? urdf::JointType::prismatic
+                      : j.type == mjcf::JointType::free  ? urdf::JointType::floating
+                      : j.type == mjcf::JointType::hinge && !j.limited ? urdf::JointType::continuous
+                                                                       : urdf::JointType::revolute;
+    copy_parameters_from(j, joint);
+    return joint;
+  }
+
+  static void copy_parameters_from(const mjcf::Joint& j, JointModel& joint) {
+    joint.damping = j.damping;
+    joint.armature = j.armature;
+    joint.stiffness = j.stiffness;
+    joint.springref = j.springref;
+    joint.friction = j.frictionloss;
+    if (j.limited && (j.type == mjcf::JointType::hinge || j.type == mjcf::JointType::slide)) {
+      joint.limit.lower = j.range[0];
+      joint.limit.upper = j.range[1];
+    }
+  }
+
+  static void copy_parameters(const JointModel& from, JointModel& to) {
+    to.name = from.name, to.type = from.type, to.urdf_type = from.urdf_type;
+    to.damping = from.damping, to.armature = from.armature, to.friction = from.friction;
+    to.stiffness = from.stiffness, to.springref = from.springref;
+  }
+
+  // MuJoCo's joint as the interface lists it: a free joint is one joint of 7 q and 6 v.
+  void add_public_joint(const mjcf::Joint& j, const JointModel& joint) {
+    JointModel pub = joint;
+    pub.idx_q = model_.nq, pub.idx_v = model_.nv;
+    if (j.type == mjcf::JointType::free) pub.nq = 7, pub.nv = 6;
+    model_.public_joints.push_back(std::move(pub));
+  }
+
+  // qpos_spring: springref for hinge and slide joints, qpos0 for the others (a ball joint's
+  // identity, a free joint's body pos and quat)
+  void set_q_spring() {
+    model_.q_spring.assign(std::size_t(model_.nq), 0.0);
+    std::size_t j = 0;
+    for (const mjcf::Body& b : d_.bodies)
+      for (const mjcf::Joint& joint : b.joints) {
+        double* x = model_.q_spring.data() + model_.public_joints[j++].idx_q;
+        switch (joint.type) {
+          case mjcf::JointType::hinge:
+          case mjcf::JointType::slide:
+            x[0] = joint.springref;
+            break;
+          case mjcf::JointType::ball:
+            x[0] = 1.0;
+            break;
+          case mjcf::JointType::free:
+            for (int k = 0; k < 3; ++k) x[k] = b.pos[std::size_t(k)];
+            for (int k = 0; k < 4; ++k) x[3 + k] = b.quat[std::size_t(k)];
+            break;
+        }
+      }
+  }
+
+  void add_sites() {
+    auto add = [&](const mjcf::Site& s, int public_body, int id) {
+      std::string name = s.name.empty() ? "site" + std::to_string(id) : s.name;
+      if (taken_.count(name)) {
+        urdf::Diagnostic d;
+        d.file = d_.file;
+        d.line = s.line;
+        d.element = "site '" + name + "'";
+        d.message = "site '" + name + "' is named like a body: its frame is '" + name + "_site'";
+        if (options_.strict) throw urdf::ParseError(d);
+        model_.warnings.push_back(std::move(d));
+        name += "_site";
+      }
+      taken_.insert(name);
+      Frame frame;
+      frame.name = std::move(name);
+      const Transform<double> X = placement(s.pos, s.quat);
+      if (public_body < 0) {
+        frame.X_body_frame = X;
+      } else {
+        const PublicBody& pub = model_.public_bodies[std::size_t(public_body)];
+        frame.body = pub.body;
+        frame.X_body_frame = pub.X_body_public * X;
+        frame.parent = frame_of_body_[std::size_t(public_body)];
+      }
+      model_.frames.push_back(std::move(frame));
+    };
+    int id = 0;  // MuJoCo's site ids: the world's sites, then each body's, in body order
+    for (const mjcf::Site& s : d_.world_sites) add(s, -1, id++);
+    for (std::size_t i = 0; i < d_.bodies.size(); ++i)
+      for (const mjcf::Site& s : d_.bodies[i].sites) add(s, int(i), id++);
+  }
+
+  const mjcf::Model& d_;
+  const ModelOptions& options_;
+  Model model_;
+  std::vector<std::string> body_names_;
+  std::unordered_set<std::string> taken_;  // frame names
+  std::vector<int> frame_of_body_;
+  int joint_count_ = 0;
+};
+
+Model Model::from_mjcf(const mjcf::Model& description, const ModelOptions& options) {
+  return MjcfModelBuilder(description, options).build();
+}
+
+}  // namespace casadyn

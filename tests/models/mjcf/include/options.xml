@@ -1,0 +1,4 @@
+<mujoco>
+  <compiler angle="radian"/>
+  <option gravity="0 0 -3.7"/>
+</mujoco>

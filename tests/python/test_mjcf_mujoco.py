@@ -1,0 +1,249 @@
+"""MJCF models against MuJoCo itself (mujoco 4.0.0): the MuJoCo models shipped in the gymnasium
+1.4.0 wheel and the hand-written ones of tests/models/mjcf/, read by casadyn.Robot, against
+mj_fullM (M), mj_inverse (ID), mj_forward's qacc with qfrc_applied (FD), xpos/xmat and
+site_xpos/site_xmat (poses), mj_jacSite and mj_jacBody (Jacobians), mj_integratePos
+(integrate), at random states with q = qpos and v = qvel. MuJoCo runs with constraints,
+actuation, springs and dampers disabled and no fluid forces, so that both compute the same
+rigid-body equations (armature included). Tangent derivatives against central differences.
+
+Pass: max |a - b| / (1 + max |b|) <= 1e-9.
+"""
+from __future__ import annotations
+
+import functools
+from pathlib import Path
+
+import casadi
+import gymnasium
+import mujoco
+import numpy as np
+import pytest
+
+import casadyn
+
+ROOT = Path(__file__).resolve().parents[2]
+ASSETS = Path(gymnasium.__file__).parent / "envs/mujoco/assets"
+GYMNASIUM = ["ant", "half_cheetah", "hopper", "humanoid", "humanoidstandup", "inverted_pendulum",
+             "inverted_double_pendulum", "point", "pusher", "pusher_v5", "reacher", "swimmer",
+             "walker2d", "walker2d_v5"]
+OWN = sorted(p.stem for p in (ROOT / "tests/models/mjcf").glob("*.xml"))
+MODELS = [ASSETS / f"{name}.xml" for name in GYMNASIUM] + \
+    [ROOT / "tests/models/mjcf" / f"{name}.xml" for name in OWN]
+TOL = 1e-9
+N = 3
+
+
+def close(a, b, tol=TOL) -> float:
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    assert a.shape == b.shape, (a.shape, b.shape)
+    err = float(np.max(np.abs(a - b), initial=0.0) / (1.0 + np.max(np.abs(b), initial=0.0)))
+    assert err <= tol, f"relative error {err:.3g}"
+    return err
+
+
+@functools.lru_cache(maxsize=None)
+def case(path: Path):
+    m = mujoco.MjModel.from_xml_path(str(path))
+    d = mujoco.MjData(m)
+    dsbl = mujoco.mjtDisableBit
+    m.opt.disableflags |= (dsbl.mjDSBL_CONSTRAINT | dsbl.mjDSBL_ACTUATION | dsbl.mjDSBL_SPRING |
+                           dsbl.mjDSBL_DAMPER)
+    m.opt.density, m.opt.viscosity = 0.0, 0.0
+    return m, d, casadyn.Robot(path)
+
+
+def random_state(m, rng):
+    """qpos near qpos0 (unit quaternions for ball and free joints), qvel, qacc in [-1, 1]."""
+    q = m.qpos0.copy()
+    for j in range(m.njnt):
+        a, t = m.jnt_qposadr[j], m.jnt_type[j]
+        if t == mujoco.mjtJoint.mjJNT_FREE:
+            q[a:a + 3] += rng.uniform(-1, 1, 3)
+            quat = rng.normal(size=4)
+            q[a + 3:a + 7] = quat / np.linalg.norm(quat)
+        elif t == mujoco.mjtJoint.mjJNT_BALL:
+            quat = rng.normal(size=4)
+            q[a:a + 4] = quat / np.linalg.norm(quat)
+        else:
+            q[a] += rng.uniform(-1, 1)
+    return q, rng.uniform(-1, 1, m.nv), rng.uniform(-1, 1, m.nv)
+
+
+def samples(path: Path):
+    m, _, _ = case(path)
+    rng = np.random.default_rng(abs(hash(path.name)) % 2**32)
+    return [random_state(m, rng) for _ in range(N)]
+
+
+def ids(paths):
+    return [p.stem for p in paths]
+
+
+def mj_at(m, d, q, v, a=None):
+    d.qpos[:], d.qvel[:] = q, v
+    d.qfrc_applied[:] = 0.0
+    d.ctrl[:] = 0.0
+    mujoco.mj_forward(m, d)
+    if a is not None:
+        d.qacc[:] = a
+        mujoco.mj_inverse(m, d)
+    return d
+
+
+@pytest.mark.parametrize("path", MODELS, ids=ids(MODELS))
+def test_layout(path):
+    """q is qpos and v is qvel: the sizes and MuJoCo's bodies, joints and sites, in order."""
+    m, _, robot = case(path)
+    assert (robot.nq, robot.nv) == (m.nq, m.nv)
+    names = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, i) or f"body{i}"
+             for i in range(1, m.nbody)]
+    assert [b["name"] for b in robot.bodies] == names
+    assert [b["parent"] for b in robot.bodies] == [int(m.body_parentid[i]) - 1
+                                                   for i in range(1, m.nbody)]
+    kinds = {0: "free", 1: "ball", 2: "slide", 3: "hinge"}
+    assert [j["type"] for j in robot.joints] == [kinds[int(t)] for t in m.jnt_type]
+    assert [j["idx_q"] for j in robot.joints] == list(m.jnt_qposadr)
+    assert [j["idx_v"] for j in robot.joints] == list(m.jnt_dofadr)
+    frames = {f["name"] for f in robot.frames}
+    assert set(names) <= frames
+
+
+@pytest.mark.parametrize("path", MODELS, ids=ids(MODELS))
+def test_mass_matrix_inverse_and_forward_dynamics(path):
+    m, d, robot = case(path)
+    for q, v, a in samples(path):
+        mj_at(m, d, q, v, a)
+        M = np.zeros((m.nv, m.nv))
+        mujoco.mj_fullM(m, d, M)
+        close(robot.mass_matrix(q), M)
+        tau = d.qfrc_inverse.copy()
+        close(robot.inverse_dynamics(q, v, a), tau)
+        d.qfrc_applied[:] = tau
+        mujoco.mj_forward(m, d)
+        close(robot.forward_dynamics(q, v, tau), d.qacc)
+        close(robot.forward_dynamics(q, v, tau), a, 1e-8)  # the round trip, through MuJoCo
+
+
+@pytest.mark.parametrize("path", MODELS, ids=ids(MODELS))
+def test_poses_and_jacobians(path):
+    m, d, robot = case(path)
+    jacp, jacr = np.zeros((3, m.nv)), np.zeros((3, m.nv))
+    for q, v, _ in samples(path)[:2]:
+        mj_at(m, d, q, v)
+        for i, name in enumerate(b["name"] for b in robot.bodies):
+            T = robot.pose(name, q)
+            close(T[:3, 3], d.xpos[i + 1])
+            close(T[:3, :3], d.xmat[i + 1].reshape(3, 3))
+            mujoco.mj_jacBody(m, d, jacp, jacr, i + 1)
+            close(robot.jacobian(name, q), np.vstack([jacp, jacr]))
+        for s in range(m.nsite):
+            name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_SITE, s) or f"site{s}"
+            if name in {b["name"] for b in robot.bodies}:
+                name += "_site"
+            T = robot.pose(name, q)
+            close(T[:3, 3], d.site_xpos[s])
+            close(T[:3, :3], d.site_xmat[s].reshape(3, 3))
+            mujoco.mj_jacSite(m, d, jacp, jacr, s)
+            close(robot.jacobian(name, q), np.vstack([jacp, jacr]))
+
+
+@pytest.mark.parametrize("path", MODELS, ids=ids(MODELS))
+def test_integrate_and_difference(path):
+    m, _, robot = case(path)
+    for q, v, _ in samples(path):
+        expected = q.copy()
+        mujoco.mj_integratePos(m, expected, v, 1.0)
+        q1 = robot.integrate(q, v)
+        close(q1, expected)
+        close(robot.difference(q, q1), v)
+
+
+SYMBOLIC = [ASSETS / "ant.xml", ASSETS / "hopper.xml"] + \
+    [p for p in MODELS if p.parent.name == "mjcf"][:2]
+
+
+@pytest.mark.parametrize("path", SYMBOLIC, ids=ids(SYMBOLIC))
+def test_symbolic_functions_and_external_forces(path):
+    """The SX functions, and f_ext per MuJoCo body (body frame, about its origin) against
+    MuJoCo's xfrc_applied (world frame, at the body's centre of mass)."""
+    m, d, robot = case(path)
+    rng = np.random.default_rng(5)
+    fd = robot.function("forward_dynamics")
+    idf = robot.function("inverse_dynamics_fext")
+    for q, v, a in samples(path)[:2]:
+        f_ext = rng.uniform(-1, 1, (6, m.nbody - 1))
+        mj_at(m, d, q, v)
+        d.xfrc_applied[:] = 0.0
+        for b in range(1, m.nbody):
+            R = d.xmat[b].reshape(3, 3)
+            force, torque = R @ f_ext[:3, b - 1], R @ f_ext[3:, b - 1]
+            # the same wrench about the centre of mass: n_com = n_origin + (origin - com) x f
+            d.xfrc_applied[b, :3] = force
+            d.xfrc_applied[b, 3:] = torque + np.cross(d.xpos[b] - d.xipos[b], force)
+        d.qacc[:] = a
+        mujoco.mj_inverse(m, d)  # qfrc_inverse leaves out xfrc_applied: subtract J^T f
+        tau = d.qfrc_inverse.copy()
+        jacp, jacr = np.zeros((3, m.nv)), np.zeros((3, m.nv))
+        for b in range(1, m.nbody):
+            mujoco.mj_jacBodyCom(m, d, jacp, jacr, b)
+            tau -= jacp.T @ d.xfrc_applied[b, :3] + jacr.T @ d.xfrc_applied[b, 3:]
+        d.xfrc_applied[:] = 0.0
+        close(np.asarray(idf(q, v, a, f_ext)).ravel(), tau)
+        close(robot.inverse_dynamics_fext(q, v, a, f_ext), tau)
+        tau0 = robot.inverse_dynamics(q, v, a)
+        close(np.asarray(fd(q, v, tau0)).ravel(), a, 1e-8)
+
+
+DERIVATIVES = [ASSETS / "ant.xml", ASSETS / "half_cheetah.xml"] + \
+    [p for p in MODELS if p.parent.name == "mjcf"][:2]
+
+
+@pytest.mark.parametrize("path", DERIVATIVES, ids=ids(DERIVATIVES))
+def test_tangent_derivatives_against_central_differences(path):
+    m, _, robot = case(path)
+    q, v, a = samples(path)[0]
+    tau = robot.inverse_dynamics(q, v, a)
+    h = 1e-6
+    for name, args in [("inverse_dynamics", (q, v, a)), ("forward_dynamics", (q, v, tau))]:
+        d = robot.evaluate(f"{name}:derivatives", *args)
+        dq = np.column_stack([
+            (robot.evaluate(name, robot.integrate(q, h * e), *args[1:])
+             - robot.evaluate(name, robot.integrate(q, -h * e), *args[1:])) / (2 * h)
+            for e in np.eye(m.nv)])
+        close(d[0], dq, 1e-6)
+        dv = np.column_stack([(robot.evaluate(name, q, v + h * e, args[2])
+                               - robot.evaluate(name, q, v - h * e, args[2])) / (2 * h)
+                              for e in np.eye(m.nv)])
+        close(d[1], dv, 1e-6)
+
+
+@pytest.mark.parametrize("path", MODELS, ids=ids(MODELS))
+def test_passive_forces(path):
+    """passive_forces against qfrc_spring + qfrc_damper (MuJoCo with its springs and dampers)."""
+    m = mujoco.MjModel.from_xml_path(str(path))
+    d = mujoco.MjData(m)
+    _, _, robot = case(path)
+    for q, v, _ in samples(path):
+        d.qpos[:], d.qvel[:] = q, v
+        mujoco.mj_forward(m, d)
+        close(robot.passive_forces(q, v), d.qfrc_spring + d.qfrc_damper)
+
+
+def test_manifest_fields(tmp_path):
+    """generate on an MJCF model: format, bodies[].joints (MuJoCo's, a body's several joints),
+    joints[].type."""
+    import json
+    path = ASSETS / "hopper.xml"
+    robot = casadyn.Robot(path)
+    out = tmp_path / "gen"
+    robot.generate(out, functions=["inverse_dynamics"], derivative_symbols=False)
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["format"] == "mjcf"
+    torso = next(b for b in manifest["bodies"] if b["name"] == "torso")
+    assert torso["joints"] == ["rootx", "rootz", "rooty"] and torso["joint"] == "rootx"
+    assert [j["type"] for j in manifest["joints"]][:3] == ["slide", "slide", "hinge"]
+
+
+def test_floating_is_refused():
+    with pytest.raises(casadyn.ModelError, match="MJCF"):
+        casadyn.Robot(ASSETS / "hopper.xml", floating_base=True)
