@@ -17,7 +17,12 @@
 namespace casadyn {
 
 std::vector<double> inertial_parameters(const Model& model) {
-  std::vector<double> pi(10 * std::size_t(model.nb()));
+  std::vector<double> pi(10 * std::size_t(model.n_public_bodies()));
+  if (!model.public_bodies.empty()) {  // MJCF: MuJoCo's bodies, each in its frame
+    for (std::size_t b = 0; b < model.public_bodies.size(); ++b)
+      parameters_of_inertia(model.public_bodies[b].inertia, pi.data() + 10 * b);
+    return pi;
+  }
   for (int i = 0; i < model.nb(); ++i)
     parameters_of_inertia(model.bodies[i].inertia, pi.data() + 10 * i);
   return pi;
@@ -31,20 +36,23 @@ std::vector<int> friction_dofs(const Model& model) {
 }
 
 int parameter_count(const Model& model, const ParameterOptions& options) {
-  return 10 * (model.nb() + int(options.payloads.size())) +
+  return 10 * (model.n_public_bodies() + int(options.payloads.size())) +
          (options.friction ? 3 * int(friction_dofs(model).size()) : 0);
 }
 
 std::vector<double> identified_parameters(const Model& model, const ParameterOptions& options) {
   std::vector<double> pi = inertial_parameters(model);
-  pi.resize(10 * (std::size_t(model.nb()) + options.payloads.size()), 0.0);
+  pi.resize(10 * (std::size_t(model.n_public_bodies()) + options.payloads.size()), 0.0);
   if (options.friction) {
-    std::vector<double> fv, fc;
+    std::vector<double> fv, fc, ia;
     for (const Body& body : model.bodies)
-      if (body.joint.nv == 1) fv.push_back(body.joint.damping), fc.push_back(body.joint.friction);
+      if (body.joint.nv == 1) {
+        fv.push_back(body.joint.damping), fc.push_back(body.joint.friction);
+        ia.push_back(body.joint.armature);
+      }
     pi.insert(pi.end(), fv.begin(), fv.end());
     pi.insert(pi.end(), fc.begin(), fc.end());
-    pi.resize(pi.size() + fv.size(), 0.0);  // Ia
+    pi.insert(pi.end(), ia.begin(), ia.end());
   }
   return pi;
 }

@@ -263,25 +263,6 @@ void check_options(const FunctionName& f, const FunctionOptions& options) {
                                   " needs contacts (--contacts FRAME:3d,FRAME:6d,...)");
 }
 
-void check_model_options(const Model& model, const FunctionName& f,
-                         const FunctionOptions& options) {
-  if (model.public_bodies.empty()) return;
-  using K = FunctionKind;
-  const bool regressor = f.kind == K::regressor || f.kind == K::kinetic_energy_regressor ||
-                         f.kind == K::potential_energy_regressor || f.kind == K::base_regressor;
-  if (regressor)
-    throw std::invalid_argument(std::string(f.spec().name) +
-                                " is not available for MJCF models yet");
-  if (!(options.parameters == ParameterOptions{}))
-    throw std::invalid_argument(
-        "--payload and --friction-parameters are not available for MJCF models yet");
-}
-
-void check_model_options(const Model& model, bool symbolic_parameters) {
-  if (symbolic_parameters && !model.public_bodies.empty())
-    throw std::invalid_argument("--symbolic-parameters is not available for MJCF models yet");
-}
-
 int FunctionOptions::contact_rows() const {
   int m = 0;
   for (const Contact& c : contacts) m += c.dim;

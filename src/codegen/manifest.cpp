@@ -148,7 +148,6 @@ Json model_manifest(const Model& model, const ParameterOptions& parameters) {
   std::stable_sort(joints_in_q_order.begin(), joints_in_q_order.end(),
                    [](const JointModel* a, const JointModel* b) { return a->idx_q < b->idx_q; });
   for (const JointModel* joint : joints_in_q_order) joints.push_back(joint_json(*joint));
-  const bool mjcf = !model.public_bodies.empty();
 
   const FunctionNames names(model);
   for (std::size_t i = 0; i < model.frames.size(); ++i) {
@@ -164,22 +163,20 @@ Json model_manifest(const Model& model, const ParameterOptions& parameters) {
   for (const urdf::Diagnostic& warning : model.warnings)
     warnings.push_back(warning.format("warning"));
 
-  return {{"robot", model.name},
-          {"format", model.format},
-          {"floating_base", model.floating_base},
-          {"gravity", vec3(model.gravity)},
-          {"model_options", model_options_json(model)},
-          {"nq", model.nq},
-          {"nv", model.nv},
-          {"joints", std::move(joints)},
-          {"bodies", std::move(bodies)},
-          {"frames", std::move(frames)},
-          {"warnings", std::move(warnings)},
-          // MJCF: not yet those of MuJoCo's bodies (check_model_options)
-          {"inertial_parameters",
-           mjcf ? Json(nullptr) : Json(identified_parameters(model, parameters))},
-          {"base_parameters",
-           model.mimic || mjcf ? Json(nullptr) : base_parameters_json(model, parameters)}};
+  return {
+      {"robot", model.name},
+      {"format", model.format},
+      {"floating_base", model.floating_base},
+      {"gravity", vec3(model.gravity)},
+      {"model_options", model_options_json(model)},
+      {"nq", model.nq},
+      {"nv", model.nv},
+      {"joints", std::move(joints)},
+      {"bodies", std::move(bodies)},
+      {"frames", std::move(frames)},
+      {"warnings", std::move(warnings)},
+      {"inertial_parameters", identified_parameters(model, parameters)},
+      {"base_parameters", model.mimic ? Json(nullptr) : base_parameters_json(model, parameters)}};
 }
 
 }  // namespace casadyn

@@ -96,8 +96,8 @@ class MjcfModelBuilder {
       add_public_joint(j, joint);
       if (j.type == mjcf::JointType::free) {
         // xpos and xquat are qpos itself (the body's pos and quat are only its qpos0)
-        JointModel translation = make_joint(JointKind::translation, {1, 0, 0}, {0, 0, 0},
-                                            model_.nq, model_.nv);
+        JointModel translation =
+            make_joint(JointKind::translation, {1, 0, 0}, {0, 0, 0}, model_.nq, model_.nv);
         copy_parameters(joint, translation);
         body = push_body(pub.name + "/" + joint.name + ":translation", -1, Transform<double>(),
                          std::move(translation));
@@ -118,8 +118,8 @@ class MjcfModelBuilder {
     // the body's inertia, about its centre of mass in the frame iquat, joins its algorithms' body
     const Transform<double> X_com = placement(b.ipos, b.iquat);
     const Sym3<double> I_principal(b.inertia[0], b.inertia[1], b.inertia[2], 0, 0, 0);
-    const Inertia<double> Y =
-        pub.X_body_public.act(Inertia<double>::from_com(b.mass, X_com.p, I_principal.rotated(X_com.R)));
+    pub.inertia = Inertia<double>::from_com(b.mass, X_com.p, I_principal.rotated(X_com.R));
+    const Inertia<double> Y = pub.X_body_public.act(pub.inertia);
     if (body < 0) {
       model_.world_inertia += Y;
     } else {
@@ -168,8 +168,8 @@ class MjcfModelBuilder {
     }
     joint.name = j.name.empty() ? "joint" + std::to_string(id) : j.name;
     joint.type = mjcf::to_string(j.type);
-    joint.urdf_type = j.type == mjcf::JointType::slide   ? urdf::JointType::prismatic
-                      : j.type == mjcf::JointType::free  ? urdf::JointType::floating
+    joint.urdf_type = j.type == mjcf::JointType::slide                 ? urdf::JointType::prismatic
+                      : j.type == mjcf::JointType::free                ? urdf::JointType::floating
                       : j.type == mjcf::JointType::hinge && !j.limited ? urdf::JointType::continuous
                                                                        : urdf::JointType::revolute;
     copy_parameters_from(j, joint);

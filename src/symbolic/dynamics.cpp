@@ -87,9 +87,7 @@ struct SymbolicDynamics::Expressions {
 };
 
 SymbolicDynamics::SymbolicDynamics(Model model, SymbolicOptions options)
-    : model_(std::move(model)), names_(model_), options_(options) {
-  check_model_options(model_, options_.symbolic_parameters);
-}
+    : model_(std::move(model)), names_(model_), options_(options) {}
 
 SymbolicDynamics::Expressions SymbolicDynamics::build(const FunctionName& f,
                                                       bool for_derivatives) const {

@@ -96,14 +96,15 @@ TEST(Joints, TangentMapIsTheDerivativeOfIntegrate) {
     for (int k = 0; k < j.nv; ++k) {
       const std::vector<double> qp = step(j, q, k, h), qm = step(j, q, k, -h);
       for (int r = 0; r < j.nq; ++r)
-        EXPECT_NEAR((qp[std::size_t(r)] - qm[std::size_t(r)]) / (2 * h), T[std::size_t(k * j.nq + r)],
-                    1e-7)
+        EXPECT_NEAR((qp[std::size_t(r)] - qm[std::size_t(r)]) / (2 * h),
+                    T[std::size_t(k * j.nq + r)], 1e-7)
             << c.name << " row " << r << " col " << k;
     }
     for (int r = 0; r < j.nv; ++r)  // P T = identity
       for (int s = 0; s < j.nv; ++s) {
         double x = 0;
-        for (int t = 0; t < j.nq; ++t) x += P[std::size_t(t * j.nv + r)] * T[std::size_t(s * j.nq + t)];
+        for (int t = 0; t < j.nq; ++t)
+          x += P[std::size_t(t * j.nv + r)] * T[std::size_t(s * j.nq + t)];
         EXPECT_NEAR(x, r == s ? 1.0 : 0.0, 1e-12) << c.name << " (" << r << ", " << s << ")";
       }
   }

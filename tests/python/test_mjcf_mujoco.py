@@ -11,6 +11,7 @@ Pass: max |a - b| / (1 + max |b|) <= 1e-9.
 from __future__ import annotations
 
 import functools
+import zlib
 from pathlib import Path
 
 import casadi
@@ -56,12 +57,12 @@ def random_state(m, rng):
     """qpos near qpos0 (unit quaternions for ball and free joints), qvel, qacc in [-1, 1]."""
     q = m.qpos0.copy()
     for j in range(m.njnt):
-        a, t = m.jnt_qposadr[j], m.jnt_type[j]
-        if t == mujoco.mjtJoint.mjJNT_FREE:
+        a, t = m.jnt_qposadr[j], int(m.jnt_type[j])
+        if t == int(mujoco.mjtJoint.mjJNT_FREE):
             q[a:a + 3] += rng.uniform(-1, 1, 3)
             quat = rng.normal(size=4)
             q[a + 3:a + 7] = quat / np.linalg.norm(quat)
-        elif t == mujoco.mjtJoint.mjJNT_BALL:
+        elif t == int(mujoco.mjtJoint.mjJNT_BALL):
             quat = rng.normal(size=4)
             q[a:a + 4] = quat / np.linalg.norm(quat)
         else:
@@ -71,7 +72,7 @@ def random_state(m, rng):
 
 def samples(path: Path):
     m, _, _ = case(path)
-    rng = np.random.default_rng(abs(hash(path.name)) % 2**32)
+    rng = np.random.default_rng(zlib.crc32(path.name.encode()))
     return [random_state(m, rng) for _ in range(N)]
 
 
@@ -227,6 +228,43 @@ def test_passive_forces(path):
         d.qpos[:], d.qvel[:] = q, v
         mujoco.mj_forward(m, d)
         close(robot.passive_forces(q, v), d.qfrc_spring + d.qfrc_damper)
+
+
+IDENTIFICATION = [ASSETS / "hopper.xml", ASSETS / "ant.xml", ASSETS / "humanoid.xml"] + \
+    [p for p in MODELS if p.parent.name == "mjcf"][:3]
+
+
+@pytest.mark.parametrize("path", IDENTIFICATION, ids=ids(IDENTIFICATION))
+def test_inertial_parameters_and_regressors(path):
+    """pi per MuJoCo body (its frame, about its origin: body_mass, mass times body_ipos), tau =
+    Y pi + Ia a against MuJoCo's ID (with friction_parameters, Ia in pi: tau = Y pi plus the
+    joint friction), the energy regressors, symbolic pi, and the base parameters."""
+    m, d, robot = case(path)
+    pi = robot.inertial_parameters
+    assert pi.shape == (10 * (m.nbody - 1),)
+    close(pi[0::10], m.body_mass[1:])
+    close(np.c_[pi[1::10], pi[2::10], pi[3::10]], m.body_mass[1:, None] * m.body_ipos[1:])
+    armature = m.dof_armature
+    # friction_parameters' blocks [fv; fc; Ia] per hinge or slide joint, the model's values
+    one_dof = [int(m.jnt_dofadr[j]) for j in range(m.njnt)
+               if int(m.jnt_type[j]) in (int(mujoco.mjtJoint.mjJNT_HINGE),
+                                         int(mujoco.mjtJoint.mjJNT_SLIDE))]
+    rest = np.setdiff1d(np.arange(m.nv), one_dof)  # ball and free dofs keep the model's Ia
+    pi_f = np.r_[pi, m.dof_damping[one_dof], m.dof_frictionloss[one_dof], armature[one_dof]]
+    id_pi = robot.function("inverse_dynamics", symbolic_parameters=True)
+    K = np.asarray(robot.base_parameters["matrix"])
+    for q, v, a in samples(path)[:2]:
+        mj_at(m, d, q, v, a)
+        tau = d.qfrc_inverse.copy()
+        close(robot.evaluate("regressor", q, v, a) @ pi + armature * a, tau)
+        close(np.asarray(id_pi(q, v, a, pi)).ravel(), tau)
+        Yf = robot.evaluate("regressor", q, v, a, friction_parameters=True)
+        friction = m.dof_damping * v + m.dof_frictionloss * np.tanh(v / 0.01)
+        friction[rest] = -armature[rest] * a[rest]  # no friction parameters there: not in Y pi
+        close(Yf @ pi_f, tau + friction)
+        close((robot.evaluate("kinetic_energy_regressor", q, v) @ pi).item()
+              + 0.5 * armature @ (v * v), robot.kinetic_energy(q, v))
+        close(robot.evaluate("base_regressor", q, v, a) @ (K @ pi) + armature * a, tau)
 
 
 def test_manifest_fields(tmp_path):

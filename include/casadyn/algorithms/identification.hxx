@@ -64,8 +64,18 @@ void set_friction_parameters(const Model& model, Data<Scalar>& data, const Scala
 template <class Scalar>
 void set_identified_parameters(const Model& model, Data<Scalar>& data,
                                const ParameterOptions& options, const Scalar* pi) {
-  const int nb = model.nb();
-  for (int i = 0; i < nb; ++i) data.I[std::size_t(i)] = inertia_of_parameters(pi + 10 * i);
+  const int nb = model.n_public_bodies();
+  if (model.public_bodies.empty()) {
+    for (int i = 0; i < nb; ++i) data.I[std::size_t(i)] = inertia_of_parameters(pi + 10 * i);
+  } else {  // MJCF: each MuJoCo body's block moved into the algorithms' body it moves with
+    for (Inertia<Scalar>& I : data.I) I = Inertia<Scalar>();
+    for (int b = 0; b < nb; ++b) {
+      const PublicBody& pub = model.public_bodies[std::size_t(b)];
+      if (pub.body < 0) continue;
+      data.I[std::size_t(pub.body)] +=
+          Transform<Scalar>::cast(pub.X_body_public).act(inertia_of_parameters(pi + 10 * b));
+    }
+  }
   for (std::size_t p = 0; p < options.payloads.size(); ++p) {
     const Frame& frame = model.frames[std::size_t(options.payloads[p])];
     const Inertia<Scalar> Y = inertia_of_parameters(pi + 10 * (nb + int(p)));
@@ -95,22 +105,33 @@ void extend_regressor(const Model& model, const ParameterOptions& options, int r
                       const Vector<Scalar>& Y, const Vector<Scalar>* viscous,
                       const Vector<Scalar>* coulomb, const Vector<Scalar>* armature,
                       Vector<Scalar>& Y_ext) {
-  const std::size_t r = std::size_t(rows), nb = std::size_t(model.nb());
+  const std::size_t r = std::size_t(rows), nb = std::size_t(model.n_public_bodies());
   const std::vector<int> dofs = options.friction ? friction_dofs(model) : std::vector<int>{};
   const std::size_t np = options.payloads.size(), nd = dofs.size();
   Y_ext.assign(r * std::size_t(parameter_count(model, options)), Scalar(0.0));
-  std::copy(Y.begin(), Y.begin() + std::ptrdiff_t(r * 10 * nb), Y_ext.begin());
-  for (std::size_t p = 0; p < np; ++p) {
-    const Frame& frame = model.frames[std::size_t(options.payloads[p])];
-    const std::array<double, 100> T = payload_map(frame.X_body_frame);
-    const Scalar* Yb = Y.data() + r * 10 * std::size_t(frame.body);
-    Scalar* out = Y_ext.data() + r * 10 * (nb + p);
+  // the columns of a rigid body at X_body_frame in `body`: that body's times payload_map
+  auto moved = [&](int body, const Transform<double>& X_body_frame, std::size_t block) {
+    const std::array<double, 100> T = payload_map(X_body_frame);
+    const Scalar* Yb = Y.data() + r * 10 * std::size_t(body);
+    Scalar* out = Y_ext.data() + r * 10 * block;
     for (std::size_t c = 0; c < 10; ++c)
       for (std::size_t k = 0; k < 10; ++k) {
         if (T[10 * c + k] == 0.0) continue;
         for (std::size_t i = 0; i < r; ++i)
           out[r * c + i] = out[r * c + i] + Scalar(T[10 * c + k]) * Yb[r * k + i];
       }
+  };
+  if (model.public_bodies.empty()) {
+    std::copy(Y.begin(), Y.begin() + std::ptrdiff_t(r * 10 * nb), Y_ext.begin());
+  } else {  // MJCF: each MuJoCo body as a rigid body in the algorithms' body it moves with
+    for (std::size_t b = 0; b < nb; ++b) {
+      const PublicBody& pub = model.public_bodies[b];
+      if (pub.body >= 0) moved(pub.body, pub.X_body_public, b);
+    }
+  }
+  for (std::size_t p = 0; p < np; ++p) {
+    const Frame& frame = model.frames[std::size_t(options.payloads[p])];
+    moved(frame.body, frame.X_body_frame, nb + p);
   }
   Scalar* friction = Y_ext.data() + r * 10 * (nb + np);
   const std::array<const Vector<Scalar>*, 3> columns{viscous, coulomb, armature};

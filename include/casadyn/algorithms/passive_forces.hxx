@@ -11,8 +11,8 @@ namespace casadyn {
 // difference (a quaternion's is log(conj(q_spring) q), MuJoCo's mju_subQuat); no spring where
 // the model has no q_spring (URDF: -damping v from <dynamics>).
 template <class Scalar>
-const Vector<Scalar>& passive_forces(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
-                                     const Vector<Scalar>& v) {
+const Vector<Scalar>& passive_forces(const Model& model, Data<Scalar>& data,
+                                     const Vector<Scalar>& q, const Vector<Scalar>& v) {
   detail::check_size("q", q.size(), model.nq);
   detail::check_size("v", v.size(), model.nv);
   data.tau_passive.assign(std::size_t(model.nv), Scalar(0.0));

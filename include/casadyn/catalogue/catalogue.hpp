@@ -164,12 +164,6 @@ std::vector<Argument> outputs(const Model& model, const FunctionName& f,
 // Throws std::invalid_argument where f needs an option that `options` lacks (the fext frames).
 void check_options(const FunctionName& f, const FunctionOptions& options);
 
-// Throws std::invalid_argument where f or its options are not available on this model: on
-// MJCF the identification functions and options (regressors, payloads, friction parameters,
-// symbolic pi), whose parameters are not yet those of MuJoCo's bodies.
-void check_model_options(const Model& model, const FunctionName& f, const FunctionOptions& options);
-void check_model_options(const Model& model, bool symbolic_parameters);
-
 // Evaluates the base function (f.derivative is ignored): `in` holds the inputs in catalogue
 // order, each column-major of its size; `out` receives the outputs likewise (resized; on double
 // it allocates only on the first call with a given `out`). Throws std::invalid_argument for an

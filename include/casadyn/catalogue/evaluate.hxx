@@ -55,7 +55,7 @@ void identified_regressor(const Model& model, Data<Scalar>& data, FunctionKind k
                                    : kind == K::kinetic_energy_regressor
                                        ? kinetic_energy_regressor(model, data, in[0], in[1])
                                        : potential_energy_regressor(model, data, in[0]);
-  if (options == ParameterOptions{}) {
+  if (options == ParameterOptions{} && model.public_bodies.empty()) {
     Y = Y_bodies;
     return;
   }
@@ -117,7 +117,6 @@ void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
   const FunctionSpec& s = f.spec();
   detail::check_size("inputs", in.size(), int(s.inputs.size()));
   check_options(f, options);
-  check_model_options(model, f, options);
   if (s.needs_forward_dynamics) model.require_forward_dynamics();
   if (model.mimic) return detail::evaluate_mimic(model, data, f, in, out, options);
   out.resize(s.outputs.size());

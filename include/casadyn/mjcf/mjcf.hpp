@@ -30,23 +30,23 @@ struct Joint {
   double stiffness = 0, frictionloss = 0;
   // per dof (1 for hinge and slide, 3 for ball, 6 for free), as MuJoCo's dof_* arrays
   double damping = 0, armature = 0;
-  bool limited = false;  // after autolimits
+  bool limited = false;      // after autolimits
   double range[2] = {0, 0};  // radians or metres (ball: the angle's upper bound in range[1])
   int line = 0;
 };
 
 struct Site {
-  std::string name;  // "" where the file gives none
-  Vec3 pos{0, 0, 0};         // in its body's frame (site_pos)
-  Quat quat{1, 0, 0, 0};     // site_quat
+  std::string name;       // "" where the file gives none
+  Vec3 pos{0, 0, 0};      // in its body's frame (site_pos)
+  Quat quat{1, 0, 0, 0};  // site_quat
   int line = 0;
 };
 
 struct Body {
-  std::string name;  // "" where the file gives none (the model layer names it body<id>)
-  int parent = -1;   // index in Model::bodies, -1 for the world
-  Vec3 pos{0, 0, 0};      // body_pos: the body frame in its parent's, at qpos0
-  Quat quat{1, 0, 0, 0};  // body_quat
+  std::string name;           // "" where the file gives none (the model layer names it body<id>)
+  int parent = -1;            // index in Model::bodies, -1 for the world
+  Vec3 pos{0, 0, 0};          // body_pos: the body frame in its parent's, at qpos0
+  Quat quat{1, 0, 0, 0};      // body_quat
   std::vector<Joint> joints;  // in file order (MuJoCo's)
   bool mocap = false;
   // After the compiler (inertiafromgeom, boundmass, boundinertia, balanceinertia,

@@ -46,6 +46,7 @@ struct PublicBody {
   int body = -1;                    // the algorithms' body it moves with, -1 for the world
   Transform<double> X_body_public;  // its frame in that body's
   double mass = 0;
+  Inertia<double> inertia;  // about its origin, its axes (its inertial parameters)
 };
 
 struct BaseParameters;      // algorithms/base_parameters.hpp
