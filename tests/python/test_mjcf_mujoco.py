@@ -285,3 +285,16 @@ def test_manifest_fields(tmp_path):
 def test_floating_is_refused():
     with pytest.raises(casadyn.ModelError, match="MJCF"):
         casadyn.Robot(ASSETS / "hopper.xml", floating_base=True)
+
+
+@pytest.mark.parametrize("doc", ["docs/mjcf.md", "README.md"])
+def test_documented_snippet(doc, tmp_path):
+    """The MJCF snippet of docs/mjcf.md and the README, run as written."""
+    import subprocess
+    import sys
+    blocks = (ROOT / doc).read_text().split("```python\n")[1:]
+    snippet = [b.split("```", 1)[0] for b in blocks if "mujoco.MjModel" in b][0]
+    r = subprocess.run([sys.executable, "-c", snippet], cwd=tmp_path, capture_output=True,
+                       text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split() == ["15", "14", "(14,", "14)"]
