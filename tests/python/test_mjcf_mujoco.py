@@ -267,19 +267,64 @@ def test_inertial_parameters_and_regressors(path):
         close(robot.evaluate("base_regressor", q, v, a) @ (K @ pi) + armature * a, tau)
 
 
-def test_manifest_fields(tmp_path):
-    """generate on an MJCF model: format, bodies[].joints (MuJoCo's, a body's several joints),
-    joints[].type."""
+def test_generate_and_the_command_line(tmp_path):
+    """generate on an MJCF model (the CLI): the manifest (format, MuJoCo's bodies with their
+    joints, joints[].type, urdf_sha256 over the included files), the compiled library against
+    MuJoCo, its jac_ symbol against the analytical derivatives; info --json; eval."""
     import json
-    path = ASSETS / "hopper.xml"
-    robot = casadyn.Robot(path)
+    import os
+    import subprocess
+    cli = os.environ.get("CASADYN_BIN", str(ROOT / "build/casadyn"))
+    path = ASSETS / "ant.xml"
     out = tmp_path / "gen"
-    robot.generate(out, functions=["inverse_dynamics"], derivative_symbols=False)
+    r = subprocess.run([cli, "generate", str(path), "--out", str(out), "--functions",
+                        "forward_dynamics", "--max-second-order-nodes", "0"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
     manifest = json.loads((out / "manifest.json").read_text())
-    assert manifest["format"] == "mjcf"
-    torso = next(b for b in manifest["bodies"] if b["name"] == "torso")
-    assert torso["joints"] == ["rootx", "rootz", "rooty"] and torso["joint"] == "rootx"
-    assert [j["type"] for j in manifest["joints"]][:3] == ["slide", "slide", "hinge"]
+    assert manifest["format"] == "mjcf" and manifest["urdf"] == str(path)
+    assert [b["joints"] for b in manifest["bodies"][:3]] == [["root"], [], ["hip_1"]]
+    assert manifest["bodies"][1]["joint"] is None  # welded to the torso
+    assert [j["type"] for j in manifest["joints"]][:2] == ["free", "hinge"]
+    assert (manifest["joints"][0]["nq"], manifest["joints"][0]["nv"]) == (7, 6)
+    m, d, robot = case(path)
+    fd = casadi.external("forward_dynamics", str(out / manifest["library"]))
+    jac = fd.jacobian()
+    for q, v, a in samples(path)[:2]:
+        tau = robot.inverse_dynamics(q, v, a)
+        mj_at(m, d, q, v)
+        d.qfrc_applied[:] = tau
+        mujoco.mj_forward(m, d)
+        close(np.asarray(fd(q, v, tau)).ravel(), d.qacc)
+        dq, dv, dtau = robot.evaluate("forward_dynamics:derivatives_raw", q, v, tau)
+        J = [np.asarray(x) for x in jac(q, v, tau, 0)]  # d a / d q (raw), v, tau
+        close(np.hstack(J), np.hstack([dq, dv, dtau]), 1e-8)
+    info = json.loads(subprocess.run([cli, "info", str(path), "--json"], capture_output=True,
+                                     text=True, check=True).stdout)
+    assert info["format"] == "mjcf" and info["nq"] == 15 and len(info["bodies"]) == m.nbody - 1
+    q, v, a = samples(path)[0]
+    line = json.dumps({"q": list(q), "v": list(v), "a": list(a)})
+    r = subprocess.run([cli, "eval", str(path), "--function", "inverse_dynamics"], input=line,
+                       capture_output=True, text=True, check=True)
+    close(np.asarray(json.loads(r.stdout)["tau"]), robot.inverse_dynamics(q, v, a), 1e-12)
+
+
+def test_include_changes_the_hash(tmp_path):
+    """urdf_sha256 (and so the cache key) covers the included files."""
+    import json
+    import shutil
+    work = tmp_path / "model"
+    shutil.copytree(ROOT / "tests/models/mjcf", work)
+    hashes = []
+    for k in range(2):
+        if k:
+            text = (work / "include/more/forearm.xml").read_text()
+            (work / "include/more/forearm.xml").write_text(text + "\n<!-- changed -->\n")
+        out = tmp_path / f"gen{k}"
+        casadyn.Robot(work / "include_main.xml").generate(
+            out, functions=["mass_matrix"], derivative_symbols=False, compile=False)
+        hashes.append(json.loads((out / "manifest.json").read_text())["urdf_sha256"])
+    assert hashes[0] != hashes[1]
 
 
 def test_floating_is_refused():
