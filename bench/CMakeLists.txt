@@ -7,6 +7,8 @@
 #                             (Pinocchio and CasADi only; scripts/bench_pinocchio_casadi.py)
 #   casadyn-bench-pinocchio-cppadcg  Pinocchio's code generation (CodeGen* on CppADCodeGen),
 #                             compiled and timed in the worker (Pinocchio and CppADCodeGen only)
+#   casadyn-bench-mujoco      MuJoCo's ID, M and FD beside casadyn's generated code for an MJCF
+#                             model (libmujoco of the mujoco wheel only; mujoco/bench_mujoco.py)
 # Each worker prints its results as JSON on stdout; casadyn-bench merges them.
 include(${PROJECT_SOURCE_DIR}/cmake/CasadynPeers.cmake)
 
@@ -132,6 +134,39 @@ if(TARGET casadyn_peer_kdl)
   casadyn_strict_warnings(casadyn_bench_kdl)
 else()
   message(WARNING "casadyn: KDL or kdl_parser not found; casadyn-bench-kdl is not built")
+endif()
+
+# MuJoCo's C library and headers from the mujoco wheel (no CMake config there): an imported
+# target on the versioned file the wheel ships (libmujoco.so.X.Y.Z, its soname).
+set(CASADYN_MUJOCO_DIR "${CASADYN_SITE_PACKAGES}/mujoco")
+file(GLOB _mujoco_libraries "${CASADYN_MUJOCO_DIR}/libmujoco.so*")
+set(_mujoco_found OFF)
+if(_mujoco_libraries AND EXISTS "${CASADYN_MUJOCO_DIR}/include/mujoco/mujoco.h")
+  set(_mujoco_found ON)
+endif()
+option(CASADYN_BENCH_MUJOCO "casadyn-bench-mujoco (MuJoCo's dynamics beside casadyn's, from C++)"
+  ${_mujoco_found})
+if(NOT _mujoco_found)
+  message(STATUS "casadyn: no libmujoco and mujoco/mujoco.h in ${CASADYN_MUJOCO_DIR} (the mujoco "
+    "wheel); casadyn-bench-mujoco is not built")
+elseif(CASADYN_BENCH_MUJOCO)
+  list(SORT _mujoco_libraries)
+  list(GET _mujoco_libraries 0 _mujoco_library)
+  add_library(casadyn_peer_mujoco SHARED IMPORTED)
+  set_target_properties(casadyn_peer_mujoco PROPERTIES IMPORTED_LOCATION "${_mujoco_library}"
+    INTERFACE_INCLUDE_DIRECTORIES "${CASADYN_MUJOCO_DIR}/include")
+  casadyn_system_dependencies(casadyn_peer_mujoco)
+  add_executable(casadyn_bench_mujoco mujoco/main.cpp)
+  set_target_properties(casadyn_bench_mujoco PROPERTIES OUTPUT_NAME casadyn-bench-mujoco
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} BUILD_RPATH "${CASADYN_MUJOCO_DIR}")
+  target_include_directories(casadyn_bench_mujoco PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(casadyn_bench_mujoco PRIVATE
+    CASADYN_CXX_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+    CASADYN_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bench_config}}")
+  target_link_libraries(casadyn_bench_mujoco PRIVATE casadyn_peer_mujoco
+    nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  casadyn_strict_warnings(casadyn_bench_mujoco)
+  message(STATUS "casadyn: MuJoCo from ${_mujoco_library}")
 endif()
 
 if(CASADYN_BUILD_TESTS)

@@ -4,6 +4,7 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -50,7 +51,10 @@ class CompiledFunction {
     Int sz_arg = 0, sz_res = 0, sz_iw = 0, sz_w = 0;
     if (work(&sz_arg, &sz_res, &sz_iw, &sz_w)) throw std::runtime_error(symbol + "_work failed");
     for (Int i = 0; i < n_in(); ++i) nnz_in_.push_back(nnz(sp_in(i)));
-    for (Int i = 0; i < n_out(); ++i) nnz_out_.push_back(nnz(sp_out(i)));
+    for (Int i = 0; i < n_out(); ++i) {
+      sparsity_out_.push_back(sp_out(i));
+      nnz_out_.push_back(nnz(sp_out(i)));
+    }
     arg_.assign(static_cast<std::size_t>(std::max<Int>(sz_arg, n_in())), nullptr);
     res_.assign(static_cast<std::size_t>(std::max<Int>(sz_res, n_out())), nullptr);
     iw_.assign(static_cast<std::size_t>(sz_iw) + 1, 0);
@@ -76,6 +80,21 @@ class CompiledFunction {
     return out_[0][0];
   }
   const std::vector<double>& output(int i) const { return out_[i]; }
+  // Output i with its structural zeros filled in: nrow x ncol, column-major (for a check
+  // against a dense reference).
+  std::vector<double> dense_output(int i) const {
+    const Int* sp = sparsity_out_[i];
+    const Int nrow = sp[0], ncol = sp[1];
+    std::vector<double> dense(static_cast<std::size_t>(nrow * ncol), 0.0);
+    if (sp[2] == 1) {
+      std::copy(out_[i].begin(), out_[i].begin() + nrow * ncol, dense.begin());
+      return dense;
+    }
+    const Int *colind = sp + 2, *row = sp + 3 + ncol;
+    for (Int c = 0; c < ncol; ++c)
+      for (Int k = colind[c]; k < colind[c + 1]; ++k) dense[row[k] + c * nrow] = out_[i][k];
+    return dense;
+  }
 
  private:
   using Eval = int (*)(const double**, double**, Int*, double*, int);
@@ -93,6 +112,7 @@ class CompiledFunction {
   void (*release_)(int) = nullptr;
   int mem_ = 0;
   std::vector<Int> nnz_in_, nnz_out_;
+  std::vector<const Int*> sparsity_out_;  // the library's static compact patterns
   std::vector<const double*> arg_;
   std::vector<double*> res_;
   std::vector<Int> iw_;

@@ -72,3 +72,17 @@ if(TARGET casadyn_bench_pinocchio_cppadcg)
       --libraries pinocchio-cppadcg,pinocchio-cppadcg-ofast)
   set_tests_properties(bench_smoke_pinocchio_cppadcg PROPERTIES TIMEOUT 300)
 endif()
+
+# casadyn-bench-mujoco through bench/mujoco/bench_mujoco.py on gymnasium's inverted pendulum, a
+# few samples, no callgrind and no --march build: casadyn generate, the check of ID, M and FD
+# against MuJoCo at every sample (a difference fails the test), and a time for each. About 2 s.
+set(_inverted_pendulum ${CASADYN_SITE_PACKAGES}/gymnasium/envs/mujoco/assets/inverted_pendulum.xml)
+if(TARGET casadyn_bench_mujoco AND TARGET casadyn_cli AND EXISTS ${_inverted_pendulum})
+  add_test(NAME bench_smoke_mujoco
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mujoco/bench_mujoco.py
+      --casadyn $<TARGET_FILE:casadyn_cli> --bench $<TARGET_FILE:casadyn_bench_mujoco>
+      --models ${_inverted_pendulum} --samples 5 --repeats 2 --no-callgrind --march=
+      --work ${CMAKE_CURRENT_BINARY_DIR}/smoke-mujoco
+      --out ${CMAKE_CURRENT_BINARY_DIR}/smoke-mujoco/mujoco.json)
+  set_tests_properties(bench_smoke_mujoco PROPERTIES TIMEOUT 20)
+endif()

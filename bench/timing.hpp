@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -108,13 +109,32 @@ struct WorkerArgs {
   }
 };
 
-// False (after printing the usage of `program` on stderr) where the arguments are bad.
-inline bool parse_worker_args(int argc, char** argv, WorkerArgs& args, const char* program) {
-  auto usage = [program] {
+// The items of a comma-separated list, empty ones left out.
+inline std::vector<std::string> split_list(const std::string& list) {
+  std::vector<std::string> items;
+  std::string item;
+  for (char c : list + ",") {
+    if (c != ',') item += c;
+    else if (!item.empty()) items.push_back(item), item.clear();
+  }
+  return items;
+}
+
+// A worker's own arguments beyond the common ones: called with each argument that
+// parse_worker_args does not know (a second positional one too) and a way to take its value;
+// false where the worker does not know it either.
+using ExtraArg =
+    std::function<bool(const std::string& arg, const std::function<std::string()>& next)>;
+
+// False (after printing the usage of `program` on stderr, with `extra_usage` for `extra`'s
+// arguments) where the arguments are bad.
+inline bool parse_worker_args(int argc, char** argv, WorkerArgs& args, const char* program,
+                              const ExtraArg& extra = {}, const char* extra_usage = "") {
+  auto usage = [program, extra_usage] {
     std::fprintf(stderr,
                  "usage: %s URDF [--floating] [--samples N] [--repeats R] [--seed S] "
-                 "[--max-seconds T] [--functions LIST]\n",
-                 program);
+                 "[--max-seconds T] [--functions LIST]%s\n",
+                 program, extra_usage);
     return false;
   };
   for (int i = 1; i < argc; ++i) {
@@ -126,17 +146,10 @@ inline bool parse_worker_args(int argc, char** argv, WorkerArgs& args, const cha
     else if (a == "--seed") args.options.seed = static_cast<unsigned>(std::stoul(next()));
     else if (a == "--max-seconds") args.options.max_seconds = std::stod(next());
     else if (a == "--functions") {
-      std::string list = next(), item;
-      for (char c : list + ",") {
-        if (c == ',') {
-          if (!item.empty()) args.functions.push_back(item);
-          item.clear();
-        } else {
-          item += c;
-        }
-      }
+      const std::vector<std::string> items = split_list(next());
+      args.functions.insert(args.functions.end(), items.begin(), items.end());
     } else if (!a.empty() && a[0] != '-' && args.urdf.empty()) args.urdf = a;
-    else return usage();
+    else if (!extra || !extra(a, next)) return usage();
   }
   return !args.urdf.empty() || usage();
 }

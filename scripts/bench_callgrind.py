@@ -10,7 +10,8 @@ generated once outside valgrind and loaded with --reuse under it.
 
 Each program runs twice under callgrind with the same samples and 1 and 1 + K timed passes;
 the difference of the two totals over K * samples calls is the per-call count (set-up, URDF
-parsing and sampling cancel out).
+parsing and sampling cancel out). per_call_by_function splits that count by function
+(callgrind_annotate's own counts; bench/mujoco/bench_mujoco.py).
 
     .venv/bin/python scripts/bench_callgrind.py URDF [--floating] [--functions LIST]
         [--generated LIST] [--samples 20] [--extra 5] [--markdown] [--adam] [--peers LIST]
@@ -45,7 +46,9 @@ DEFAULT = ("inverse_dynamics,forward_dynamics,mass_matrix,gravity,coriolis,"
            "inverse_dynamics_derivatives,forward_dynamics_derivatives")
 
 
-def total_ir(cmd):
+def total_ir(cmd, by_function=False):
+    """The instructions cmd executes under callgrind; by_function: {function: its own
+    (exclusive) instructions} as callgrind_annotate names them ("file:function [object]")."""
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "cg.out")
         r = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out] + cmd,
@@ -53,7 +56,16 @@ def total_ir(cmd):
         m = re.search(r"Collected : (\d+)", r.stderr)
         if r.returncode != 0 or not m:
             raise RuntimeError("callgrind failed: %s\n%s" % (" ".join(cmd), r.stderr[-2000:]))
-        return int(m.group(1))
+        if not by_function:
+            return int(m.group(1))
+        table = subprocess.run(["callgrind_annotate", "--threshold=100", out], check=True,
+                               capture_output=True, text=True).stdout
+    counts = {}
+    for line in table.splitlines():
+        f = re.match(r"\s*([\d,]+) \(\s*[\d.]+%\)\s+(.+)$", line)
+        if f and "PROGRAM TOTALS" not in line:
+            counts[f.group(2)] = int(f.group(1).replace(",", ""))
+    return counts
 
 
 class PeerTimeout(Exception):
@@ -84,6 +96,15 @@ def per_call(cmd, samples, extra):
     a = total_ir(cmd + base + ["--repeats", "1"])
     b = total_ir(cmd + base + ["--repeats", str(1 + extra)])
     return (b - a) / (samples * extra)
+
+
+def per_call_by_function(cmd, samples, extra):
+    """per_call for each function's own instructions (where a call's instructions go):
+    {function: instructions per call}; their sum is per_call's count."""
+    base = ["--samples", str(samples), "--max-seconds", "1e9"]
+    a = total_ir(cmd + base + ["--repeats", "1"], by_function=True)
+    b = total_ir(cmd + base + ["--repeats", str(1 + extra)], by_function=True)
+    return {f: (b.get(f, 0) - a.get(f, 0)) / (samples * extra) for f in set(a) | set(b)}
 
 
 def main():
