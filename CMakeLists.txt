@@ -8,9 +8,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(CASADYN_BUILD_TESTS "Build the tests" ON)
-option(CASADYN_BUILD_PEER_TESTS "Build the cross-checks that link Pinocchio and KDL" ON)
-option(CASADYN_BUILD_BENCH "Build casadyn-bench and its peer workers" ON)
+# The lab (tests, the peer cross-checks, the benchmarks) stays out of a project that adds
+# casadyn with add_subdirectory or FetchContent; setup.sh and CI turn the peers and benchmarks on.
+option(CASADYN_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(CASADYN_BUILD_PEER_TESTS "Build the cross-checks that link Pinocchio and KDL" OFF)
+option(CASADYN_BUILD_BENCH "Build casadyn-bench and its peer workers" OFF)
 option(CASADYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CASADYN_BUILD_CLI "Build the casadyn command-line tool" ON)
 option(CASADYN_INSTALL "Install the libraries, headers, package config and the CLI" ON)

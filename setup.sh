@@ -98,6 +98,7 @@ if [ ! -f build/CMakeCache.txt ] || { [ ! -f build/Makefile ] && [ ! -f build/bu
   echo "setup: configuring build/" >&2
   cmake -S . -B build -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-Release}" \
     -DPython3_EXECUTABLE="$PWD/.venv/bin/python" \
+    -DCASADYN_BUILD_PEER_TESTS=ON -DCASADYN_BUILD_BENCH=ON \
     -DCASADYN_BENCH_PINOCCHIO_CPPADCG="${CASADYN_BENCH_PINOCCHIO_CPPADCG:-SMOKE}" \
     -DCASADYN_BENCH_PINOCCHIO_CASADI="${CASADYN_BENCH_PINOCCHIO_CASADI:-SMOKE}" >>"$log"
 fi
