@@ -26,9 +26,11 @@ DEB_PACKAGES=(build-essential cmake pkg-config python3-venv ca-certificates
 # mujoco/assets/).
 # cmeel-cppadcodegen, cmeel-cppad: the headers of the benchmark's Pinocchio CppADCodeGen
 # worker (Pinocchio 4.1's codegen/cppadcg-algo.hpp compiles with these two).
+# dask[distributed], zarr, pyarrow: casadyn.dask, its tests and examples/dataset_dask.py.
 PY_PACKAGES=(casadi==3.8.2 pin==4.1.0 cmeel-urdfdom-headers==3.0.0 example-robot-data==6.0.0
   pybullet==3.2.7 urdf2casadi==1.0.0 mujoco==4.0.0 gymnasium==1.4.0 numpy matplotlib pytest
-  scikit-build-core==1.2.0 nanobind==3.1.0 cmeel-cppadcodegen==2.4.3 cmeel-cppad==20250000.2)
+  scikit-build-core==1.2.0 nanobind==3.1.0 cmeel-cppadcodegen==2.4.3 cmeel-cppad==20250000.2
+  "dask[distributed]==2026.11.0" zarr==3.1.6 pyarrow==26.0.1)
 
 log=build/setup.log
 mkdir -p build

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Writes docs/python_api.md, the Python package's API reference, from the docstrings of the
-installed `casadyn` (inspect: signatures and docstrings, in source order). Rerun after changing
-a docstring and commit the output; tests/python/test_api_doc.py checks it is up to date.
+installed `casadyn` and `casadyn.dask` (inspect: signatures and docstrings, in source order).
+Rerun after changing a docstring and commit the output; tests/python/test_api_doc.py checks it
+is up to date.
 
     .venv/bin/python scripts/python_api_doc.py [--check] [--out docs/python_api.md]
 """
@@ -13,6 +14,7 @@ import sys
 from pathlib import Path
 
 import casadyn
+import casadyn.dask
 from casadyn._robot import GeneratedFunctions
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -61,7 +63,13 @@ def render() -> str:
     lines += ["## `casadyn._robot.GeneratedFunctions` (what `Robot.generate` returns)", "",
               doc(GeneratedFunctions), ""]
     for name, value in members(GeneratedFunctions):
+        target = value.__func__ if isinstance(value, classmethod) else value
         lines += [f"### `{signature(name, value, 'GeneratedFunctions')}`", "",
+                  doc(target) or "(no docstring)", ""]
+    lines += ["## Module `casadyn.dask`", "", "```text", doc(casadyn.dask), "```", ""]
+    for name in casadyn.dask.__all__:
+        value = getattr(casadyn.dask, name)
+        lines += [f"### `{signature(name, value, 'casadyn.dask')}`", "",
                   doc(value) or "(no docstring)", ""]
     return "\n".join(lines)
 

@@ -8,6 +8,11 @@ code.
     lib = robot.generate("out/ur5", derivatives=True)  # generated C, compiled: casadi.external
     tau = robot.inverse_dynamics(q, v, a)              # numeric, on numpy arrays (or (N, n) batches)
 
+Batches: robot.evaluate, its convenience methods and GeneratedFunctions.evaluate_batch take
+`threads=` (C++ threads, the GIL released); the module `casadyn.dask` (imported apart: it needs
+dask[distributed]) maps compiled functions over Dask arrays, Zarr and Parquet files and solves
+many OCPs at once, on every core or on a cluster.
+
 Function names are those of the catalogue (docs/design.md "Function catalogue" and "Names"):
 `inverse_dynamics`, `forward_dynamics`, `mass_matrix`, ..., `pose_<frame>`, `jacobian_<frame>`,
 `jacobian_local_<frame>`, each optionally with `_derivatives` (q in the tangent space) or

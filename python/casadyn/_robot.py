@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import operator
 import os
 from pathlib import Path
 from typing import Any, Mapping, Optional, Sequence, Union
@@ -83,6 +84,16 @@ def _call_options(contacts: Any, fext_frames: Any, symbolic_parameters: bool,
             bool(friction_parameters), bool(symbolic_gravity))
 
 
+def _threads(threads: Any) -> int:
+    """The `threads` keyword: an int of 1 or more (ValueError below; TypeError for a non-int)."""
+    if isinstance(threads, bool):
+        raise TypeError("threads is an int, not a bool")
+    count = operator.index(threads)
+    if count < 1:
+        raise ValueError(f"threads must be 1 or more, not {count}")
+    return count
+
+
 def _core_options(key: tuple) -> Any:
     options = _casadyn.CallOptions()
     options.fext_frames = list(key[0])
@@ -112,21 +123,51 @@ class GeneratedFunctions(dict):
     cached: bool
     left_out: list
 
-    def evaluate_batch(self, name: str, *arrays: Any, threads: int = 1) -> list:
+    @classmethod
+    def load(cls, out_dir: PathLike) -> "GeneratedFunctions":
+        """The folder `out_dir` that Robot.generate (or `casadyn generate`) wrote, loaded from
+        its manifest.json alone, without the model: the same dict generate returns (each
+        function a casadi.external on lib<robot>.so, or its .casadi file where compiled
+        without), with cached True and left_out the manifest's. This is how another process
+        (a Dask worker: casadyn.dask) takes the functions: from a folder it sees, never as
+        pickled CasADi objects. Raises FileNotFoundError where there is no manifest.json."""
+        out = Path(out_dir)
+        manifest = json.loads((out / "manifest.json").read_text())
+        library = out / manifest["library"] if manifest.get("library") else None
+        generated = cls()
+        for f in manifest["functions"]:
+            key = f["name"] if f["name"] not in generated else f["symbol"]
+            generated[key] = (casadi.external(f["symbol"], os.fspath(library)) if library
+                              else casadi.Function.load(os.fspath(out / f["file"])))
+        generated.manifest = manifest
+        generated.out_dir = out
+        generated.library = library
+        generated.cached = True
+        generated.left_out = list(manifest.get("left_out", []))
+        return generated
+
+    def evaluate_batch(self, name: str, *arrays: Any, threads: int = 1,
+                       out: Optional[Sequence[np.ndarray]] = None) -> list:
         """The compiled function `name` (a key of this dict) on N samples at once: one array
         per input, in the function's input order, each (N, rows, cols), or (N, n) for an
         n x 1 input; returns a list of its outputs, (N, rows, cols) for matrices and (N, n)
-        for vectors and scalars, dense (structural zeros written as 0). The loop over the
-        samples runs in C++ on the library's code, with the GIL released, in `threads`
-        threads (each with its own work buffers). Raises ValueError for an unknown name,
-        wrong shapes or sample counts, threads < 1, or a folder generated with compile=False;
-        RuntimeError where the function fails on a sample."""
+        for vectors and scalars, dense (structural zeros written as 0; a matrix without
+        structural zeros is returned in the layout the code writes, each sample's block
+        column-major: numpy strides, the same values; np.ascontiguousarray gives C order).
+        The loop over the samples runs in C++ on the library's code, with the GIL released,
+        in `threads` threads (each with its own work buffers).
+        `out`: one array per output, of the shape it is returned in (float64, writable, each
+        sample's block C-ordered or column-major, the samples one after another: a previous
+        call's outputs, or np.empty arrays), written in place and returned; what a loop over
+        many batches uses to write into the same buffers, without the page faults of fresh
+        memory. Raises ValueError for an unknown name, wrong shapes or sample counts, an
+        unfit `out`, threads < 1, or a folder generated with compile=False; RuntimeError where
+        the function fails on a sample."""
         if name not in self:
             raise ValueError(f"no function {name!r} in this library: {sorted(self)}")
         if self.library is None:
             raise ValueError("evaluate_batch needs the compiled library (compile=True)")
-        if int(threads) < 1:
-            raise ValueError(f"threads must be 1 or more, not {threads}")
+        threads = _threads(threads)
         f = self[name]
         if len(arrays) != f.n_in():
             raise ValueError(f"{name} takes {f.n_in()} inputs ({', '.join(f.name_in())}), "
@@ -142,9 +183,25 @@ class GeneratedFunctions(dict):
                 raise ValueError(f"input {f.name_in(i)} of {name}: an array {want}, not "
                                  f"shape {np.shape(a)}")
             inputs.append(x)
-        symbol = f.name()
-        outputs = _casadyn.evaluate_batch(os.fspath(self.library), symbol, inputs,
-                                          int(threads))
+        targets = None
+        if out is not None:
+            n = inputs[0].shape[0] if inputs else 1
+            if len(out) != f.n_out():
+                raise ValueError(f"{name} has {f.n_out()} outputs, out holds {len(out)}")
+            targets = []
+            for o, y in enumerate(out):
+                rows, cols = f.size_out(o)
+                want = (n, rows) if cols == 1 else (n, rows, cols)
+                if (not isinstance(y, np.ndarray) or y.dtype != np.float64 or y.shape != want
+                        or not y.flags.writeable):
+                    raise ValueError(f"out[{o}] ({f.name_out(o)} of {name}): a writable float64 "
+                                     f"array {want}, not {getattr(y, 'dtype', type(y))} "
+                                     f"{np.shape(y)}")
+                targets.append(y[:, :, None] if cols == 1 else y)
+        outputs = _casadyn.evaluate_batch(os.fspath(self.library), f.name(), inputs, threads,
+                                          targets)
+        if out is not None:
+            return list(out)
         return [y.reshape(y.shape[0], y.shape[1]) if y.shape[2] == 1 else y for y in outputs]
 
 
@@ -389,7 +446,8 @@ class Robot:
     # ------------------------------------------------------------------ numeric
     def evaluate(self, name: str, *inputs: Any, contacts: Any = None, fext_frames: Any = None,
                  symbolic_parameters: bool = False, payloads: Any = None,
-                 symbolic_gravity: bool = False, friction_parameters: bool = False) -> Any:
+                 symbolic_gravity: bool = False, friction_parameters: bool = False,
+                 threads: int = 1) -> Any:
         """Evaluates the catalogue function `name` (any spelling, derivatives included) on
         numbers, through the library's double path (the analytical code; a derivative without
         analytical form through the symbolic function on CasADi's virtual machine).
@@ -398,9 +456,11 @@ class Robot:
         vector input a 1-D array (q: (nq,)), a matrix input 2-D (f_ext: (6, nb), column j the
         wrench [f; n] on body j in its frame). A batch of N samples: a leading axis N on every
         input ((N, nq), (N, 6, nb)); the loop runs in C++ without the GIL (for the analytical
-        functions). Outputs: a vector (n,) (or (N, n)), a matrix (rows, cols) (or (N, rows,
-        cols)), a scalar a float (or (N,)); one output returned as such, several as a tuple in
-        the catalogue's order.
+        functions), in `threads` threads (each with its own workspace, on a contiguous range of
+        the samples: the same values as threads=1; the functions on CasADi's virtual machine
+        run in the calling thread whatever `threads`). Outputs: a vector (n,) (or (N, n)), a
+        matrix (rows, cols) (or (N, rows, cols)), a scalar a float (or (N,)); one output
+        returned as such, several as a tuple in the catalogue's order.
 
         contacts, fext_frames, symbolic_parameters, payloads, friction_parameters,
         symbolic_gravity (keywords): the function options (the class's text), as
@@ -408,9 +468,11 @@ class Robot:
         with symbolic_gravity) and the function runs on CasADi's virtual machine.
 
         Raises ValueError for an unknown name, bad options, a wrong number of inputs, ragged
-        batches or shapes; ModelError for forward dynamics of a structurally singular model;
-        NumericError where a sample makes the dynamics singular (the message names the sample).
-        Values are not checked: a NaN in gives NaN out (forward dynamics: NumericError)."""
+        batches or shapes, threads < 1; ModelError for forward dynamics of a structurally
+        singular model; NumericError where a sample makes the dynamics singular (the message
+        names the first such sample, whatever `threads`). Values are not checked: a NaN in
+        gives NaN out (forward dynamics: NumericError)."""
+        threads = _threads(threads)
         options = _call_options(contacts, fext_frames, symbolic_parameters, payloads,
                                 symbolic_gravity, friction_parameters)
         info = self._describe(name, options)
@@ -439,7 +501,7 @@ class Robot:
                                                  else f"a batch of {batch}"))
             batch = n
             arrays.append(np.ascontiguousarray(a.reshape(1 if n is None else n, s["rows"], s["cols"])))
-        outs = self._core.evaluate(name, _core_options(options), arrays)
+        outs = self._core.evaluate(name, _core_options(options), arrays, threads)
         results = []
         for y, s in zip(outs, info["outputs"]):
             if s["shape"] == "scalar":
@@ -451,81 +513,82 @@ class Robot:
             results.append(y)
         return results[0] if len(results) == 1 else tuple(results)
 
-    def inverse_dynamics(self, q, v, a):
-        """tau = M(q) a + C(q, v) v + g(q) (RNEA). Arrays as in evaluate()."""
-        return self.evaluate("inverse_dynamics", q, v, a)
+    def inverse_dynamics(self, q, v, a, *, threads=1):
+        """tau = M(q) a + C(q, v) v + g(q) (RNEA). Arrays as in evaluate(): one sample, or
+        (N, n) batches; every method below takes `threads` as evaluate() does."""
+        return self.evaluate("inverse_dynamics", q, v, a, threads=threads)
 
-    def inverse_dynamics_fext(self, q, v, a, f_ext):
+    def inverse_dynamics_fext(self, q, v, a, f_ext, *, threads=1):
         """tau of RNEA with external wrenches f_ext (6, nb): column j [f; n] on body j, in
         its frame about its origin."""
-        return self.evaluate("inverse_dynamics_fext", q, v, a, f_ext)
+        return self.evaluate("inverse_dynamics_fext", q, v, a, f_ext, threads=threads)
 
-    def forward_dynamics(self, q, v, tau):
+    def forward_dynamics(self, q, v, tau, *, threads=1):
         """a = M(q)^-1 (tau - C(q, v) v - g(q)) (ABA)."""
-        return self.evaluate("forward_dynamics", q, v, tau)
+        return self.evaluate("forward_dynamics", q, v, tau, threads=threads)
 
-    def forward_dynamics_fext(self, q, v, tau, f_ext):
+    def forward_dynamics_fext(self, q, v, tau, f_ext, *, threads=1):
         """a of ABA with external wrenches f_ext (6, nb)."""
-        return self.evaluate("forward_dynamics_fext", q, v, tau, f_ext)
+        return self.evaluate("forward_dynamics_fext", q, v, tau, f_ext, threads=threads)
 
-    def forward_dynamics_crba(self, q, v, tau):
+    def forward_dynamics_crba(self, q, v, tau, *, threads=1):
         """a by CRBA and the tree-sparse L^T D L solve (equals forward_dynamics)."""
-        return self.evaluate("forward_dynamics_crba", q, v, tau)
+        return self.evaluate("forward_dynamics_crba", q, v, tau, threads=threads)
 
-    def mass_matrix(self, q):
+    def mass_matrix(self, q, *, threads=1):
         """M(q), nv x nv, both triangles (CRBA)."""
-        return self.evaluate("mass_matrix", q)
+        return self.evaluate("mass_matrix", q, threads=threads)
 
-    def coriolis(self, q, v):
+    def coriolis(self, q, v, *, threads=1):
         """c = C(q, v) v (RNEA at a = 0 with gravity off)."""
-        return self.evaluate("coriolis", q, v)
+        return self.evaluate("coriolis", q, v, threads=threads)
 
-    def gravity_torques(self, q):
+    def gravity_torques(self, q, *, threads=1):
         """g(q) = RNEA(q, 0, 0): the catalogue's `gravity` (named so beside the attribute
         `gravity`, the gravity vector)."""
-        return self.evaluate("gravity", q)
+        return self.evaluate("gravity", q, threads=threads)
 
-    def coriolis_matrix(self, q, v):
+    def coriolis_matrix(self, q, v, *, threads=1):
         """C(q, v), nv x nv, with dM/dt = C + C^T and C v = coriolis(q, v)."""
-        return self.evaluate("coriolis_matrix", q, v)
+        return self.evaluate("coriolis_matrix", q, v, threads=threads)
 
-    def kinetic_energy(self, q, v):
+    def kinetic_energy(self, q, v, *, threads=1):
         """T = 1/2 v^T M(q) v (a float; (N,) for a batch)."""
-        return self.evaluate("kinetic_energy", q, v)
+        return self.evaluate("kinetic_energy", q, v, threads=threads)
 
-    def potential_energy(self, q):
+    def potential_energy(self, q, *, threads=1):
         """U = -m_total g^T com(q) of the moving bodies."""
-        return self.evaluate("potential_energy", q)
+        return self.evaluate("potential_energy", q, threads=threads)
 
-    def passive_forces(self, q, v):
+    def passive_forces(self, q, v, *, threads=1):
         """The joints' springs and dampers, -stiffness (q - q_spring) - damping v (MuJoCo's
         qfrc_spring + qfrc_damper; URDF: -damping v), (nv,). Not in ID or FD."""
-        return self.evaluate("passive_forces", q, v)
+        return self.evaluate("passive_forces", q, v, threads=threads)
 
-    def center_of_mass(self, q):
+    def center_of_mass(self, q, *, threads=1):
         """The centre of mass of the moving bodies in the world frame, (3,)."""
-        return self.evaluate("center_of_mass", q)
+        return self.evaluate("center_of_mass", q, threads=threads)
 
-    def integrate(self, q, dv):
+    def integrate(self, q, dv, *, threads=1):
         """q (+) dv (per joint: additive, SE(3) for floating joints, SE(2) for planar)."""
-        return self.evaluate("integrate", q, dv)
+        return self.evaluate("integrate", q, dv, threads=threads)
 
-    def difference(self, q0, q1):
+    def difference(self, q0, q1, *, threads=1):
         """dv = q1 (-) q0, so that integrate(q0, dv) = q1."""
-        return self.evaluate("difference", q0, q1)
+        return self.evaluate("difference", q0, q1, threads=threads)
 
-    def pose(self, frame: str, q):
+    def pose(self, frame: str, q, *, threads=1):
         """The 4 x 4 pose of the link `frame` (its raw name) in the world."""
-        return self.evaluate(f"pose:{frame}", q)
+        return self.evaluate(f"pose:{frame}", q, threads=threads)
 
-    def jacobian(self, frame: str, q):
+    def jacobian(self, frame: str, q, *, threads=1):
         """The 6 x nv Jacobian of the link `frame`, rows [linear; angular], at its origin,
         world axes (Pinocchio's LOCAL_WORLD_ALIGNED)."""
-        return self.evaluate(f"jacobian:{frame}", q)
+        return self.evaluate(f"jacobian:{frame}", q, threads=threads)
 
-    def jacobian_local(self, frame: str, q):
+    def jacobian_local(self, frame: str, q, *, threads=1):
         """The 6 x nv Jacobian of the link `frame` in its own axes (Pinocchio's LOCAL)."""
-        return self.evaluate(f"jacobian_local:{frame}", q)
+        return self.evaluate(f"jacobian_local:{frame}", q, threads=threads)
 
     # ------------------------------------------------------------------ code generation
     def generate(self, out_dir: PathLike, functions: Optional[Sequence[str]] = None,
@@ -575,16 +638,7 @@ class Robot:
             bool(derivative_symbols), int(max_second_order_nodes), derivatives_method,
             bool(compile), cflags or "", cflags is not None, march or "", prefix or "",
             bool(cse), int(max_instructions), int(jobs), _core_options(options))
-        manifest = json.loads((out / "manifest.json").read_text())
-        library = out / manifest["library"] if manifest.get("library") else None
-        generated = GeneratedFunctions()
-        for f in manifest["functions"]:
-            key = f["name"] if f["name"] not in generated else f["symbol"]
-            generated[key] = (casadi.external(f["symbol"], os.fspath(library)) if library
-                              else casadi.Function.load(os.fspath(out / f["file"])))
-        generated.manifest = manifest
-        generated.out_dir = out
-        generated.library = library
+        generated = GeneratedFunctions.load(out)
         generated.cached = bool(result["cached"])
         generated.left_out = list(result["left_out"])
         return generated

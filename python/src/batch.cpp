@@ -54,6 +54,8 @@ struct Pattern {
   Int rows = 0, cols = 0;
   std::vector<Int> colind, row;
   Int nnz() const { return colind[std::size_t(cols)]; }
+  // a dense row or column: its nonzeros are a sample's block as numpy stores it (no copy)
+  bool direct() const { return nnz() == rows * cols && (rows == 1 || cols == 1); }
 };
 
 Pattern pattern(const Int* sp) {
@@ -110,6 +112,11 @@ BatchFunction::~BatchFunction() {
   if (impl_->api.decref) impl_->api.decref();
 }
 
+bool BatchFunction::dense_output(std::size_t o) const {
+  const Pattern& p = impl_->out.at(o);
+  return p.nnz() == p.rows * p.cols;
+}
+
 void BatchFunction::check(const std::vector<BatchArray>& inputs) const {
   if (inputs.size() != inputs_.size())
     throw std::invalid_argument(symbol_ + " takes " + std::to_string(inputs_.size()) +
@@ -138,6 +145,9 @@ void BatchFunction::run(const std::vector<BatchArray>& inputs,
   std::vector<int> memory;
   for (int t = 0; t < workers; ++t) memory.push_back(api.checkout ? api.checkout() : 0);
   std::vector<std::string> errors(static_cast<std::size_t>(workers));
+  std::vector<char> in_place;
+  for (std::size_t o = 0; o < f.out.size(); ++o)
+    in_place.push_back(f.out[o].direct() || (outputs[o].column_major && dense_output(o)));
   auto work_unguarded = [&](int t, long begin, long end) {
     std::vector<const double*> arg(std::size_t(std::max<Int>(f.sz_arg, n_in)), nullptr);
     std::vector<double*> res(std::size_t(std::max<Int>(f.sz_res, n_out)), nullptr);
@@ -154,20 +164,38 @@ void BatchFunction::run(const std::vector<BatchArray>& inputs,
         const Pattern& p = f.in[std::size_t(i)];
         const double* x =
             inputs[std::size_t(i)].data + std::size_t(s) * std::size_t(p.rows * p.cols);
+        if (p.direct()) {
+          arg[std::size_t(i)] = x;
+          continue;
+        }
         for (Int c = 0; c < p.cols; ++c)
           for (Int k = p.colind[std::size_t(c)]; k < p.colind[std::size_t(c + 1)]; ++k)
             in_nz[std::size_t(i)][std::size_t(k)] = x[p.row[std::size_t(k)] * p.cols + c];
+      }
+      // a dense output in CasADi's order (a vector, or a column-major block) is written in
+      // place; the others through the nonzeros, their structural zeros set to 0
+      for (Int o = 0; o < n_out; ++o) {
+        const Pattern& p = f.out[std::size_t(o)];
+        if (in_place[std::size_t(o)])
+          res[std::size_t(o)] =
+              outputs[std::size_t(o)].data + std::size_t(s) * std::size_t(p.rows * p.cols);
       }
       if (api.eval(arg.data(), res.data(), iw.data(), w.data(), memory[std::size_t(t)]) != 0) {
         errors[std::size_t(t)] = symbol_ + " failed on sample " + std::to_string(s);
         return;
       }
       for (Int o = 0; o < n_out; ++o) {
+        if (in_place[std::size_t(o)]) continue;
         const Pattern& p = f.out[std::size_t(o)];
         double* y = outputs[std::size_t(o)].data + std::size_t(s) * std::size_t(p.rows * p.cols);
+        if (p.nnz() < p.rows * p.cols) std::fill(y, y + p.rows * p.cols, 0.0);
+        // entry (r, c) at r cols + c (row-major) or r + c rows (column-major)
+        const Int row_step = outputs[std::size_t(o)].column_major ? 1 : p.cols;
+        const Int col_step = outputs[std::size_t(o)].column_major ? p.rows : 1;
         for (Int c = 0; c < p.cols; ++c)
           for (Int k = p.colind[std::size_t(c)]; k < p.colind[std::size_t(c + 1)]; ++k)
-            y[p.row[std::size_t(k)] * p.cols + c] = out_nz[std::size_t(o)][std::size_t(k)];
+            y[p.row[std::size_t(k)] * row_step + c * col_step] =
+                out_nz[std::size_t(o)][std::size_t(k)];
       }
     }
   };

@@ -5,6 +5,7 @@
 // around run().
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <utility>
@@ -12,11 +13,13 @@
 
 namespace casadyn::python {
 
-// n samples of a rows x cols matrix, each sample's block row-major (numpy C order), blocks one
-// after another.
+// n samples of a rows x cols matrix, blocks one after another, each sample's block row-major
+// (numpy's C order) or, where column_major, column-major (CasADi's order: a dense output is
+// then written in place, without a copy).
 struct BatchArray {
   double* data;
   long n, rows, cols;
+  bool column_major = false;
 };
 
 class BatchFunction {
@@ -31,9 +34,12 @@ class BatchFunction {
   // (rows, cols) of each input and output, dense.
   const std::vector<std::pair<long, long>>& inputs() const { return inputs_; }
   const std::vector<std::pair<long, long>>& outputs() const { return outputs_; }
+  // Whether output o is dense (every entry a structural nonzero).
+  bool dense_output(std::size_t o) const;
   // std::invalid_argument unless the inputs match inputs() and have one sample count.
   void check(const std::vector<BatchArray>& inputs) const;
-  // outputs: preallocated and zeroed, outputs()' shapes, the inputs' sample count. Throws
+  // outputs: preallocated (run writes every entry, the structural zeros too), outputs()'
+  // shapes, the inputs' sample count; a column_major dense output is written in place. Throws
   // std::runtime_error where the function fails on a sample (after every thread stopped).
   void run(const std::vector<BatchArray>& inputs, const std::vector<BatchArray>& outputs,
            int threads) const;

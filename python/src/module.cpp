@@ -11,8 +11,14 @@
 
 #include <casadi/casadi.hpp>
 
+#include <sys/mman.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "batch.hpp"
@@ -27,6 +33,26 @@ namespace {
 
 using InArray = nb::ndarray<const double, nb::ndim<3>, nb::c_contig, nb::device::cpu>;
 using OutArray = nb::ndarray<nb::numpy, double, nb::ndim<3>>;
+using IntoArray = nb::ndarray<double, nb::ndim<3>, nb::device::cpu>;  // any strides
+
+// An output buffer of `count` doubles, owned by the returned capsule. From 4 MiB on, 2 MiB
+// aligned with huge pages advised: a fresh batch's outputs are otherwise faulted in 4 KiB at
+// a time on their first write, which costs large outputs (the derivatives) a good part of
+// their computation.
+std::pair<double*, nb::capsule> allocate(std::size_t count) {
+  constexpr std::size_t huge = std::size_t(2) << 20;
+  const std::size_t bytes = std::max<std::size_t>(count, 1) * sizeof(double);
+  void* data = nullptr;
+  if (bytes < 2 * huge) {
+    data = std::malloc(bytes);
+  } else {
+    const std::size_t rounded = (bytes + huge - 1) / huge * huge;
+    data = std::aligned_alloc(huge, rounded);
+    if (data != nullptr) ::madvise(data, rounded, MADV_HUGEPAGE);  // advice: may be ignored
+  }
+  if (data == nullptr) throw std::bad_alloc();
+  return {static_cast<double*>(data), nb::capsule(data, [](void* p) noexcept { std::free(p); })};
+}
 
 // The exceptions of the package (python/casadyn/__init__.py documents them).
 struct Exceptions {
@@ -118,9 +144,12 @@ nb::dict describe(const Robot& robot, const std::string& name, const CallOptions
   return d;
 }
 
-// Inputs as (n, rows, cols) C-contiguous float64 arrays; outputs likewise, allocated here.
+// Inputs as (n, rows, cols) C-contiguous float64 arrays; outputs likewise, allocated here. The
+// analytical functions in `threads` threads, without the GIL (Robot::evaluate).
 nb::list evaluate(const Robot& robot, const std::string& name, const CallOptions& options,
-                  const std::vector<InArray>& in) {
+                  const std::vector<InArray>& in, int threads) {
+  if (threads < 1)
+    throw std::invalid_argument("threads must be 1 or more, not " + std::to_string(threads));
   const FunctionInfo info = robot.describe(name, options);
   std::vector<Batch> batches;
   for (const InArray& a : in)
@@ -129,9 +158,7 @@ nb::list evaluate(const Robot& robot, const std::string& name, const CallOptions
   std::vector<OutputBatch> outputs;
   nb::list result;
   for (const Argument& a : info.outputs) {
-    const std::size_t size = std::size_t(n) * std::size_t(a.rows) * std::size_t(a.cols);
-    auto* data = new double[size > 0 ? size : 1];
-    nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<double*>(p); });
+    const auto [data, owner] = allocate(std::size_t(n) * std::size_t(a.rows) * std::size_t(a.cols));
     result.append(
         OutArray(data, {std::size_t(n), std::size_t(a.rows), std::size_t(a.cols)}, owner));
     outputs.push_back({data, n, a.rows, a.cols});
@@ -139,9 +166,9 @@ nb::list evaluate(const Robot& robot, const std::string& name, const CallOptions
   if (info.analytical) {
     // the library's double path touches no CasADi and no Python object
     nb::gil_scoped_release release;
-    robot.evaluate(name, options, batches, outputs);
+    robot.evaluate(name, options, batches, outputs, threads);
   } else {
-    robot.evaluate(name, options, batches, outputs);
+    robot.evaluate(name, options, batches, outputs, threads);
   }
   return result;
 }
@@ -191,10 +218,28 @@ nb::dict generate(const Robot& robot, const std::string& out_dir,
   return d;
 }
 
+// Whether `a` is n samples of rows x cols, each row-major (C order) or column-major (CasADi's
+// order); anything else is refused (std::invalid_argument).
+bool column_major_layout(const IntoArray& a, long n, long rows, long cols, std::size_t o) {
+  if (long(a.shape(0)) != n || long(a.shape(1)) != rows || long(a.shape(2)) != cols)
+    throw std::invalid_argument("out[" + std::to_string(o) + "] has the wrong shape");
+  const bool sample_step = n <= 1 || a.stride(0) == rows * cols;
+  const bool row_major = (rows == 1 || a.stride(1) == cols) && (cols == 1 || a.stride(2) == 1);
+  const bool column_major = (rows == 1 || a.stride(1) == 1) && (cols == 1 || a.stride(2) == rows);
+  if (!sample_step || !(row_major || column_major))
+    throw std::invalid_argument("out[" + std::to_string(o) +
+                                "]: each sample's block must be C-ordered or column-major, "
+                                "the samples one after another");
+  return !row_major;
+}
+
 // A generated library's function on (n, rows, cols) C-contiguous float64 inputs: outputs
-// (n, rows, cols), dense; the loop in C++ with the GIL released (batch.hpp).
+// (n, rows, cols), dense (a dense matrix output column-major in each sample: numpy strides),
+// allocated here or written into `out` (returned); the loop in C++ with the GIL released
+// (batch.hpp).
 nb::list evaluate_batch(const std::string& library, const std::string& symbol,
-                        const std::vector<InArray>& in, int threads) {
+                        const std::vector<InArray>& in, int threads,
+                        const std::optional<std::vector<IntoArray>>& out) {
   if (threads < 1)
     throw std::invalid_argument("threads must be 1 or more, not " + std::to_string(threads));
   const BatchFunction f(library, symbol);
@@ -204,14 +249,27 @@ nb::list evaluate_batch(const std::string& library, const std::string& symbol,
         {const_cast<double*>(a.data()), long(a.shape(0)), long(a.shape(1)), long(a.shape(2))});
   f.check(inputs);
   const long n = inputs.empty() ? 1 : inputs[0].n;
+  if (out && out->size() != f.outputs().size())
+    throw std::invalid_argument(symbol + " has " + std::to_string(f.outputs().size()) +
+                                " outputs, out holds " + std::to_string(out->size()));
   std::vector<BatchArray> outputs;
   nb::list result;
-  for (const auto& [rows, cols] : f.outputs()) {
-    const std::size_t size = std::size_t(n) * std::size_t(rows) * std::size_t(cols);
-    auto* data = new double[size > 0 ? size : 1]();
-    nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<double*>(p); });
-    result.append(OutArray(data, {std::size_t(n), std::size_t(rows), std::size_t(cols)}, owner));
-    outputs.push_back({data, n, rows, cols});
+  for (std::size_t o = 0; o < f.outputs().size(); ++o) {
+    const auto [rows, cols] = f.outputs()[o];
+    if (out) {
+      const IntoArray& a = (*out)[o];
+      outputs.push_back({a.data(), n, rows, cols, column_major_layout(a, n, rows, cols, o)});
+      result.append(nb::cast(a));
+      continue;
+    }
+    const auto [data, owner] = allocate(std::size_t(n) * std::size_t(rows) * std::size_t(cols));
+    // a dense matrix output stays in CasADi's column-major order (strides in elements): the
+    // generated code writes it in place
+    const bool column_major = f.dense_output(o) && rows > 1 && cols > 1;
+    const std::size_t shape[3] = {std::size_t(n), std::size_t(rows), std::size_t(cols)};
+    const int64_t strides[3] = {rows * cols, column_major ? 1 : cols, column_major ? rows : 1};
+    result.append(OutArray(data, 3, shape, owner, strides));
+    outputs.push_back({data, n, rows, cols, column_major});
   }
   {
     nb::gil_scoped_release release;
@@ -262,12 +320,13 @@ NB_MODULE(_casadyn, m) {
       .def("function_names", &Robot::function_names, nb::arg("derivatives"))
       .def("serialized_function", &Robot::serialized_function, nb::arg("name"), nb::arg("prefix"),
            nb::arg("options"))
-      .def("evaluate", &evaluate, nb::arg("name"), nb::arg("options"), nb::arg("inputs"))
+      .def("evaluate", &evaluate, nb::arg("name"), nb::arg("options"), nb::arg("inputs"),
+           nb::arg("threads") = 1)
       .def("generate", &generate, nb::arg("out_dir"), nb::arg("functions"), nb::arg("frames"),
            nb::arg("derivatives"), nb::arg("derivative_symbols"), nb::arg("max_second_order_nodes"),
            nb::arg("derivatives_method"), nb::arg("compile"), nb::arg("cflags"),
            nb::arg("cflags_given"), nb::arg("march"), nb::arg("prefix"), nb::arg("cse"),
            nb::arg("max_instructions"), nb::arg("jobs"), nb::arg("options"));
   m.def("evaluate_batch", &evaluate_batch, nb::arg("library"), nb::arg("symbol"), nb::arg("inputs"),
-        nb::arg("threads"));
+        nb::arg("threads"), nb::arg("out").noconvert() = nb::none());
 }

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 
 #include "casadyn/codegen/manifest.hpp"
@@ -182,9 +184,12 @@ std::string Robot::serialized_function(const std::string& name, const std::strin
 }
 
 void Robot::evaluate(const std::string& name, const CallOptions& options,
-                     const std::vector<Batch>& in, const std::vector<OutputBatch>& out) const {
+                     const std::vector<Batch>& in, const std::vector<OutputBatch>& out,
+                     int threads) const {
   const auto [f, function_options] = checked(name, options);
   const FunctionInfo info = describe(name, options);
+  if (threads < 1)
+    throw std::invalid_argument("threads must be 1 or more, not " + std::to_string(threads));
   if (f.spec().needs_forward_dynamics) model_.require_forward_dynamics();
   if (in.size() != info.inputs.size())
     throw std::invalid_argument(info.plain + " takes " + std::to_string(info.inputs.size()) +
@@ -210,41 +215,68 @@ void Robot::evaluate(const std::string& name, const CallOptions& options,
   casadi::Function symbolic;
   if (!info.analytical)
     symbolic = SymbolicDynamics(model_, symbolic_options(options, function_options)).function(f);
-  Data<double> data(model_);
-  std::vector<std::vector<double>> sample(in.size()), values;
-  std::vector<casadi::DM> args(in.size());
-  for (long s = 0; s < n; ++s) {
-    // C order (numpy) to the catalogue's column-major, and back
-    for (std::size_t k = 0; k < in.size(); ++k) {
-      const long rows = in[k].rows, cols = in[k].cols;
-      const double* x = in[k].data + s * rows * cols;
-      sample[k].resize(std::size_t(rows * cols));
-      for (long i = 0; i < rows; ++i)
-        for (long j = 0; j < cols; ++j) sample[k][std::size_t(i + rows * j)] = x[i * cols + j];
-    }
-    try {
-      if (!info.analytical) {
-        for (std::size_t k = 0; k < in.size(); ++k)
-          args[k] = casadi::DM::reshape(casadi::DM(sample[k]), in[k].rows, in[k].cols);
-        values.clear();
-        for (const casadi::DM& y : symbolic(args))
-          values.push_back(casadi::DM::densify(y).nonzeros());
-      } else if (info.derivative) {
-        evaluate_derivatives(model_, data, f, sample, values);
-      } else {
-        casadyn::evaluate(model_, data, f, sample, values, function_options);
+  // samples [begin, end) with one Data workspace; the first failure stops the range
+  auto run_range = [&, &f_name = f, &f_options = function_options](long begin, long end) {
+    Data<double> data(model_);
+    std::vector<std::vector<double>> sample(in.size()), values;
+    std::vector<casadi::DM> args(in.size());
+    for (long s = begin; s < end; ++s) {
+      // C order (numpy) to the catalogue's column-major, and back
+      for (std::size_t k = 0; k < in.size(); ++k) {
+        const long rows = in[k].rows, cols = in[k].cols;
+        const double* x = in[k].data + s * rows * cols;
+        sample[k].resize(std::size_t(rows * cols));
+        for (long i = 0; i < rows; ++i)
+          for (long j = 0; j < cols; ++j) sample[k][std::size_t(i + rows * j)] = x[i * cols + j];
       }
-    } catch (const NumericError& e) {
-      throw NumericError(n == 1 ? std::string(e.what())
-                                : "sample " + std::to_string(s) + ": " + e.what());
+      try {
+        if (!info.analytical) {
+          for (std::size_t k = 0; k < in.size(); ++k)
+            args[k] = casadi::DM::reshape(casadi::DM(sample[k]), in[k].rows, in[k].cols);
+          values.clear();
+          for (const casadi::DM& y : symbolic(args))
+            values.push_back(casadi::DM::densify(y).nonzeros());
+        } else if (info.derivative) {
+          evaluate_derivatives(model_, data, f_name, sample, values);
+        } else {
+          casadyn::evaluate(model_, data, f_name, sample, values, f_options);
+        }
+      } catch (const NumericError& e) {
+        throw NumericError(n == 1 ? std::string(e.what())
+                                  : "sample " + std::to_string(s) + ": " + e.what());
+      }
+      for (std::size_t k = 0; k < out.size(); ++k) {
+        const long rows = out[k].rows, cols = out[k].cols;
+        double* y = out[k].data + s * rows * cols;
+        for (long i = 0; i < rows; ++i)
+          for (long j = 0; j < cols; ++j) y[i * cols + j] = values[k][std::size_t(i + rows * j)];
+      }
     }
-    for (std::size_t k = 0; k < out.size(); ++k) {
-      const long rows = out[k].rows, cols = out[k].cols;
-      double* y = out[k].data + s * rows * cols;
-      for (long i = 0; i < rows; ++i)
-        for (long j = 0; j < cols; ++j) y[i * cols + j] = values[k][std::size_t(i + rows * j)];
-    }
+  };
+  // CasADi's virtual machine runs in the caller's thread (which holds the GIL); the analytical
+  // double path in `threads` threads, each its own Data, on contiguous ranges of samples
+  const long workers = info.analytical ? std::max(1L, std::min<long>(threads, n)) : 1;
+  if (workers == 1) {
+    run_range(0, n);
+    return;
   }
+  // a range's first failure; the lowest range's is the first failing sample, as in one thread
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(workers));
+  auto guarded = [&](long t, long begin, long end) {
+    try {
+      run_range(begin, end);
+    } catch (...) {
+      errors[std::size_t(t)] = std::current_exception();
+    }
+  };
+  const long chunk = (n + workers - 1) / workers;
+  std::vector<std::thread> pool;
+  for (long t = 1; t < workers; ++t)
+    pool.emplace_back(guarded, t, std::min(n, t * chunk), std::min(n, (t + 1) * chunk));
+  guarded(0, 0, std::min(n, chunk));
+  for (std::thread& thread : pool) thread.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
 }
 
 GenerateResult Robot::generate(GenerateOptions options) const {

@@ -90,11 +90,13 @@ class Robot {
 
   // Evaluates `name` on n samples: in[k] is the k-th input (each of n samples of its shape),
   // out[k] receives the k-th output. Analytical (FunctionInfo) functions use no CasADi and may
-  // run without the GIL; the others call the symbolic function on CasADi's virtual machine.
-  // Throws std::invalid_argument on shapes, ModelError, NumericError (a singular sample,
-  // naming the sample's index).
+  // run without the GIL, in `threads` threads (each with its own Data, on a contiguous range of
+  // samples; the same values as one thread); the others call the symbolic function on CasADi's
+  // virtual machine, in the calling thread. Throws std::invalid_argument on shapes or threads
+  // < 1, ModelError, NumericError (a singular sample, naming the sample's index: the first
+  // such sample, whatever `threads`).
   void evaluate(const std::string& name, const CallOptions& options, const std::vector<Batch>& in,
-                const std::vector<OutputBatch>& out) const;
+                const std::vector<OutputBatch>& out, int threads = 1) const;
 
   // casadyn::generate for this model (for a model read from text, the text goes to a
   // temporary file for the cache key, and the manifest's "urdf" is "<string>").

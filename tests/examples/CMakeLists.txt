@@ -20,3 +20,8 @@ add_test(NAME example_identify_ur5
           --plot ${CMAKE_CURRENT_BINARY_DIR}/identify_ur5.png)
 set_tests_properties(example_identify_ur5 PROPERTIES TIMEOUT 120
   PASS_REGULAR_EXPRESSION "Solve_Succeeded.*plot: " FAIL_REGULAR_EXPRESSION "Traceback|error:")
+# The Dask dataset example, small: on a LocalCluster of two worker processes, and on a
+# scheduler and two workers started as docs/examples.md says (pytest); it checks its samples
+# against the single-process paths itself.
+casadyn_add_pytest(example_dataset_dask
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_dataset_dask.py TIMEOUT 120)

@@ -6,7 +6,7 @@ add_test(NAME python
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -c ${PROJECT_SOURCE_DIR}/tests/pytest.ini
     ${CMAKE_CURRENT_SOURCE_DIR}/test_functions.py ${CMAKE_CURRENT_SOURCE_DIR}/test_options.py
     ${CMAKE_CURRENT_SOURCE_DIR}/test_api.py ${CMAKE_CURRENT_SOURCE_DIR}/test_api_doc.py
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_evaluate_batch.py)
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_evaluate_batch.py ${CMAKE_CURRENT_SOURCE_DIR}/test_threads.py)
 add_test(NAME python_package
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -c ${PROJECT_SOURCE_DIR}/tests/pytest.ini
     ${CMAKE_CURRENT_SOURCE_DIR}/test_package.py)
@@ -15,11 +15,16 @@ add_test(NAME python_package
 add_test(NAME python_derivative_symbols
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -c ${PROJECT_SOURCE_DIR}/tests/pytest.ini
     ${CMAKE_CURRENT_SOURCE_DIR}/test_derivative_symbols.py)
+# casadyn.dask on a LocalCluster of two worker processes (apart: it starts the cluster).
+add_test(NAME python_dask
+  COMMAND ${Python3_EXECUTABLE} -m pytest -q -c ${PROJECT_SOURCE_DIR}/tests/pytest.ini
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_dask.py)
 # MJCF models against MuJoCo itself (the gymnasium wheel's models and tests/models/mjcf/).
 add_test(NAME python_mjcf
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -c ${PROJECT_SOURCE_DIR}/tests/pytest.ini
     ${CMAKE_CURRENT_SOURCE_DIR}/test_mjcf_mujoco.py)
-set_tests_properties(python python_package python_derivative_symbols python_mjcf PROPERTIES TIMEOUT 900
+set_tests_properties(python python_package python_derivative_symbols python_mjcf python_dask
+  PROPERTIES TIMEOUT 900
   ENVIRONMENT "CASADYN_BIN=$<TARGET_FILE:casadyn_cli>;CASADYN_BUILD_DIR=${PROJECT_BINARY_DIR};CASADYN_ROBOT_DATA=${CASADYN_ROBOT_DATA}")
 # One wheel build at a time in build/python: not beside setup.sh's (it has finished) nor another.
 set_tests_properties(python_package PROPERTIES RUN_SERIAL ON)

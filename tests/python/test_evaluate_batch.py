@@ -87,3 +87,46 @@ def test_errors(lib, tmp_path):
                            derivative_symbols=False)
     with pytest.raises(ValueError, match="compile=True"):
         plain.evaluate_batch("gravity", np.zeros((2, 6)))
+
+
+def test_out_writes_in_place_in_either_layout(lib):
+    name = "forward_dynamics_derivatives"  # (N, 12, 13) and (N, 12, 12) matrices
+    f = lib[name]
+    inputs = samples(f, 6, np.random.default_rng(7))
+    want = lib.evaluate_batch(name, *inputs)
+    # a previous call's outputs (dense matrices column-major per sample), then C-ordered ones
+    reused = lib.evaluate_batch(name, *samples(f, 6, np.random.default_rng(8)))
+    c_order = [np.full(w.shape, np.nan) for w in want]
+    for out in (reused, c_order):
+        got = lib.evaluate_batch(name, *inputs, out=out, threads=2)
+        assert all(g is o for g, o in zip(got, out))
+        for g, w in zip(got, want):
+            np.testing.assert_array_equal(g, w)
+    # vectors and a sparse matrix (the pose: structural zeros written as 0 over the NaNs)
+    for name in ("forward_dynamics", "pose_tool0", "kinetic_energy"):
+        inputs = samples(lib[name], 4, np.random.default_rng(9))
+        want = lib.evaluate_batch(name, *inputs)
+        out = [np.full(w.shape, np.nan) for w in want]
+        lib.evaluate_batch(name, *inputs, out=out)
+        for o, w in zip(out, want):
+            np.testing.assert_array_equal(o, w)
+
+
+def test_out_errors(lib):
+    q, v, tau = samples(lib["forward_dynamics"], 4, np.random.default_rng(10))
+    with pytest.raises(ValueError, match="1 outputs, out holds 2"):
+        lib.evaluate_batch("forward_dynamics", q, v, tau, out=[np.empty((4, 12))] * 2)
+    with pytest.raises(ValueError, match=r"out\[0\] \(a of forward_dynamics\)"):
+        lib.evaluate_batch("forward_dynamics", q, v, tau, out=[np.empty((3, 12))])
+    with pytest.raises(ValueError, match="float64"):
+        lib.evaluate_batch("forward_dynamics", q, v, tau, out=[np.empty((4, 12), np.float32)])
+    readonly = np.empty((4, 12))
+    readonly.flags.writeable = False
+    with pytest.raises(ValueError, match="writable"):
+        lib.evaluate_batch("forward_dynamics", q, v, tau, out=[readonly])
+    with pytest.raises(ValueError, match="C-ordered or column-major"):
+        lib.evaluate_batch("forward_dynamics", q, v, tau, out=[np.empty((12, 4)).T])
+    f = lib["mass_matrix"]
+    (q,) = samples(f, 4, np.random.default_rng(11))
+    with pytest.raises(ValueError, match="C-ordered or column-major"):  # samples not in a row
+        lib.evaluate_batch("mass_matrix", q, out=[np.empty((12, 12, 4)).transpose(2, 0, 1)])
