@@ -72,6 +72,11 @@ target_include_directories(casadyn_core PUBLIC
 target_link_libraries(casadyn_core PRIVATE tinyxml2::tinyxml2)
 casadyn_strict_warnings(casadyn_core)
 
+# The MJCF reader's mesh libraries: tinyobjloader (OBJ files) is header-only, compiled in
+# src/mjcf/mesh_file.cpp; qhull is compiled into casadyn_core itself (cmake/CasadynQhull.cmake).
+include(cmake/CasadynQhull.cmake)
+casadyn_add_qhull(casadyn_core)
+
 # Layers 6-7: the symbolic functions and code generation, on CasADi.
 add_library(casadyn
   src/codegen/cache.cpp

@@ -15,9 +15,12 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
+# libqhull-dev, libtinyobjloader-dev: the MJCF reader's mesh inertia (qhull's static library,
+# compiled into casadyn_core by CMakeLists.txt; tinyobjloader header-only), as MuJoCo reads meshes.
 DEB_PACKAGES=(build-essential cmake pkg-config python3-venv ca-certificates
   libtinyxml2-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev liborocos-kdl-dev libkdl-parser-dev libtinyxml-dev liburdfdom-dev
+  libqhull-dev libtinyobjloader-dev
   clang libclang-rt-14-dev clang-format locales)
 # cmeel-urdfdom-headers: the headers Pinocchio's C++ API needs (the pin wheel does not bring
 # them); its version matches the urdfdom_headers libpinocchio was built against.

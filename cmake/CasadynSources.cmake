@@ -10,8 +10,11 @@ set(CASADYN_CORE_SOURCES
   ${_casadyn_root}/src/catalogue/instantiate.cpp
   ${_casadyn_root}/src/catalogue/names.cpp
   ${_casadyn_root}/src/mjcf/compile.cpp
+  ${_casadyn_root}/src/mjcf/convex_hull.cpp
   ${_casadyn_root}/src/mjcf/document.cpp
   ${_casadyn_root}/src/mjcf/geom_inertia.cpp
+  ${_casadyn_root}/src/mjcf/mesh_file.cpp
+  ${_casadyn_root}/src/mjcf/mesh_inertia.cpp
   ${_casadyn_root}/src/mjcf/mjcf.cpp
   ${_casadyn_root}/src/mjcf/reader.cpp
   ${_casadyn_root}/src/mjcf/rotation.cpp

@@ -21,6 +21,8 @@ target_include_directories(fuzz_core PUBLIC ${ROOT}/include)
 target_compile_options(fuzz_core PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-link -g -O1)
 target_link_libraries(fuzz_core PRIVATE tinyxml2::tinyxml2)
 casadyn_strict_warnings(fuzz_core)
+include(${ROOT}/cmake/CasadynQhull.cmake)  # qhull for the MJCF reader's meshes, as casadyn_core's
+casadyn_add_qhull(fuzz_core)
 
 add_executable(fuzz_urdf fuzz_urdf.cpp)
 target_compile_options(fuzz_urdf PRIVATE ${SANITIZE} -g -O1)

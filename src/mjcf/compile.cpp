@@ -3,6 +3,7 @@
 // every number is the one its mjModel holds.
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "../urdf/numbers.hpp"
 #include "reader.hpp"
@@ -14,9 +15,9 @@ using urdf::detail::format_number;
 
 class Compiler {
  public:
-  Compiler(Model& model, std::vector<BodyState>& states, const CompilerOptions& options,
-           const std::vector<std::string>& files)
-      : model_(model), states_(states), options_(options), files_(files) {}
+  Compiler(Model& model, std::vector<BodyState>& states, const std::vector<MeshAsset>& meshes,
+           const CompilerOptions& options, const std::vector<std::string>& files)
+      : model_(model), states_(states), meshes_(meshes), options_(options), files_(files) {}
 
   void run();
 
@@ -32,6 +33,8 @@ class Compiler {
     return group >= options_.inertiagrouprange[0] && group <= options_.inertiagrouprange[1];
   }
   void check_planes(std::size_t i, const std::vector<int>& weld) const;
+  const MeshProperties& mesh(int index);
+  GeomMass mesh_geom(const PlacedGeom& g, GeomSpec& spec, Quat& quat);
   void inertial_frame(std::size_t i);
   void bound_inertia(std::size_t i);
   void check_joints(std::size_t i) const;
@@ -39,8 +42,10 @@ class Compiler {
 
   Model& model_;
   std::vector<BodyState>& states_;
+  const std::vector<MeshAsset>& meshes_;
   const CompilerOptions& options_;
   const std::vector<std::string>& files_;
+  std::map<int, MeshProperties> processed_;  // the meshes read so far, by index
 };
 
 // Planes only in bodies that do not move: no joint on the way to the world, unless a mocap
@@ -52,6 +57,108 @@ void Compiler::check_planes(std::size_t i, const std::vector<int>& weld) const {
       fail_at(*g.node, g.where, "plane geoms are only allowed in static bodies");
     }
   }
+}
+
+// A mesh's properties, its file read and processed the first time a geom needs them.
+const MeshProperties& Compiler::mesh(int index) {
+  const auto found = processed_.find(index);
+  if (found != processed_.end()) return found->second;
+  const MeshAsset& asset = meshes_[static_cast<std::size_t>(index)];
+  const Node& n = *asset.node;
+  const std::string where = "mesh '" + asset.name + "'";
+  if (asset.builtin) fail_at(n, where, "builtin meshes are not supported (their inertia)");
+  if (asset.plugin) fail_at(n, where, "meshes made by a <plugin> (SDF) are not supported");
+  TriangleMesh shape = asset.inline_mesh;
+  if (!asset.path.empty()) {
+    const char* type = n.attribute("content_type");
+    if (type != nullptr && std::string(type) == "model/vnd.mujoco.msh") {
+      fail_at(n, where, "MuJoCo's binary MSH meshes are not supported (STL and OBJ are)");
+    }
+    const std::string bytes =
+        read_text(asset.path, files_[static_cast<std::size_t>(n.file)], n.line(), where);
+    TriangleMesh file;
+    try {
+      file = parse_mesh_file(asset.path, bytes);
+    } catch (const MeshError& e) {
+      fail_at(n, where, "file '" + asset.path + "': " + e.what());
+    }
+    if (!file.faces.empty() && !shape.faces.empty()) {
+      fail_at(n, where, "repeated face specification (in the file and the attribute 'face')");
+    }
+    if (file.faces.empty()) file.faces = std::move(shape.faces);
+    shape = std::move(file);
+  }
+  MeshOptions o;
+  o.inertia = asset.spec.inertia;
+  o.scale = asset.spec.scale;
+  o.refpos = asset.refpos;
+  o.refquat = asset.refquat;
+  o.maxhullvert = asset.spec.maxhullvert;
+  o.needs_hull = asset.collides;
+  try {
+    return processed_.emplace(index, mesh_properties(std::move(shape), o)).first->second;
+  } catch (const MeshError& e) {
+    fail_at(n, where, (asset.path.empty() ? "" : "file '" + asset.path + "': ") + e.what());
+  }
+}
+
+// A geom with a mesh: its frame moves to the mesh's centre of mass and principal axes; a
+// primitive type is fitted to the mesh (to its inertia box, or with fitaabb its bounding box),
+// centred there. Returns its mass and inertia; `spec` and `quat` are its placement and shape.
+GeomMass Compiler::mesh_geom(const PlacedGeom& g, GeomSpec& spec, Quat& quat) {
+  const MeshProperties& m = mesh(g.mesh);
+  Vec3 center{0, 0, 0};
+  const bool fitted = spec.type != GeomType::mesh && spec.type != GeomType::sdf;
+  if (fitted) {
+    Vec3 size = m.box;
+    if (options_.fitaabb) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        center[k] = (m.lower[k] + m.upper[k]) / 2;
+        size[k] = m.upper[k] - center[k];
+      }
+    }
+    auto& s = spec.size;
+    switch (spec.type) {
+      case GeomType::sphere:
+        s[0] = options_.fitaabb ? std::max({size[0], size[1], size[2]})
+                                : (size[0] + size[1] + size[2]) / 3;
+        break;
+      case GeomType::capsule:
+      case GeomType::cylinder:
+        if (options_.fitaabb) {
+          // the smallest whose bounding box holds the mesh's (a capsule's caps included)
+          s[0] = std::max(size[0], size[1]);
+          s[1] = spec.type == GeomType::capsule ? size[2] - s[0] : size[2];
+        } else {
+          s[0] = (size[0] + size[1]) / 2;
+          s[1] = spec.type == GeomType::capsule ? std::max(0.0, size[2] - s[0] / 2) : size[2];
+        }
+        break;
+      default:  // ellipsoid, box
+        s = size;
+    }
+    for (double& x : s) x *= spec.fitscale;
+    const int sizes = spec.type == GeomType::sphere                                       ? 1
+                      : spec.type == GeomType::capsule || spec.type == GeomType::cylinder ? 2
+                                                                                          : 3;
+    for (int k = 0; k < sizes; ++k) {
+      if (s[static_cast<std::size_t>(k)] <= 0) {
+        fail_at(*g.node, g.where,
+                "size[" + std::to_string(k) + "] of the " + to_string(spec.type) +
+                    " fitted to its mesh must be positive");
+      }
+    }
+  }
+  // the frame: pos + R (mesh pos + R_mesh center), quat * mesh quat
+  Vec3 offset = rotate(m.frame.quat, center);
+  for (std::size_t k = 0; k < 3; ++k) offset[k] += m.frame.pos[k];
+  const Vec3 shift = rotate(quat, offset);
+  for (std::size_t k = 0; k < 3; ++k) spec.pos[k] += shift[k];
+  quat = multiply(quat, m.frame.quat);
+  if (!fitted) return mesh_geom_mass(spec, m);
+  GeomMass result;
+  geom_mass(spec, result);
+  return result;
 }
 
 // The body's inertial frame: from its <inertial>, or from its geoms (inertiafromgeom).
@@ -73,18 +180,20 @@ void Compiler::inertial_frame(std::size_t i) {
     // inertiafromgeom="false" then ignores it.
     const bool computed =
         (!state.explicit_inertial || from_geoms_option == Auto::on) && in_group_range(g.spec.group);
-    if (!computed) continue;
+    // a mesh is read only where its mass counts
+    if (!computed || (g.mesh >= 0 && !from_geoms)) continue;
+    GeomSpec spec = g.spec;
+    Quat quat = g.quat;
     GeomMass m;
-    if (!geom_mass(g.spec, m)) {
-      if (!from_geoms) continue;
-      fail_at(*g.node, g.where,
-              "mesh inertia is not supported yet: give the body an <inertial>, or put the geom "
-              "in a group outside the compiler's inertiagrouprange");
+    if (g.mesh >= 0) {
+      m = mesh_geom(g, spec, quat);
+    } else if (!geom_mass(spec, m)) {
+      fail_at(*g.node, g.where, std::string(to_string(spec.type)) + " geom without a mesh");
     }
     if (m.mass < 0 || m.inertia[0] < 0 || m.inertia[1] < 0 || m.inertia[2] < 0 || m.density < 0) {
       fail_at(*g.node, g.where, "mass, inertia or density are negative");
     }
-    if (m.mass > kEps) parts.push_back({m.mass, g.spec.pos, g.quat, m.inertia});
+    if (m.mass > kEps) parts.push_back({m.mass, spec.pos, quat, m.inertia});
   }
   bool defined = state.explicit_inertial;
   if (from_geoms && parts.size() == 1) {
@@ -232,9 +341,10 @@ void Compiler::run() {
 
 }  // namespace
 
-void compile_bodies(Model& model, std::vector<BodyState>& states, const CompilerOptions& compiler,
+void compile_bodies(Model& model, std::vector<BodyState>& states,
+                    const std::vector<MeshAsset>& meshes, const CompilerOptions& compiler,
                     const std::vector<std::string>& files) {
-  Compiler(model, states, compiler, files).run();
+  Compiler(model, states, meshes, compiler, files).run();
 }
 
 }  // namespace casadyn::mjcf::detail

@@ -159,4 +159,26 @@ bool geom_mass(const GeomSpec& geom, GeomMass& result) {
   return true;
 }
 
+GeomMass mesh_geom_mass(const GeomSpec& geom, const MeshProperties& mesh) {
+  GeomMass result;
+  result.density = geom.density;
+  // the inertia box's moments: I_x = m (b_y^2 + b_z^2) / 3
+  const Vec3& b = mesh.box;
+  const auto inertia = [&b](double m) {
+    return Vec3{m * (b[1] * b[1] + b[2] * b[2]) / 3, m * (b[0] * b[0] + b[2] * b[2]) / 3,
+                m * (b[0] * b[0] + b[1] * b[1]) / 3};
+  };
+  if (!std::isnan(geom.mass)) {
+    if (geom.mass == 0) {
+      result.density = 0;
+    } else if (mesh.volume > kEps) {
+      result = {geom.mass, inertia(geom.mass), geom.mass / mesh.volume};
+    }
+  } else if (geom.density != 0) {
+    const double m = geom.density * mesh.volume;
+    result = {m, inertia(m), geom.density};
+  }
+  return result;
+}
+
 }  // namespace casadyn::mjcf::detail

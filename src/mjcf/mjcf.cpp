@@ -25,8 +25,9 @@ Model compile(const detail::Document& document, const ReadOptions& options,
               const std::string& file) {
   detail::CompilerOptions compiler;
   std::vector<detail::BodyState> states;
-  Model model = detail::read_document(document, compiler, states);
-  detail::compile_bodies(model, states, compiler, document.files);
+  std::vector<detail::MeshAsset> meshes;
+  Model model = detail::read_document(document, compiler, states, meshes);
+  detail::compile_bodies(model, states, meshes, compiler, document.files);
   model.file = file;
   // the model and its includes, then the meshes the reader listed
   model.files.insert(model.files.begin(), document.files.begin(), document.files.end());

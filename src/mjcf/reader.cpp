@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <set>
 #include <string_view>
@@ -40,6 +41,10 @@ constexpr std::string_view kGeomAttributes =
     "shellinertia solmix solref solimp margin gap fromto pos hfield mesh fitscale rgba "
     "fluidshape fluidcoef user adhesion surfacevel castshadow";
 constexpr std::string_view kSiteAttributes = "type group pos material size fromto rgba user mesh";
+constexpr std::string_view kMeshAttributes =
+    "content_type file vertex normal texcoord face refpos refquat scale smoothnormal maxhullvert "
+    "inertia builtin params material";
+constexpr std::string_view kDefaultMeshAttributes = "scale maxhullvert inertia";
 constexpr std::string_view kCompilerAttributes =
     "alignfree angle assetdir autolimits balanceinertia boundinertia boundmass conflict "
     "coordinate discardvisual eulerseq fitaabb fusestatic inertiafromgeom inertiagrouprange "
@@ -121,6 +126,7 @@ class Reader {
   Reader(const Document& document, Model& model) : document_(document), model_(model) {}
   std::vector<BodyState> read();
   const CompilerOptions& compiler() const { return compiler_; }
+  std::vector<MeshAsset> take_meshes() { return std::move(meshes_); }
 
  private:
   const std::string& file_of(const Node& n) const {
@@ -165,6 +171,8 @@ class Reader {
   void read_joint_spec(const Node& n, JointSpec& joint, const std::string& where) const;
   void read_geom_spec(const Node& n, GeomSpec& geom, const std::string& where) const;
   void read_site_spec(const Node& n, SiteSpec& site, const std::string& where) const;
+  void read_mesh_spec(const Node& n, MeshSpec& mesh, const std::string& where) const;
+  void read_mesh(const Node& n, const std::string& name);
 
   const Defaults& class_of(const Node& n, const Scope& scope) const;
   const Defaults& childclass_of(const Node& n, const Scope& scope) const;
@@ -190,7 +198,8 @@ class Reader {
   CompilerOptions compiler_;
   std::map<std::string, Defaults> classes_;  // "main": the top-level <default>
   std::map<std::string, std::array<double, 4>> hfields_;
-  std::set<std::string> meshes_;
+  std::vector<MeshAsset> meshes_;
+  std::map<std::string, int> mesh_index_;  // name -> index in meshes_
   std::set<std::string> warned_;
   std::vector<BodyState> states_;
   std::map<std::string, std::string> names_;  // "body 'torso'" -> where it is first
@@ -380,6 +389,8 @@ void Reader::read_compiler(const Node& n) {
             "alignfree='true' is not supported (it moves free bodies' frames to their inertial "
             "frames)");
   }
+  boolean(n, "fitaabb", compiler_.fitaabb, where);
+  boolean(n, "strippath", compiler_.strippath, where);
   if (const char* dir = n.attribute("assetdir")) compiler_.meshdir = dir;
   if (const char* dir = n.attribute("meshdir")) compiler_.meshdir = dir;
 }
@@ -442,6 +453,9 @@ void Reader::read_geom_spec(const Node& n, GeomSpec& g, const std::string& where
   if (numbers(n, "fromto", g.fromto.data(), 6, true, where) > 0) g.has_fromto = true;
   if (const char* mesh = n.attribute("mesh")) g.mesh = mesh;
   if (const char* hfield = n.attribute("hfield")) g.hfield = hfield;
+  number(n, "fitscale", g.fitscale, where);
+  integer(n, "contype", g.contype, where);
+  integer(n, "conaffinity", g.conaffinity, where);
   const int fluid = keyword(n, "fluidshape", {"none", "ellipsoid"}, where);
   if (fluid >= 0) g.fluid = fluid == 1;
 }
@@ -455,6 +469,15 @@ void Reader::read_site_spec(const Node& n, SiteSpec& s, const std::string& where
   if (numbers(n, "fromto", s.fromto.data(), 6, true, where) > 0) s.has_fromto = true;
   int group = 0;
   integer(n, "group", group, where);
+}
+
+void Reader::read_mesh_spec(const Node& n, MeshSpec& m, const std::string& where) const {
+  numbers(n, "scale", m.scale.data(), 3, true, where);
+  if (integer(n, "maxhullvert", m.maxhullvert, where) && m.maxhullvert != -1 && m.maxhullvert < 4) {
+    fail_at(n, where, "maxhullvert must be larger than 3 (or -1: no limit)");
+  }
+  const int inertia = keyword(n, "inertia", {"convex", "legacy", "exact", "shell"}, where);
+  if (inertia >= 0) m.inertia = static_cast<MeshInertia>(inertia);
 }
 
 void Reader::read_default(const Node& n, Defaults& target) {
@@ -481,6 +504,9 @@ void Reader::read_default(const Node& n, Defaults& target) {
     } else if (tag == "site") {
       check_attributes(c, kSiteAttributes, true, inner);
       read_site_spec(c, target.site, inner);
+    } else if (tag == "mesh") {
+      check_attributes(c, kDefaultMeshAttributes, false, inner);
+      read_mesh_spec(c, target.mesh, inner);
     }
   }
   for (const Node& c : n.children) {
@@ -513,16 +539,71 @@ void Reader::read_asset(const Node& n) {
       hfields_[name] = size;
       continue;
     }
-    meshes_.insert(name);
-    if (file != nullptr) {
-      // Not read (mesh geoms may not carry mass yet), but listed: the model depends on it.
-      namespace fs = std::filesystem;
-      fs::path path(file);
-      if (!path.is_absolute()) path = fs::path(document_.directory) / compiler_.meshdir / path;
-      std::error_code ec;
-      if (fs::is_regular_file(path, ec)) model_.files.push_back(path.lexically_normal().string());
+    read_mesh(c, name);
+  }
+}
+
+void Reader::read_mesh(const Node& n, const std::string& name) {
+  const std::string where = name.empty() ? "<mesh>" : "mesh " + quote(name);
+  check_attributes(n, kMeshAttributes, false, where, true);
+  check_children(n, "plugin", where);
+  // a mesh without a name (nor a file to name it) is one no geom can use
+  if (!name.empty() && !mesh_index_.emplace(name, static_cast<int>(meshes_.size())).second) {
+    fail_at(n, where, "repeated mesh name " + quote(name));
+  }
+  MeshAsset mesh;
+  mesh.name = name;
+  mesh.node = &n;
+  const char* class_name = n.attribute("class");
+  const auto it = classes_.find(class_name != nullptr ? class_name : "main");
+  if (it == classes_.end()) fail_at(n, where, "unknown default class name " + quote(class_name));
+  mesh.spec = it->second.mesh;
+  read_mesh_spec(n, mesh.spec, where);
+  numbers(n, "refpos", mesh.refpos.data(), 3, true, where);
+  numbers(n, "refquat", mesh.refquat.data(), 4, true, where);
+  mesh.plugin = !n.children.empty();
+  const char* builtin = n.attribute("builtin");
+  mesh.builtin = builtin != nullptr && std::string(builtin) != "none";
+  // vertex and face: MuJoCo keeps the vertices in single precision
+  for (const std::string_view token : tokens(n.attribute("vertex") ? n.attribute("vertex") : "")) {
+    double value = 0;
+    const std::string why = urdf::detail::parse_number(token, value);
+    if (!why.empty()) fail_at(n, where, "attribute 'vertex': " + why);
+    // beyond float's range: infinite, as MuJoCo's float parsing makes it (then refused)
+    constexpr double kLargest = std::numeric_limits<float>::max();
+    const float single = value > kLargest    ? std::numeric_limits<float>::infinity()
+                         : value < -kLargest ? -std::numeric_limits<float>::infinity()
+                                             : static_cast<float>(value);
+    mesh.inline_mesh.vertices.push_back(single);
+  }
+  for (const std::string_view token : tokens(n.attribute("face") ? n.attribute("face") : "")) {
+    int value = 0;
+    const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (ec != std::errc() || end != token.data() + token.size()) {
+      fail_at(n, where, "attribute 'face': expected integers, got " + quote(token));
+    }
+    mesh.inline_mesh.faces.push_back(value);
+  }
+  const char* file = n.attribute("file");
+  if (file != nullptr && *file != '\0') {
+    if (!mesh.inline_mesh.vertices.empty()) {
+      fail_at(n, where, "repeated vertex specification (a file and the attribute 'vertex')");
+    }
+    // Resolved as MuJoCo does: against meshdir (or assetdir), itself against the model's folder.
+    namespace fs = std::filesystem;
+    fs::path path(file);
+    if (compiler_.strippath) path = path.filename();
+    if (!path.is_absolute()) path = fs::path(document_.directory) / compiler_.meshdir / path;
+    mesh.path = path.lexically_normal().string();
+    // Listed for the cache key wherever it exists; read only where a geom's mass needs it.
+    std::error_code ec;
+    std::vector<std::string>& files = model_.files;
+    if (fs::is_regular_file(path, ec) &&
+        std::find(files.begin(), files.end(), mesh.path) == files.end()) {
+      files.push_back(mesh.path);
     }
   }
+  meshes_.push_back(std::move(mesh));
 }
 
 const Defaults& Reader::class_of(const Node& n, const Scope& scope) const {
@@ -816,8 +897,22 @@ void Reader::add_geom(const Node& n, const Scope& scope) {
   if ((s.type == GeomType::mesh || s.type == GeomType::sdf) && s.mesh.empty()) {
     fail_at(n, where, std::string(to_string(s.type)) + " geom needs attribute 'mesh'");
   }
-  if (!s.mesh.empty() && meshes_.count(s.mesh) == 0) {
-    fail_at(n, where, "unknown mesh " + quote(s.mesh));
+  if (!s.mesh.empty()) {
+    const auto it = mesh_index_.find(s.mesh);
+    if (it == mesh_index_.end()) fail_at(n, where, "unknown mesh " + quote(s.mesh));
+    g.mesh = it->second;
+    if (s.type == GeomType::mesh || s.type == GeomType::sdf) {
+      if (s.shellinertia) {
+        fail_at(n, where,
+                "for mesh geoms, inertia should be specified in the mesh asset (its "
+                "inertia=\"shell\"), not by shellinertia");
+      }
+      // MuJoCo computes the convex hull of a mesh that a geom collides with
+      if (s.contype != 0 || s.conaffinity != 0)
+        meshes_[static_cast<std::size_t>(g.mesh)].collides = true;
+    } else if (s.type == GeomType::plane || s.type == GeomType::hfield) {
+      fail_at(n, where, std::string("a ") + to_string(s.type) + " geom cannot be fitted to a mesh");
+    }
   }
   if ((s.type == GeomType::hfield) != !s.hfield.empty()) {
     fail_at(n, where, "an hfield geom needs attribute 'hfield', and only an hfield geom has one");
@@ -946,11 +1041,12 @@ const char* to_string(GeomType type) {
 }
 
 Model read_document(const Document& document, CompilerOptions& compiler,
-                    std::vector<BodyState>& states) {
+                    std::vector<BodyState>& states, std::vector<MeshAsset>& meshes) {
   Model model;
   Reader reader(document, model);
   states = reader.read();
   compiler = reader.compiler();
+  meshes = reader.take_meshes();
   return model;
 }
 

@@ -9,6 +9,7 @@
 
 #include "casadyn/mjcf/mjcf.hpp"
 #include "document.hpp"
+#include "mesh.hpp"
 #include "rotation.hpp"
 
 namespace casadyn::mjcf::detail {
@@ -28,6 +29,8 @@ struct CompilerOptions {
   bool balanceinertia = false;
   double settotalmass = -1;
   bool autolimits = true;
+  bool fitaabb = false;  // primitives fitted to meshes: to the bounding box, not the inertia box
+  bool strippath = false;
   std::string meshdir;
 };
 
@@ -54,6 +57,8 @@ struct GeomSpec {
   bool has_fromto = false;
   std::array<double, 6> fromto{};
   std::string mesh, hfield;
+  double fitscale = 1;
+  int contype = 1, conaffinity = 1;
   bool fluid = false;  // fluidshape="ellipsoid"
 };
 
@@ -66,16 +71,40 @@ struct SiteSpec {
   std::array<double, 6> fromto{};
 };
 
+// What a <default> class holds for <mesh> (the other mesh attributes are the asset's own).
+struct MeshSpec {
+  Vec3 scale{1, 1, 1};
+  int maxhullvert = -1;  // -1: the whole convex hull
+  MeshInertia inertia = MeshInertia::legacy;
+};
+
 struct Defaults {
   JointSpec joint;
   GeomSpec geom;
   SiteSpec site;
+  MeshSpec mesh;
+};
+
+// A <mesh> asset as read; its file is read, and its properties computed, only where a geom's
+// mass needs them.
+struct MeshAsset {
+  std::string name;
+  const Node* node = nullptr;
+  MeshSpec spec;
+  std::string path;  // the file, resolved as MuJoCo does ("" for a mesh given by its vertices)
+  Vec3 refpos{0, 0, 0};
+  Quat refquat{1, 0, 0, 0};  // as given, normalised where used
+  TriangleMesh inline_mesh;  // the vertex and face attributes
+  bool builtin = false;      // builtin="..." (a procedural mesh)
+  bool plugin = false;       // a <plugin> child (an SDF)
+  bool collides = false;     // a mesh geom that collides uses it: MuJoCo computes its hull
 };
 
 // A geom after placement (pos, quat and size in its body's frame), before its mass.
 struct PlacedGeom {
   GeomSpec spec;
   Quat quat{1, 0, 0, 0};
+  int mesh = -1;  // index in the meshes read, -1 for none
   const Node* node = nullptr;
   std::string where;  // names it in messages
 };
@@ -92,22 +121,26 @@ struct BodyState {
 
 // Mass and inertia about the COM of one geom from its shape, size and mass or density, as
 // MuJoCo's compiler computes them; `mass` is set to 0 where the geom has no volume. Returns
-// false for shapes without a closed form (mesh, sdf, plane).
+// false for the shapes without a closed form (mesh, sdf): mesh_geom_mass takes those.
 struct GeomMass {
   double mass = 0;
   Vec3 inertia{0, 0, 0};
   double density = 0;  // the one used (mass / volume where the mass is given)
 };
 bool geom_mass(const GeomSpec& geom, GeomMass& result);
+// The same for a mesh or sdf geom, from its mesh's volume (area for inertia="shell") and
+// inertia box.
+GeomMass mesh_geom_mass(const GeomSpec& geom, const MeshProperties& mesh);
 
 // Reads the document into bodies, joints and sites placed in their bodies' frames, with the
-// state the compiler step needs.
+// state the compiler step needs and the mesh assets.
 Model read_document(const Document& document, CompilerOptions& compiler,
-                    std::vector<BodyState>& states);
+                    std::vector<BodyState>& states, std::vector<MeshAsset>& meshes);
 
-// The compiler step: each body's inertial frame from its geoms, the bounds, MuJoCo's checks
-// on bodies and joints, settotalmass.
-void compile_bodies(Model& model, std::vector<BodyState>& states, const CompilerOptions& compiler,
+// The compiler step: each body's inertial frame from its geoms (reading the meshes they need),
+// the bounds, MuJoCo's checks on bodies and joints, settotalmass.
+void compile_bodies(Model& model, std::vector<BodyState>& states,
+                    const std::vector<MeshAsset>& meshes, const CompilerOptions& compiler,
                     const std::vector<std::string>& files);
 
 }  // namespace casadyn::mjcf::detail

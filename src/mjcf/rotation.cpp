@@ -203,6 +203,63 @@ bool principal_axes(const Sym3& inertia, Vec3& moments, Quat& quat) {
   return moments[2] >= kEps;
 }
 
+void mesh_principal_axes(const Sym3& inertia, Vec3& moments, Quat& quat) {
+  // Each step zeroes the largest off-diagonal entry of D = R^T A R by a rotation about the
+  // third axis, accumulated in quat; it stops where that entry is at most 1e-7 of A's largest.
+  const Mat3 a{inertia[0], inertia[3], inertia[4], inertia[3], inertia[1],
+               inertia[5], inertia[4], inertia[5], inertia[2]};
+  double largest = 0;
+  for (double x : a) largest = std::max(largest, std::abs(x));
+  const double tolerance = 1e-7 * largest;
+  quat = {1, 0, 0, 0};
+  for (int iteration = 0; iteration < 500; ++iteration) {
+    const Mat3 r = to_matrix(quat);
+    Mat3 rt_a{}, d{};  // R^T A, then D = (R^T A) R
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        rt_a[3 * i + j] = r[i] * a[j] + r[3 + i] * a[3 + j] + r[6 + i] * a[6 + j];
+      }
+    }
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        d[3 * i + j] = rt_a[3 * i] * r[j] + rt_a[3 * i + 1] * r[3 + j] + rt_a[3 * i + 2] * r[6 + j];
+      }
+    }
+    moments = {d[0], d[4], d[8]};
+    int row = 1, column = 2, axis = 0;
+    if (std::abs(d[1]) > std::abs(d[2]) && std::abs(d[1]) > std::abs(d[5])) {
+      row = 0, column = 1, axis = 2;
+    } else if (std::abs(d[2]) > std::abs(d[5])) {
+      row = 0, column = 2, axis = 1;
+    }
+    const double off = d[3 * row + column];
+    if (std::abs(off) <= tolerance) break;
+    // the 2x2 symmetric Schur decomposition (Golub and Van Loan, Matrix Computations, 8.4.2):
+    // t = tan(angle), then the half angle's tangent, cosine and sine for the quaternion
+    const double tau = (d[4 * column] - d[4 * row]) / (2 * off);
+    const double t =
+        tau >= 0 ? 1 / (tau + std::sqrt(1 + tau * tau)) : -1 / (std::sqrt(1 + tau * tau) - tau);
+    const double half = t / (1 + std::sqrt(1 + t * t));
+    const double c = 1 / std::sqrt(1 + half * half);
+    Quat step{c, 0, 0, 0};
+    step[static_cast<std::size_t>(axis) + 1] = (axis == 1 ? half : -half) * c;
+    quat = multiply(quat, step);
+    normalize(quat.data(), 4);
+  }
+  // decreasing order (moments within the tolerance count as equal): a bubble sort over (0, 1),
+  // (1, 2), (0, 1), each swap a quarter turn of the frame about the third axis
+  for (int k = 0; k < 3; ++k) {
+    const auto i = static_cast<std::size_t>(k % 2);
+    if (moments[i] + tolerance < moments[i + 1]) {
+      std::swap(moments[i], moments[i + 1]);
+      Quat quarter{0.707106781186548, 0, 0, 0};  // cos(pi / 4) = sin(pi / 4), as MuJoCo rounds it
+      quarter[(i + 2) % 3 + 1] = quarter[0];
+      quat = multiply(quat, quarter);
+      normalize(quat.data(), 4);
+    }
+  }
+}
+
 Sym3 tensor(const Vec3& moments, const Quat& quat) {
   const Mat3 r = to_matrix(quat);
   auto entry = [&](int i, int j) {

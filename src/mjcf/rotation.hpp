@@ -53,6 +53,13 @@ std::string resolve(const Orientation& orientation, bool degree, const std::stri
 // the axes. Returns false where the smallest moment is below kEps (MuJoCo's test).
 bool principal_axes(const Sym3& inertia, Vec3& moments, Quat& quat);
 
+// Principal axes of a mesh's inertia as MuJoCo 4.0.0's compiler finds them (mjuu_eig3 with the
+// tolerance its mesh code gives, 1e-7): Jacobi rotations that stop where the off-diagonal
+// entries are at most 1e-7 of the largest entry, what remains of them dropped, as in MuJoCo.
+// Moments in decreasing order (to that tolerance), `quat` the rotation whose columns are the
+// axes.
+void mesh_principal_axes(const Sym3& inertia, Vec3& moments, Quat& quat);
+
 // R diag(moments) R^T with R = to_matrix(quat).
 Sym3 tensor(const Vec3& moments, const Quat& quat);
 

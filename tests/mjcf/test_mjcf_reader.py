@@ -1,5 +1,6 @@
 """The MJCF reader (casadyn_mjcf_dump's JSON) against MuJoCo's own compiler (mujoco.MjModel)
-on every gymnasium model and on tests/models/mjcf/; then its errors and warnings.
+on every gymnasium model and on tests/models/mjcf/ (meshes in meshes/); then its errors and
+warnings, the mesh files' included.
 
 Every number is compared to 1e-9 relative (|a - b| <= 1e-9 (1 + |b|)). Orientations are
 compared as rotation matrices (a quaternion's sign is arbitrary), inertias as the full tensor
@@ -144,6 +145,86 @@ def test_include_files():
     assert files == [(MODELS / f).resolve() for f in expected]
 
 
+def test_mesh_files():
+    # the mesh files are listed (they are hashed into the cache key), each once
+    ours = read(MODELS / "mesh_inertia.xml")
+    files = [pathlib.Path(f).resolve() for f in ours["files"]]
+    assert files == [(MODELS / f).resolve() for f in
+                     ["mesh_inertia.xml", "meshes/box.stl", "meshes/lshape.stl",
+                      "meshes/lshape.obj", "meshes/tetra.obj"]]
+
+
+def test_mesh_read_only_where_needed(tmp_path):
+    # a mesh whose geom's mass does not count (an <inertial>, a group outside
+    # inertiagrouprange) is not read: a missing file is no error here (MuJoCo reads every mesh)
+    path = tmp_path / "unread.xml"
+    path.write_text(wrap('<body><joint/><inertial pos="0 0 0" mass="1" diaginertia="1 1 1"/>'
+                         '<geom type="mesh" mesh="m"/></body><body><joint/><geom size="1"/>'
+                         '<geom type="mesh" mesh="m" group="3"/></body>',
+                         '<compiler inertiagrouprange="0 2"/>'
+                         '<asset><mesh name="m" file="missing.stl"/></asset>'))
+    assert len(read(path)["bodies"]) == 2
+
+
+def binary_stl(triangles):
+    import struct
+    data = b"binary STL".ljust(80, b" ") + struct.pack("<I", len(triangles))
+    for t in triangles:
+        data += struct.pack("<3f", 0, 0, 0) + b"".join(struct.pack("<3f", *p) for p in t) + b"\0\0"
+    return data
+
+
+TETRA = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
+TETRA_FACES = [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)]
+ASCII_STL = "solid t\n" + "".join(
+    "facet normal 0 0 0\nouter loop\n" + "".join(f"vertex {x} {y} {z}\n" for x, y, z in
+                                                 (TETRA[i] for i in f)) + "endloop\nendfacet\n"
+    for f in TETRA_FACES) + "endsolid t\n"
+MESH_FILES = {
+    # name: file contents, expected in the message
+    "ascii.stl": (ASCII_STL, r"it looks like ASCII STL, which MuJoCo does not read"),
+    "short.stl": (b"\0" * 40, r"invalid header in STL file"),
+    "truncated.stl": (binary_stl([[TETRA[i] for i in f] for f in TETRA_FACES])[:-10],
+                      r"STL file has wrong size: 4 triangles take 284 bytes, the file has 274"),
+    "empty.stl": (b"", r"the STL file is empty"),
+    "flat.stl": (binary_stl([[(0, 0, 0), (1, 0, 0), (0, 1, 0)], [(0, 0, 0), (0, 1, 0), (1, 1, 0)]]),
+                 r"mesh has coplanar vertices, cannot compute convex hull"),
+    "index.obj": ("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 9\n",
+                  r"in face 3, vertex index 8 does not exist"),
+    "few.obj": ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", r"at least 4 vertices required"),
+    "mesh.ply": ("ply\n", r"no decoder found for mesh file"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(MESH_FILES))
+def test_mesh_file_error(tmp_path, name):
+    contents, pattern = MESH_FILES[name]
+    (tmp_path / name).write_bytes(contents.encode() if isinstance(contents, str) else contents)
+    path = tmp_path / "model.xml"
+    path.write_text(wrap('<body><joint/><geom type="mesh" mesh="m"/></body>',
+                         f'<asset>\n\n<mesh name="m" file="{name}"/></asset>\n'))
+    with pytest.raises(ValueError):
+        mujoco.MjModel.from_xml_path(str(path))
+    result = dump(path)
+    assert result.returncode == 1, result.stdout
+    message = result.stderr.strip()
+    assert message.startswith(f"{path}:4: error: mesh 'm': file '{tmp_path / name}': "), message
+    assert re.search(pattern, message), message
+
+
+def test_mesh_file_missing(tmp_path):
+    path = tmp_path / "model.xml"
+    path.write_text(wrap('<body><joint/><geom type="mesh" mesh="m"/></body>',
+                         '<compiler meshdir="parts"/>\n<asset>\n<mesh name="m" file="gone.stl"/>'
+                         '</asset>\n'))
+    with pytest.raises(ValueError):
+        mujoco.MjModel.from_xml_path(str(path))
+    result = dump(path)
+    assert result.returncode == 1
+    assert result.stderr.startswith(f"{path}:4: error: mesh 'm': '{tmp_path}/parts/gone.stl': "
+                                    "file not found"), result.stderr
+
+
 # ---------------------------------------------------------------- errors and warnings
 
 def wrap(body, head=""):
@@ -151,6 +232,7 @@ def wrap(body, head=""):
 
 
 MOVING = '<joint/><geom size="0.1"/>'
+TETRA_ASSET = '<asset><mesh name="m" vertex="0 0 0 1 0 0 0 1 0 0 0 1"/></asset>\n'
 ERRORS = [
     # name, text, line, expected in the message
     ("joint_type", wrap(f'<body>\n<joint type="screw"/><geom size="1"/></body>'), 4,
@@ -190,9 +272,30 @@ ERRORS = [
                         '<geom size="1"/></body>'), 3, r"body 'b': more than 6 dofs"),
     ("plane_moving", wrap('<body>' + MOVING + '\n<geom type="plane" size="1 1 1"/></body>'), 4,
      r"<geom> in <body>: plane geoms are only allowed in static bodies"),
-    ("mesh_inertia", wrap('<body>\n<joint/><geom type="mesh" mesh="m"/></body>',
-                          '<asset><mesh name="m" vertex="0 0 0 1 0 0 0 1 0 0 0 1"/></asset>\n'),
-     5, r"<geom> in <body>: mesh inertia is not supported yet"),
+    ("mesh_shellinertia", wrap('<body>\n<joint/><geom type="mesh" mesh="m" shellinertia="true"/>'
+                               '</body>', TETRA_ASSET), 5,
+     r"<geom> in <body>: for mesh geoms, inertia should be specified in the mesh asset"),
+    ("mesh_builtin", wrap('<body><joint/><geom type="mesh" mesh="m"/></body>',
+                          '<asset>\n<mesh name="m" builtin="sphere" params="2"/></asset>\n'), 3,
+     r"mesh 'm': builtin meshes are not supported"),
+    ("mesh_repeated", wrap(MOVING, '<asset><mesh name="m" file="a.stl"/>\n<mesh name="m" '
+                                   'file="b.stl"/></asset>\n'), 3,
+     r"mesh 'm': repeated mesh name 'm'"),
+    ("mesh_maxhullvert", wrap(MOVING, '<asset>\n<mesh name="m" maxhullvert="3" '
+                                      'vertex="0 0 0 1 0 0 0 1 0 0 0 1"/></asset>\n'), 3,
+     r"mesh 'm': maxhullvert must be larger than 3"),
+    ("mesh_volume", wrap('<body><joint/><geom type="mesh" mesh="m"/></body>',
+                         '<asset>\n<mesh name="m" inertia="exact" vertex="0 0 0 1 0 0 0 1 0 0 0 1" '
+                         'face="0 1 2 0 3 1 0 2 3 1 3 2"/></asset>\n'), 3,
+     r"mesh 'm': mesh volume is negative \(misoriented triangles\)"),
+    ("mesh_orientation", wrap('<body><joint/><geom type="mesh" mesh="m"/></body>',
+                              '<asset>\n<mesh name="m" inertia="exact" vertex="0 0 0 1 0 0 0 1 0 '
+                              '0 0 1" face="0 1 2 0 3 1 0 2 3 1 2 3"/></asset>\n'), 3,
+     r"mesh 'm': faces have inconsistent orientation: check the faces containing the "
+     r"vertices 2 and 3"),
+    ("mesh_coplanar", wrap('<body><joint/><geom type="mesh" mesh="m"/></body>',
+                           '<asset>\n<mesh name="m" vertex="0 0 0 1 0 0 0 1 0 1 1 0"/></asset>\n'), 3,
+     r"mesh 'm': mesh has coplanar vertices, cannot compute convex hull"),
     ("two_orientations", wrap('<body quat="1 0 0 0" euler="0 0 1">' + MOVING + '</body>'), 3,
      r"<body>: multiple orientation specifiers are not allowed \(quat, euler\)"),
     ("coordinate_global", wrap("", '<compiler coordinate="global"/>\n'), 2,
@@ -223,7 +326,7 @@ def test_error(tmp_path, name, text, line, pattern):
     path = tmp_path / f"{name}.xml"
     path.write_text(text)
     with pytest.raises(ValueError):  # MuJoCo refuses these too (except what is not supported)
-        if name in ("mesh_inertia", "damping_polynomial", "fusestatic", "replicate",
+        if name in ("mesh_builtin", "damping_polynomial", "fusestatic", "replicate",
                     "composite", "attach", "flex"):
             raise ValueError("not supported here")
         mujoco.MjModel.from_xml_path(str(path))
