@@ -5,6 +5,8 @@
 #include <cmath>
 #include <utility>
 
+#include "../urdf/jacobi.hpp"
+
 namespace casadyn::mjcf::detail {
 namespace {
 
@@ -157,37 +159,8 @@ bool principal_axes(const Sym3& inertia, Vec3& moments, Quat& quat) {
   double a[3][3] = {{inertia[0], inertia[3], inertia[4]},
                     {inertia[3], inertia[1], inertia[5]},
                     {inertia[4], inertia[5], inertia[2]}};
-  double v[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};  // columns: the eigenvectors
-  // Cyclic Jacobi rotations (Golub and Van Loan, Matrix Computations, 8.5): accurate to
-  // rounding, also for repeated moments.
-  for (int sweep = 0; sweep < 50; ++sweep) {
-    const double off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
-    const double diag = a[0][0] * a[0][0] + a[1][1] * a[1][1] + a[2][2] * a[2][2];
-    if (off == 0 || off < 1e-40 * diag) break;
-    for (int p = 0; p < 2; ++p) {
-      for (int q = p + 1; q < 3; ++q) {
-        if (a[p][q] == 0) continue;
-        const double theta = (a[q][q] - a[p][p]) / (2 * a[p][q]);
-        const double t = (theta >= 0 ? 1 : -1) / (std::abs(theta) + std::sqrt(theta * theta + 1));
-        const double c = 1 / std::sqrt(t * t + 1), s = t * c;
-        for (int k = 0; k < 3; ++k) {  // A <- A J
-          const double akp = a[k][p], akq = a[k][q];
-          a[k][p] = c * akp - s * akq;
-          a[k][q] = s * akp + c * akq;
-        }
-        for (int k = 0; k < 3; ++k) {  // A <- J^T A
-          const double apk = a[p][k], aqk = a[q][k];
-          a[p][k] = c * apk - s * aqk;
-          a[q][k] = s * apk + c * aqk;
-        }
-        for (int k = 0; k < 3; ++k) {  // V <- V J
-          const double vkp = v[k][p], vkq = v[k][q];
-          v[k][p] = c * vkp - s * vkq;
-          v[k][q] = s * vkp + c * vkq;
-        }
-      }
-    }
-  }
+  double v[3][3];  // columns: the eigenvectors
+  urdf::detail::symmetric_eigen3(a, v);
   int order[3] = {0, 1, 2};
   std::sort(order, order + 3, [&a](int i, int j) { return a[i][i] > a[j][j]; });
   Vec3 axes[3];
