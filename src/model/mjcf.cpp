@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "../urdf/numbers.hpp"
 #include "build.hpp"
 #include "casadyn/model/jcalc.hxx"
 #include "casadyn/model/model.hpp"
@@ -48,7 +49,6 @@ class MjcfModelBuilder {
     if (options_.floating_base)
       throw ModelOptionError(
           "--floating does not apply to MJCF: the file says which bodies are free (<freejoint>)");
-    if (!options_.lock.empty()) throw ModelOptionError("--lock is not available for MJCF yet");
     if (options_.mimic) throw ModelOptionError("--mimic does not apply to MJCF (no mimic joints)");
     model_.name = d_.name.empty() ? stem_of(d_.file) : d_.name;
     model_.urdf_file = d_.file;
@@ -57,6 +57,8 @@ class MjcfModelBuilder {
       if (f != d_.file) model_.included_files.push_back(f);
     model_.gravity = options_.gravity.value_or(vec(d_.gravity));
     model_.warnings = d_.warnings;
+    model_.locked = options_.lock;
+    check_locked();
     name_bodies();
     for (std::size_t i = 0; i < d_.bodies.size(); ++i) add_body(int(i));
     add_sites();
@@ -90,8 +92,13 @@ class MjcfModelBuilder {
     int body = parent_body;
     for (std::size_t k = 0; k < b.joints.size(); ++k) {
       const mjcf::Joint& j = b.joints[k];
-      const bool last = k + 1 == b.joints.size();
       JointModel joint = joint_model(j);
+      if (const auto locked = locked_.find(joint.name); locked != locked_.end()) {
+        // --lock: a fixed joint at its value, X_J(value - ref)
+        const std::vector<double> q(std::size_t(joint.idx_q + 1), locked->second - j.ref);
+        X_parent_joint = X_parent_joint * jcalc(joint, q);
+        continue;
+      }
       pub.joints.push_back(joint.name);
       add_public_joint(j, joint);
       if (j.type == mjcf::JointType::free) {
@@ -109,12 +116,13 @@ class MjcfModelBuilder {
         const std::vector<double> minus_ref(std::size_t(joint.idx_q + 1), -j.ref);
         if (j.ref != 0.0) X_parent_joint = X_parent_joint * jcalc(joint, minus_ref);
       }
-      body = push_body(last ? pub.name : pub.name + "/" + joint.name, body, X_parent_joint,
-                       std::move(joint));
+      body = push_body(pub.name + "/" + joint.name, body, X_parent_joint, std::move(joint));
       X_parent_joint = Transform<double>();
     }
+    // the last of its algorithms' bodies is the MuJoCo body (X: a locked last joint's)
+    if (body != parent_body) model_.bodies[std::size_t(body)].name = pub.name;
     pub.body = body;
-    pub.X_body_public = b.joints.empty() ? X_parent_joint : Transform<double>();
+    pub.X_body_public = X_parent_joint;
     // the body's inertia, about its centre of mass in the frame iquat, joins its algorithms' body
     const Transform<double> X_com = placement(b.ipos, b.iquat);
     const Sym3<double> I_principal(b.inertia[0], b.inertia[1], b.inertia[2], 0, 0, 0);
@@ -209,6 +217,7 @@ class MjcfModelBuilder {
     std::size_t j = 0;
     for (const mjcf::Body& b : d_.bodies)
       for (const mjcf::Joint& joint : b.joints) {
+        if (!joint.name.empty() && locked_.count(joint.name)) continue;
         double* x = model_.q_spring.data() + model_.public_joints[j++].idx_q;
         switch (joint.type) {
           case mjcf::JointType::hinge:
@@ -226,17 +235,47 @@ class MjcfModelBuilder {
       }
   }
 
+  // ModelOptions::lock: each a hinge or slide joint of the file, named once (as for URDF); a
+  // value outside the joint's range is a warning.
+  void check_locked() {
+    for (const LockedJoint& lock : options_.lock) {
+      const mjcf::Joint* found = nullptr;
+      for (const mjcf::Body& b : d_.bodies)
+        for (const mjcf::Joint& j : b.joints)
+          if (j.name == lock.joint) found = &j;
+      if (!found) throw ModelOptionError("--lock: no joint '" + lock.joint + "' in the MJCF");
+      if (found->type != mjcf::JointType::hinge && found->type != mjcf::JointType::slide)
+        throw ModelOptionError("--lock: joint '" + lock.joint + "' is " +
+                               mjcf::to_string(found->type) +
+                               "; only hinge and slide joints can be locked");
+      if (!std::isfinite(lock.value))
+        throw ModelOptionError("--lock: joint '" + lock.joint + "': the value is not finite");
+      if (!locked_.emplace(lock.joint, lock.value).second)
+        throw ModelOptionError("--lock: joint '" + lock.joint + "' is given twice");
+      if (found->limited && (lock.value < found->range[0] || lock.value > found->range[1]))
+        warn(found->line, "joint '" + lock.joint + "'",
+             "joint '" + lock.joint + "' locked at " + urdf::detail::format_number(lock.value) +
+                 ", outside its range [" + urdf::detail::format_number(found->range[0]) + ", " +
+                 urdf::detail::format_number(found->range[1]) + "]");
+    }
+  }
+
+  void warn(int line, std::string element, std::string message) {
+    urdf::Diagnostic d;
+    d.file = d_.file;
+    d.line = line;
+    d.element = std::move(element);
+    d.message = std::move(message);
+    if (options_.strict) throw urdf::ParseError(d);
+    model_.warnings.push_back(std::move(d));
+  }
+
   void add_sites() {
     auto add = [&](const mjcf::Site& s, int public_body, int id) {
       std::string name = s.name.empty() ? "site" + std::to_string(id) : s.name;
       if (taken_.count(name)) {
-        urdf::Diagnostic d;
-        d.file = d_.file;
-        d.line = s.line;
-        d.element = "site '" + name + "'";
-        d.message = "site '" + name + "' is named like a body: its frame is '" + name + "_site'";
-        if (options_.strict) throw urdf::ParseError(d);
-        model_.warnings.push_back(std::move(d));
+        warn(s.line, "site '" + name + "'",
+             "site '" + name + "' is named like a body: its frame is '" + name + "_site'");
         name += "_site";
       }
       taken_.insert(name);
@@ -265,6 +304,7 @@ class MjcfModelBuilder {
   std::vector<std::string> body_names_;
   std::unordered_set<std::string> taken_;  // frame names
   std::vector<int> frame_of_body_;
+  std::unordered_map<std::string, double> locked_;  // ModelOptions::lock
   int joint_count_ = 0;
 };
 

@@ -327,6 +327,47 @@ def test_include_changes_the_hash(tmp_path):
     assert hashes[0] != hashes[1]
 
 
+LOCKS = [("hopper", {"thigh_joint": -0.3, "foot_joint": 0.2}),
+         ("humanoid", {"right_hip_z": 0.25, "abdomen_y": -0.4, "left_shoulder2": 0.3})]
+
+
+@pytest.mark.parametrize("name, lock", LOCKS, ids=[n for n, _ in LOCKS])
+def test_locked_joints(name, lock):
+    """lock: hinge joints held at values (the first, middle or last of a body's joints), against
+    MuJoCo with those qpos and zero qvel, qacc there: M's remaining rows and columns, ID's, the
+    bodies' poses."""
+    path = ASSETS / f"{name}.xml"
+    m, d, _ = case(path)
+    robot = casadyn.Robot(path, lock=lock)
+    locked = {int(m.jnt_dofadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j)]): value
+              for j, value in lock.items()}
+    free_v = [k for k in range(m.nv) if k not in locked]
+    locked_q = {int(m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j)]): value
+                for j, value in lock.items()}
+    free_q = [k for k in range(m.nq) if k not in locked_q]
+    assert (robot.nq, robot.nv) == (len(free_q), len(free_v))
+    assert all(j["name"] not in lock for j in robot.joints)
+    for q, v, a in samples(path)[:2]:
+        for k, value in locked_q.items():
+            q[k] = value
+        for k in locked:
+            v[k] = a[k] = 0.0
+        mj_at(m, d, q, v, a)
+        M = np.zeros((m.nv, m.nv))
+        mujoco.mj_fullM(m, d, M)
+        close(robot.mass_matrix(q[free_q]), M[np.ix_(free_v, free_v)])
+        close(robot.inverse_dynamics(q[free_q], v[free_v], a[free_v]), d.qfrc_inverse[free_v])
+        for i, b in enumerate(robot.bodies):
+            close(robot.pose(b["name"], q[free_q])[:3, 3], d.xpos[i + 1])
+
+
+def test_lock_refuses_what_it_cannot_hold():
+    with pytest.raises(casadyn.ModelError, match="no joint 'nope'"):
+        casadyn.Robot(ASSETS / "hopper.xml", lock={"nope": 0.0})
+    with pytest.raises(casadyn.ModelError, match="free; only hinge and slide"):
+        casadyn.Robot(ASSETS / "ant.xml", lock={"root": 0.0})
+
+
 def test_floating_is_refused():
     with pytest.raises(casadyn.ModelError, match="MJCF"):
         casadyn.Robot(ASSETS / "hopper.xml", floating_base=True)
