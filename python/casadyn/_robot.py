@@ -210,7 +210,7 @@ class Robot:
 
     Robot(path, floating_base=False, gravity=None, mimic=False, lock=None) reads the URDF file
     `path`, or the MJCF file (MuJoCo's XML, root element <mujoco>: q is MuJoCo's qpos, v its
-    qvel; bodies, joints and sites are MuJoCo's, docs/mjcf.md; floating_base, mimic and lock
+    qvel; bodies, joints and sites are MuJoCo's, docs/mjcf.md; floating_base and mimic
     raise ModelError there); Robot.from_string(xml, ...) reads URDF text. `floating_base`
     adds a floating joint `root_joint` between the world and the root link (q: `[x y z qx qy
     qz qw]`, v: the body-frame twist `[v_linear, v_angular]`, first in q and v); `gravity` is
