@@ -211,13 +211,14 @@ class Robot:
     Robot(path, floating_base=False, gravity=None, mimic=False, lock=None) reads the URDF file
     `path`, or the MJCF file (MuJoCo's XML, root element <mujoco>: q is MuJoCo's qpos, v its
     qvel; bodies, joints and sites are MuJoCo's, docs/mjcf.md; floating_base and mimic
-    raise ModelError there); Robot.from_string(xml, ...) reads URDF text. `floating_base`
-    adds a floating joint `root_joint` between the world and the root link (q: `[x y z qx qy
-    qz qw]`, v: the body-frame twist `[v_linear, v_angular]`, first in q and v); `gravity` is
-    the gravity vector in the world frame (default `[0, 0, -9.81]`; MJCF: the file's <option
-    gravity>). `lock` {joint: value} holds revolute, continuous and prismatic joints at those
-    values (angle in rad, displacement in m), the CLI's `--lock`: they become fixed joints and leave q, v, `joints` and `bodies`; a value outside the joint's
-    limits is a warning. An unknown joint, a fixed, floating or planar joint raise ModelError (a
+    raise ModelError there); Robot.from_string(xml, ...) reads URDF or MJCF text.
+    `floating_base` adds a floating joint `root_joint` between the world and the root link (q:
+    `[x y z qx qy qz qw]`, v: the body-frame twist `[v_linear, v_angular]`, first in q and
+    v); `gravity` is the gravity vector in the world frame (default `[0, 0, -9.81]`; MJCF: the
+    file's <option gravity>). `lock` {joint: value} holds revolute, continuous and prismatic
+    joints (MJCF: hinge and slide, at a value of their qpos) at those values (angle in rad,
+    displacement in m), the CLI's `--lock`: they become fixed joints and leave q, v, `joints`
+    and `bodies`; a value outside the joint's limits is a warning. An unknown joint, a fixed, floating or planar joint raise ModelError (a
     ValueError). `mimic=True` (the CLI's `--mimic`) resolves mimic joints: q_mimic =
     multiplier · q_target + offset, v and a likewise, torques mapped back (tau_target +=
     multiplier · tau_mimic); the mimic joints leave q, v and `joints` (they are listed in
@@ -268,9 +269,10 @@ class Robot:
     def from_string(cls, xml: str, floating_base: bool = False,
                     gravity: Optional[Sequence[float]] = None, mimic: bool = False,
                     lock: Optional[Mapping[str, float]] = None) -> "Robot":
-        """A Robot from URDF text (diagnostics name it '<string>'); options as Robot(...)."""
+        """A Robot from URDF or MJCF text (diagnostics name it '<string>'; an MJCF text's
+        includes and meshes are relative to the current directory); options as Robot(...)."""
         if not isinstance(xml, str):
-            raise TypeError(f"from_string takes the URDF text as str, not {type(xml).__name__}")
+            raise TypeError(f"from_string takes the model's text as str, not {type(xml).__name__}")
         robot = cls.__new__(cls)
         robot._init(_casadyn.Robot.from_string(xml, _options(floating_base, gravity, mimic,
                                                                    lock)), None)

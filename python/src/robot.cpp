@@ -76,7 +76,10 @@ std::unique_ptr<Robot> Robot::from_file(const std::string& path, const RobotOpti
 
 std::unique_ptr<Robot> Robot::from_string(const std::string& xml, const RobotOptions& options) {
   const ModelOptions m = model_options(options);
-  Model model = Model::from_urdf(urdf::read_string(xml, urdf::ReadOptions{m.strict}), m);
+  // MJCF text: its includes and meshes relative to the current directory
+  Model model = mjcf::is_mjcf_text(xml)
+                    ? Model::from_mjcf(mjcf::read_string(xml, mjcf::ReadOptions{m.strict}), m)
+                    : Model::from_urdf(urdf::read_string(xml, urdf::ReadOptions{m.strict}), m);
   return std::unique_ptr<Robot>(new Robot(std::move(model), xml));
 }
 

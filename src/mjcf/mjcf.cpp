@@ -40,15 +40,18 @@ Model compile(const detail::Document& document, const ReadOptions& options,
 
 }  // namespace
 
+bool is_mjcf_text(const std::string& text) {
+  tinyxml2::XMLDocument document;
+  if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) return false;
+  const tinyxml2::XMLElement* root = document.RootElement();
+  return root != nullptr && std::string(root->Name()) == "mujoco";
+}
+
 bool is_mjcf_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return false;
   try {
-    const std::string text = detail::read_text(path, "", 0, "");
-    tinyxml2::XMLDocument document;
-    if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) return false;
-    const tinyxml2::XMLElement* root = document.RootElement();
-    return root != nullptr && std::string(root->Name()) == "mujoco";
+    return is_mjcf_text(detail::read_text(path, "", 0, ""));
   } catch (const urdf::ParseError&) {
     return false;
   }

@@ -368,6 +368,16 @@ def test_lock_refuses_what_it_cannot_hold():
         casadyn.Robot(ASSETS / "ant.xml", lock={"root": 0.0})
 
 
+def test_from_string():
+    """Robot.from_string reads MJCF text as the file (the gymnasium models include nothing)."""
+    path = ASSETS / "half_cheetah.xml"
+    m, _, robot = case(path)
+    text = casadyn.Robot.from_string(path.read_text())
+    assert text.bodies == robot.bodies and text.joints == robot.joints
+    q, v, a = samples(path)[0]
+    close(text.inverse_dynamics(q, v, a), robot.inverse_dynamics(q, v, a), 0.0)
+
+
 def test_floating_is_refused():
     with pytest.raises(casadyn.ModelError, match="MJCF"):
         casadyn.Robot(ASSETS / "hopper.xml", floating_base=True)

@@ -83,6 +83,8 @@ struct ReadOptions {
 // True where the file's root element is <mujoco> (false where it cannot be read or parsed:
 // the URDF reader then reports the error).
 bool is_mjcf_file(const std::string& path);
+// The same for text.
+bool is_mjcf_text(const std::string& text);
 
 // Reads an MJCF file (includes and meshes relative to it, as MuJoCo resolves them). Throws
 // urdf::ParseError ("FILE:LINE: error: ...") on any error, including what the reader does not
