@@ -140,7 +140,7 @@ endif()
 
 if(CASADYN_BUILD_TESTS)
   # The generated mixed-axis chains of the tests and benchmarks (not kept in git).
-  execute_process(COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/generate_chains.py"
+  execute_process(COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/tools/generate_chains.py"
     --out "${PROJECT_BINARY_DIR}/models/chains" COMMAND_ERROR_IS_FATAL ANY)
   enable_testing()
   add_subdirectory(tests)

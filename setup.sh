@@ -81,7 +81,7 @@ if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
   echo "$want" > "$stamp"
 fi
 
-# adam (the benchmark's adam worker, scripts/bench_adam.py) in its own environment: its
+# adam (the benchmark's adam worker, bench/workers/bench_adam.py) in its own environment: its
 # urdfdom-py would replace urdf2casadi's urdf_parser_py in .venv. Pinocchio there checks adam's
 # values before they are timed.
 ADAM_PACKAGES=(adam-robotics[casadi]==0.5.0 casadi==3.8.2 pin==4.1.0 numpy)

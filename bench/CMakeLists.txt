@@ -1,10 +1,10 @@
 # The benchmark tool and its workers, outside the product (docs/design.md "Layers"):
 #   casadyn-bench             links casadyn (generated code through dlopen, numeric, CasADi VM)
-#                             and runs the workers below and scripts/bench_*.py
+#                             and runs the workers below and bench/workers/*.py
 #   casadyn-bench-pinocchio   links Pinocchio only (its tinyxml2 v11 never meets casadyn_core's v9)
 #   casadyn-bench-kdl         links KDL and kdl_parser only
 #   casadyn-bench-pinocchio-casadi  Pinocchio's algorithms on casadi::SX, saved as .casadi
-#                             (Pinocchio and CasADi only; scripts/bench_pinocchio_casadi.py)
+#                             (Pinocchio and CasADi only; bench/workers/bench_pinocchio_casadi.py)
 #   casadyn-bench-pinocchio-cppadcg  Pinocchio's code generation (CodeGen* on CppADCodeGen),
 #                             compiled and timed in the worker (Pinocchio and CppADCodeGen only)
 #   casadyn-bench-mujoco      MuJoCo's ID, M and FD beside casadyn's generated code for an MJCF

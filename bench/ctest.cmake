@@ -1,5 +1,5 @@
 # Included by bench/CMakeLists.txt. A smoke run, not a benchmark: casadyn-bench on the
-# pan-tilt with a few samples and every library built here, through scripts/bench_smoke.py,
+# pan-tilt with a few samples and every library built here, through bench/runners/bench_smoke.py,
 # which checks its exit status and the JSON it writes (--json): a result for each function
 # asked (the casadyn libraries: all of them; every peer: those all peers offer), finite
 # positive times, nothing skipped. No timing is compared.
@@ -13,18 +13,18 @@ if(TARGET casadyn_bench_kdl)
 endif()
 string(REPLACE ";" "," _smoke_libraries "${_smoke_libraries}")
 add_test(NAME bench_smoke
-  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench_smoke.py
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/runners/bench_smoke.py
     --bench $<TARGET_FILE:casadyn_bench> --urdf ${PROJECT_SOURCE_DIR}/models/paper/pantilt.urdf
     --robot pan_tilt --out ${CMAKE_CURRENT_BINARY_DIR}/smoke --samples 5 --repeats 2
     --functions inverse_dynamics,forward_dynamics,forward_dynamics_crba,mass_matrix,gravity,coriolis,coriolis_matrix,kinetic_energy,potential_energy,center_of_mass
     --libraries ${_smoke_libraries})
 set_tests_properties(bench_smoke PROPERTIES TIMEOUT 300)
 
-# adam's worker (scripts/bench_adam.py in .venv-adam) on a floating Solo12, which adam builds:
+# adam's worker (bench/workers/bench_adam.py in .venv-adam) on a floating Solo12, which adam builds:
 # every function adam offers is checked against Pinocchio, compiled and timed.
 set(_solo ${CASADYN_ROBOT_DATA}/solo_description/robots/solo12.urdf)
 add_test(NAME bench_smoke_adam
-  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench_smoke.py
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/runners/bench_smoke.py
     --bench $<TARGET_FILE:casadyn_bench> --urdf ${_solo} --floating
     --robot solo --out ${CMAKE_CURRENT_BINARY_DIR}/smoke-adam --samples 5 --repeats 2
     --functions mass_matrix,coriolis,gravity,forward_dynamics,center_of_mass
@@ -33,7 +33,7 @@ add_test(NAME bench_smoke_adam
 set_tests_properties(bench_smoke_adam PROPERTIES TIMEOUT 300)
 
 # Pinocchio's own algorithms on casadi::SX (casadyn-bench-pinocchio-casadi and
-# scripts/bench_pinocchio_casadi.py) on the pan-tilt with a free flyer: each function it has
+# bench/workers/bench_pinocchio_casadi.py) on the pan-tilt with a free flyer: each function it has
 # (CASADYN_BENCH_PINOCCHIO_CASADI=ON: all five; SMOKE, what setup.sh configures: inverse_dynamics)
 # is checked against Pinocchio's numeric values (a difference is a skip, which fails the test),
 # compiled with casadyn's flags and timed.
@@ -45,7 +45,7 @@ if(TARGET casadyn_bench_pinocchio_casadi)
     set(_pinocchio_casadi_functions ${_peer_functions})
   endif()
   add_test(NAME bench_smoke_pinocchio_casadi
-    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench_smoke.py
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/runners/bench_smoke.py
       --bench $<TARGET_FILE:casadyn_bench> --urdf ${PROJECT_SOURCE_DIR}/models/paper/pantilt.urdf
       --floating --robot pan_tilt --out ${CMAKE_CURRENT_BINARY_DIR}/smoke-pinocchio-casadi
       --samples 5 --repeats 2 --functions ${_pinocchio_casadi_functions}
@@ -64,7 +64,7 @@ if(TARGET casadyn_bench_pinocchio_cppadcg)
     set(_cppadcg_functions ${_peer_functions})
   endif()
   add_test(NAME bench_smoke_pinocchio_cppadcg
-    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench_smoke.py
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/runners/bench_smoke.py
       --bench $<TARGET_FILE:casadyn_bench> --urdf ${PROJECT_SOURCE_DIR}/models/paper/pantilt.urdf
       --floating --robot pan_tilt --out ${CMAKE_CURRENT_BINARY_DIR}/smoke-pinocchio-cppadcg
       --samples 5 --repeats 2 --functions ${_cppadcg_functions}

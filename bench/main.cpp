@@ -4,7 +4,7 @@
 // (pinocchio-casadi) through Python scripts, Pinocchio's CppADCodeGen code generation through
 // casadyn-bench-pinocchio-cppadcg), and
 // prints a table of median ns per call with the speed-up over Pinocchio. How it measures, and
-// the results of a full run: docs/benchmarks/README.md (scripts/run_benchmarks.py).
+// the results of a full run: docs/benchmarks/README.md (bench/runners/run_benchmarks.py).
 //
 //   casadyn-bench URDF [--floating] [--json FILE] [--samples N] [--repeats R] [--seed S]
 //                 [--functions LIST] [--no-derivatives] [--libraries LIST] [--cache DIR]
@@ -584,13 +584,13 @@ int main(int argc, char** argv) {
       run_worker(quote((bin_dir / "casadyn-bench-kdl").string()) + worker_args, "kdl", results,
                  versions, skipped);
     const std::string python = CASADYN_PYTHON,
-                      scripts = std::string(CASADYN_SOURCE_DIR) + "/scripts/";
+                      workers = std::string(CASADYN_SOURCE_DIR) + "/bench/workers/";
     if ((uses("pybullet") || uses("casadyn-compiled-python")) && !library_path.empty())
-      run_worker(quote(python) + " " + quote(scripts + "bench_pybullet.py") + worker_args +
+      run_worker(quote(python) + " " + quote(workers + "bench_pybullet.py") + worker_args +
                      " --casadyn-lib " + quote(library_path),
                  "pybullet", results, versions, skipped);
     if (uses("urdf2casadi-compiled"))
-      run_worker(quote(python) + " " + quote(scripts + "bench_urdf2casadi.py") + worker_args +
+      run_worker(quote(python) + " " + quote(workers + "bench_urdf2casadi.py") + worker_args +
                      " --bench " + quote((bin_dir / "casadyn-bench").string()) + " --work " +
                      quote((out_dir / "urdf2casadi").string()),
                  "urdf2casadi-compiled", results, versions, skipped);
@@ -599,7 +599,7 @@ int main(int argc, char** argv) {
     if (uses("adam-compiled")) {
       if (!fs::exists(adam_python)) skipped["adam-compiled"] = "no .venv-adam (run ./setup.sh)";
       else
-        run_worker(quote(adam_python) + " " + quote(scripts + "bench_adam.py") + worker_args +
+        run_worker(quote(adam_python) + " " + quote(workers + "bench_adam.py") + worker_args +
                        " --bench " + quote((bin_dir / "casadyn-bench").string()) + " --work " +
                        quote((out_dir / "adam").string()),
                    "adam-compiled", results, versions, skipped);
@@ -613,7 +613,7 @@ int main(int argc, char** argv) {
             "no casadyn-bench-pinocchio-casadi (configure with "
             "-DCASADYN_BENCH_PINOCCHIO_CASADI=ON)";
       else
-        run_worker(quote(python) + " " + quote(scripts + "bench_pinocchio_casadi.py") +
+        run_worker(quote(python) + " " + quote(workers + "bench_pinocchio_casadi.py") +
                        worker_args + " --generator " + quote(pinocchio_casadi.string()) +
                        " --bench " + quote((bin_dir / "casadyn-bench").string()) + " --work " +
                        quote((out_dir / "pinocchio-casadi").string()),

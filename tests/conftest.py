@@ -1,9 +1,10 @@
 """Shared fixtures of the Python tests (tests/cli, tests/codegen, tests/hostile, tests/peers).
 
 pytest loads this file for any of those folders: tests/pytest.ini makes tests/ the rootdir, and
-so the conftest cut-off, whatever folder ctest hands pytest. It puts scripts/ on sys.path: the
-tests share scripts/crosscheck.py (paths, the sampler, casadyn's command line from Python, the
-peers) with scripts/validate.py, and import it as `crosscheck`.
+so the conftest cut-off, whatever folder ctest hands pytest. As the rootdir conftest it has pytest
+(default import mode, prepend) put tests/ on sys.path, so the tests import their oracle as the
+package `oracles` (`from oracles import crosscheck`: paths, the sampler, casadyn's command line
+from Python, the peers), which tests/oracles/validate.py shares.
 
 Environment (ctest sets all three; the defaults suit a checkout built into build/):
   CASADYN_BIN          the casadyn binary (default build/casadyn)
@@ -13,16 +14,14 @@ Environment (ctest sets all three; the defaults suit a checkout built into build
 from __future__ import annotations
 
 import subprocess
-import sys
 from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "scripts"))
+from oracles import crosscheck
 
-import crosscheck  # noqa: E402
+ROOT = Path(__file__).resolve().parents[1]
 
 # The seed of the `sampler` fixture when a test gives none.
 SEED = 7

@@ -52,6 +52,12 @@ warnings.filterwarnings("ignore", message="Sending large graph")
 warnings.filterwarnings("ignore", message="Port 8787 is already in use")
 
 ROOT = Path(__file__).resolve().parents[2]
+# tests/ for the package `oracles`: the shared sampler (crosscheck.random_q) and
+# example-robot-data's paths (robot_data)
+sys.path.insert(0, str(ROOT / "tests"))
+from oracles import crosscheck  # noqa: E402
+from oracles.robot_data import robot_data  # noqa: E402
+
 FUNCTIONS = ["inverse_dynamics", "forward_dynamics", "forward_dynamics_derivatives"]
 SEED = 26
 CHUNKS = 8  # Dask tasks per row, the same for one and two workers
@@ -60,30 +66,16 @@ TARGET_SPEEDUP = 1.8  # one to two threads, where the load average is below one 
 
 
 def robots() -> dict:
-    talos = subprocess.run([sys.executable, str(ROOT / "scripts/robot_data.py"),
-                            "talos_data/robots/talos_reduced.urdf"], check=True,
-                           capture_output=True, text=True).stdout.strip()
     return {"UR5": (ROOT / "models/paper/ur5_mod.urdf", False),
-            "Talos (floating)": (Path(talos), True)}
+            "Talos (floating)": (robot_data("talos_data/robots/talos_reduced.urdf"), True)}
 
 
 def states(robot, name: str, n: int, seed: int) -> list:
-    """The inputs of `name` for n samples: q within the joint limits (angles clipped to
-    [-pi, pi]; a floating base's position in [-1, 1], its quaternion of unit norm), the others
-    uniform in [-1, 1]; fixed seed."""
+    """The inputs of `name` for n samples: q by the tests' shared sampler (crosscheck.random_q:
+    within the joint limits, angles in a window of [-pi, pi]; a floating base's position in
+    [-1, 1], its quaternion of unit norm), the others uniform in [-1, 1]; fixed seed."""
     rng = np.random.default_rng(seed)
-    q = np.empty((n, robot.nq))
-    for j in robot.joints:
-        k, m = j["idx_q"], j["nq"]
-        if j["type"] == "floating":
-            q[:, k:k + 3] = rng.uniform(-1.0, 1.0, (n, 3))
-            quat = rng.normal(size=(n, 4))
-            q[:, k + 3:k + 7] = quat / np.linalg.norm(quat, axis=1, keepdims=True)
-        else:
-            lower = max(-np.pi, j["lower"] if j["lower"] is not None else -np.pi)
-            upper = min(np.pi, j["upper"] if j["upper"] is not None else np.pi)
-            q[:, k:k + m] = rng.uniform(lower, upper, (n, m))
-    inputs = [q]
+    inputs = [crosscheck.random_q({"nq": robot.nq, "joints": robot.joints}, rng, n)]
     for spec in robot.describe(name)["inputs"][1:]:
         inputs.append(rng.uniform(-1.0, 1.0, (n, spec["rows"])))
     return inputs

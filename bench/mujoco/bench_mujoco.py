@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """casadyn's compiled inverse dynamics, mass matrix and forward dynamics beside MuJoCo's, both
 from C++ (casadyn-bench-mujoco), on gymnasium's humanoid, ant and half_cheetah: median ns per
-call, instructions per call (valgrind's callgrind, as scripts/bench_callgrind.py counts them),
+call, instructions per call (valgrind's callgrind, as bench/runners/bench_callgrind.py counts them),
 written as JSON and as a markdown page.
 
     .venv/bin/python bench/mujoco/bench_mujoco.py [--out docs/benchmarks/results/mujoco.json]
@@ -35,7 +35,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
+sys.path.insert(0, os.path.join(ROOT, "bench", "runners"))
 # the callgrind method of the other peers, per function
 from bench_callgrind import per_call_by_function  # noqa: E402
 
@@ -353,7 +353,7 @@ def render(result, path):
               "one after the other; the process run %d times, the median of the runs' medians "
               "(the fastest pass: the fastest of all runs)." % (result["repeats"],
                                                                  result.get("runs", 1)))
-    md.append("- Instructions per call: callgrind (`scripts/bench_callgrind.py`'s "
+    md.append("- Instructions per call: callgrind (`bench/runners/bench_callgrind.py`'s "
               "`per_call_by_function`, its `per_call` for each function: runs with 1 and 1 + %d "
               "timed passes over %d samples, the difference over the extra calls, so that "
               "loading, checking and sampling cancel). The harness (the "

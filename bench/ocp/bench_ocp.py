@@ -52,11 +52,12 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
+# tests/ for the package `oracles` (tests/oracles/robot_data.py: example-robot-data's paths)
+sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "examples"))
 
 import quadruped_stand  # noqa: E402  (its feet_functions: the same problem as the example)
-import robot_data  # noqa: E402
+from oracles import robot_data  # noqa: E402
 
 UR5 = ROOT / "models/paper/ur5_mod.urdf"
 PANDA = robot_data.robot_data("panda_description/urdf/panda.urdf")

@@ -16,9 +16,10 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
+# tests/ for the package `oracles` (tests/oracles/robot_data.py: example-robot-data's paths)
+sys.path.insert(0, str(ROOT / "tests"))
 
-import robot_data  # noqa: E402
+from oracles import robot_data  # noqa: E402
 
 import casadyn  # noqa: E402
 

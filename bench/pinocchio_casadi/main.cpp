@@ -2,7 +2,7 @@
 // computeABADerivatives instantiated on casadi::SX (Pinocchio's free-flyer conventions, which
 // are casadyn's: q = [position, quaternion x y z w, joints], v with the base twist in the base
 // frame), each made a casadi::Function with CSE and saved as OUT/<casadyn name>.casadi. It links
-// Pinocchio and CasADi only, never casadyn. scripts/bench_pinocchio_casadi.py checks the
+// Pinocchio and CasADi only, never casadyn. bench/workers/bench_pinocchio_casadi.py checks the
 // functions against Pinocchio's numeric values and has `casadyn-bench --time-casadi` compile and
 // time them with casadyn's flags.
 //

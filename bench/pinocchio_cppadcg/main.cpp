@@ -15,7 +15,7 @@
 // --casadyn-manifest: casadyn generate's manifest.json, each function compiled with the flags
 // casadyn compiled its own with (equal flags); without either, casadyn's default -O3.
 // --reuse: load DIR's library of a function where it exists instead of generating it again
-// (scripts/bench_callgrind.py: the generation stays outside valgrind).
+// (bench/runners/bench_callgrind.py: the generation stays outside valgrind).
 #include <pinocchio/multibody/data.hpp>
 #include <pinocchio/parsers/urdf.hpp>
 // Only the C interface of CppADCodeGen's generated libraries (its C++ loader would instantiate

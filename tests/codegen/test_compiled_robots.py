@@ -7,7 +7,7 @@ library it writes against the symbolic functions."""
 import json
 
 import casadi as ca
-import crosscheck  # scripts/crosscheck.py (tests/conftest.py puts scripts/ on sys.path)
+from oracles import crosscheck  # tests/oracles/crosscheck.py
 import numpy as np
 import pytest
 

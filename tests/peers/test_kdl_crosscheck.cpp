@@ -17,7 +17,7 @@
 //   is a moving one held at 0 with its rows and columns removed);
 // - KDL drops the root link's inertia: irrelevant with a fixed base.
 //
-// Environment (scripts/validate.py): CASADYN_KDL_SAMPLES (default 20), CASADYN_KDL_ALL_CHAINS
+// Environment (tests/oracles/validate.py): CASADYN_KDL_SAMPLES (default 20), CASADYN_KDL_ALL_CHAINS
 // (1: chains 1..60, else 1, 7, 30, 60), CASADYN_KDL_REPORT (a file: one JSON line per result
 // is appended).
 #include <gtest/gtest.h>

@@ -37,7 +37,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
-import crosscheck as c  # scripts/crosscheck.py, on sys.path by tests/conftest.py
+from oracles import crosscheck as c  # tests/oracles/crosscheck.py
 
 ROBOTS = ["solo12_floating", "anymal_floating", "talos_floating", "mixed_joints"]
 FUNCTIONS = ["integrate", "difference", "integrate_derivatives", "difference_derivatives"]

@@ -15,7 +15,7 @@ What Pinocchio cannot represent as written, and what is done instead (no robot i
 import numpy as np
 import pytest
 
-import crosscheck as peers  # scripts/crosscheck.py, on sys.path by tests/conftest.py
+from oracles import crosscheck as peers  # tests/oracles/crosscheck.py
 
 N_SAMPLES = 20
 CASES = peers.ROBOTS + [peers.chain(n) for n in peers.CI_CHAINS]

@@ -28,7 +28,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
-import crosscheck as c  # scripts/crosscheck.py, on sys.path by tests/conftest.py
+from oracles import crosscheck as c  # tests/oracles/crosscheck.py
 
 GENERATED = ["ur5_mod", "snake_robot", "ur5", "panda", "double_pendulum", "chain_7dof",
              "mixed_joints", "solo12_floating", "anymal_floating", "talos_floating"]

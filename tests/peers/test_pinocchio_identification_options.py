@@ -27,7 +27,7 @@ import subprocess
 import numpy as np
 import pytest
 
-import crosscheck as c  # scripts/crosscheck.py, on sys.path by tests/conftest.py
+from oracles import crosscheck as c  # tests/oracles/crosscheck.py
 
 TOL = 1e-9
 EPS = 0.01  # the Coulomb model's velocity scale (algorithms/identification.hxx)

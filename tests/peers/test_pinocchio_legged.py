@@ -27,7 +27,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
-import crosscheck as c  # scripts/crosscheck.py, on sys.path by tests/conftest.py
+from oracles import crosscheck as c  # tests/oracles/crosscheck.py
 
 FRAME_KINDS = ["velocity", "velocity_local", "acceleration", "acceleration_local",
                "jacobian_dot", "jacobian_dot_local"]

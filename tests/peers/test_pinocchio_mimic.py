@@ -31,7 +31,7 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-import crosscheck as c  # scripts/crosscheck.py, on sys.path by tests/conftest.py
+from oracles import crosscheck as c  # tests/oracles/crosscheck.py
 
 GRIPPER = c.ROOT / "tests/models/mimic_gripper.urdf"
 ROBOTS = {

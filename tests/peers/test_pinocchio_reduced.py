@@ -16,7 +16,7 @@ columns; frame poses equal.
 import numpy as np
 import pytest
 
-import crosscheck as c  # scripts/crosscheck.py, on sys.path by tests/conftest.py
+from oracles import crosscheck as c  # tests/oracles/crosscheck.py
 
 PANDA = c.robot_by_name("panda")
 TALOS = c.robot_by_name("talos_floating")

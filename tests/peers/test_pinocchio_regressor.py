@@ -24,7 +24,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
-import crosscheck as c  # scripts/crosscheck.py, on sys.path by tests/conftest.py
+from oracles import crosscheck as c  # tests/oracles/crosscheck.py
 
 TOL = 1e-10
 REGRESSORS = ["regressor", "kinetic_energy_regressor", "potential_energy_regressor"]

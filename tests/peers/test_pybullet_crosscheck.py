@@ -25,7 +25,7 @@ Not compared, with the reason (PyBullet cannot represent them as casadyn does):
 """
 import pytest
 
-import crosscheck as peers  # scripts/crosscheck.py, on sys.path by tests/conftest.py
+from oracles import crosscheck as peers  # tests/oracles/crosscheck.py
 
 CASES = peers.ROBOTS + [peers.chain(n) for n in peers.CI_CHAINS + [9]]
 EXCLUDED = {"talos_floating", "solo12_floating", "anymal_floating", "mixed_joints"}

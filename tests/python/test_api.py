@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import casadyn
-import crosscheck as peers
+from oracles import crosscheck as peers
 
 ROOT = Path(__file__).resolve().parents[2]
 UR5 = ROOT / "models/paper/ur5_mod.urdf"

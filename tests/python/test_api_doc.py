@@ -1,4 +1,4 @@
-"""docs/python_api.md is what scripts/python_api_doc.py writes from the installed package's
+"""docs/python_api.md is what tools/python_api_doc.py writes from the installed package's
 docstrings (rerun the script after changing a docstring)."""
 import subprocess
 import sys
@@ -8,7 +8,7 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_api_reference_is_up_to_date():
-    r = subprocess.run([sys.executable, str(ROOT / "scripts/python_api_doc.py"), "--check"],
+    r = subprocess.run([sys.executable, str(ROOT / "tools/python_api_doc.py"), "--check"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
 

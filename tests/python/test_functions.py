@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 import casadyn
-import crosscheck as peers  # scripts/crosscheck.py, on sys.path by tests/conftest.py
+from oracles import crosscheck as peers  # tests/oracles/crosscheck.py
 
 N = 4
 ROBOTS = ["ur5", "panda", "solo12_floating"]

@@ -31,7 +31,7 @@ import numpy as np
 import pytest
 
 import casadyn
-import crosscheck as peers  # scripts/crosscheck.py, on sys.path by tests/conftest.py
+from oracles import crosscheck as peers  # tests/oracles/crosscheck.py
 
 N = 3
 CONTACTS = {"solo12_floating": ["FL_FOOT:3d", "HR_FOOT:3d", "HL_FOOT:3d"],

@@ -15,7 +15,7 @@ from pathlib import Path
 import casadi
 
 import casadyn
-import crosscheck as peers
+from oracles import crosscheck as peers
 
 ROOT = Path(__file__).resolve().parents[2]
 BUILD = Path(os.environ.get("CASADYN_BUILD_DIR", ROOT / "build"))

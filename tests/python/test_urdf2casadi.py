@@ -218,7 +218,7 @@ def test_bad_input():
 
 
 def robot_data() -> Path:
-    import crosscheck  # tests/conftest.py puts scripts/ on sys.path
+    from oracles import crosscheck  # tests/oracles/crosscheck.py
 
     return Path(crosscheck.ROBOT_DATA)
 

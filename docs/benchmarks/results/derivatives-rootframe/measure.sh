@@ -16,8 +16,8 @@ for spec in "ur5 ur_description/urdf/ur5_robot.urdf" "panda panda_description/ur
             "solo12 solo_description/robots/solo12.urdf --floating"; do
   set -- $spec; tag=$1; urdf=$R/$2; shift 2
   [ "$only" = "  " ] || [[ "$only" == *" $tag "* ]] || continue
-  .venv/bin/python scripts/bench_callgrind.py "$urdf" "$@" --functions $F --generated $F \
+  .venv/bin/python bench/runners/bench_callgrind.py "$urdf" "$@" --functions $F --generated $F \
     --per-instruction --markdown --json $O/$tag.json > $O/$tag.txt 2>&1
-  .venv/bin/python scripts/bench_callgrind.py "$urdf" "$@" --functions $F --numeric \
+  .venv/bin/python bench/runners/bench_callgrind.py "$urdf" "$@" --functions $F --numeric \
     --json $O/$tag-numeric.json > $O/$tag-numeric.txt 2>&1
 done

@@ -22,7 +22,7 @@ cp build/bench-cache/$STEM/manifest.json /tmp/dv/log/$TAG.manifest.json 2>/dev/n
 {
 echo "loadavg_before_callgrind: $(cat /proc/loadavg)"
 S=$(date +%s)
-timeout 1800 .venv/bin/python scripts/bench_callgrind.py $URDF $FL --functions $FUNCS --generated $FUNCS
+timeout 1800 .venv/bin/python bench/runners/bench_callgrind.py $URDF $FL --functions $FUNCS --generated $FUNCS
 echo "callgrind_rc: $?"
 E=$(date +%s)
 echo "callgrind_wall_s: $((E-S))"

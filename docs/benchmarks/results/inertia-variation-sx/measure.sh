@@ -10,7 +10,7 @@ for spec in "ur5 ur_description/urdf/ur5_robot.urdf" "panda panda_description/ur
             "anymal anymal_b_simple_description/robots/anymal.urdf --floating" \
             "talos talos_data/robots/talos_reduced.urdf --floating"; do
   set -- $spec; tag=$1; urdf=$R/$2; shift 2
-  .venv/bin/python scripts/bench_callgrind.py "$urdf" "$@" --functions $F --generated $F \
+  .venv/bin/python bench/runners/bench_callgrind.py "$urdf" "$@" --functions $F --generated $F \
     --per-instruction --markdown --json docs/benchmarks/results/inertia-variation-sx/$tag.json \
     > docs/benchmarks/results/inertia-variation-sx/$tag.txt 2>&1
 done

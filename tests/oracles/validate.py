@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """The long validation (outside CI): casadyn against Pinocchio, PyBullet and KDL.
 
-Every robot of scripts/crosscheck.py and all 60 generated chains, every catalogue function
+Every robot of tests/oracles/crosscheck.py and all 60 generated chains, every catalogue function
 each peer has, every link's frame functions, 1000 samples (fixed seeds). Writes
 docs/accuracy.md. The CI versions of the same checks are tests/peers/ (20 samples).
 
-    .venv/bin/python scripts/validate.py [--samples 1000] [--out docs/accuracy.md]
+    .venv/bin/python tests/oracles/validate.py [--samples 1000] [--out docs/accuracy.md]
 
 Needs build/casadyn (target casadyn_cli) and build/tests/peers/test_kdl_crosscheck.
 Exit status 1 when any comparison misses |ours - theirs| <= 1e-9 (1 + max |theirs|).
@@ -25,8 +25,10 @@ import tempfile
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import crosscheck as peers  # noqa: E402  (shared with the tests' conftest; imports no pytest)
+# Run as a script, outside pytest: tests/ on sys.path so that the oracle is imported as the
+# tests import it, the package `oracles`.
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from oracles import crosscheck as peers  # noqa: E402  (shared with the tests; imports no pytest)
 
 ROOT = peers.ROOT
 
@@ -94,7 +96,7 @@ def write_markdown(results: list[peers.Result], out: Path, samples: int, elapsed
     bad = [r for r in results if not r.ok()]
     L = []
     L.append("# casadyn accuracy against Pinocchio, PyBullet and KDL\n")
-    L.append(f"Written by `scripts/validate.py` (the long validation outside CI; CI runs the same "
+    L.append(f"Written by `tests/oracles/validate.py` (the long validation outside CI; CI runs the same "
              f"checks on 20 samples in `tests/peers/`). {samples} samples per robot and "
              f"function (fixed seeds; the KDL tree mass matrix on {max(1, samples // 10)}), "
              f"{len(results)} comparisons, {elapsed:.0f} s.\n")
@@ -232,7 +234,7 @@ everything but forward dynamics, where M⁻¹ amplifies it: **Baxter's `forward_
 criterion) on 1000 samples**, while the residual ID(FD(τ)) − τ stays at 2.7e-11. The snap is
 the whole cause: applying the same snap to the Pinocchio model's joint and frame placements
 brings the difference to 1.5e-13 (4.2e-14 relative) on the same 1000 samples. Minimal
-reproduction: `.venv/bin/python` with `scripts` on the path,
+reproduction: `.venv/bin/python` with `tests` on the path, `from oracles import crosscheck`,
 `crosscheck.pinocchio_results(crosscheck.robot_by_name("baxter"), 1000,
 functions=["forward_dynamics"])`. Whether to keep the snap (it helps the symbolic
 expressions) or to snap only in the symbolic path is casadyn's call; this table reports it as

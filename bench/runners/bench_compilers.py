@@ -4,7 +4,7 @@ the compile's CPU time and peak memory (/usr/bin/time) and the compiled function
 call (the fastest of several batches in 3 processes; a small C harness calls it on random inputs).
 
   casadyn generate URDF --out DIR [--floating] --derivatives --no-compile
-  scripts/bench_compilers.py DIR --functions inverse_dynamics,mass_matrix \\
+  bench/runners/bench_compilers.py DIR --functions inverse_dynamics,mass_matrix \\
       --configs clang:-O1,clang:-O2,clang:-O3,cc:-O1 [--json FILE]
 
 Each function's C is the translation unit `casadyn generate` compiles it in (CasADi's

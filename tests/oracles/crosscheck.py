@@ -1,5 +1,5 @@
-"""The cross-check code shared by scripts/validate.py (the long validation) and the tests
-(tests/conftest.py puts scripts/ on sys.path; tests/peers/ are the CI versions of the checks):
+"""The cross-check code shared by tests/oracles/validate.py (the long validation) and the tests
+(imported as `from oracles import crosscheck`; tests/peers/ are the CI versions of the checks):
 where the robots and the built casadyn are, the shared random sampler, casadyn's command line
 from Python, the comparison, and the Pinocchio and PyBullet models of a robot (for Pinocchio
 also its analytical derivatives, q in the tangent space: PinocchioRobot.derivatives).
@@ -28,9 +28,9 @@ from pathlib import Path
 
 import numpy as np
 
-from robot_data import robot_data_dir
+from .robot_data import robot_data_dir
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 BUILD = Path(os.environ.get("CASADYN_BUILD_DIR", ROOT / "build"))
 CLI = Path(os.environ.get("CASADYN_BIN", BUILD / "casadyn"))
 ROBOT_DATA = robot_data_dir()
@@ -40,7 +40,8 @@ CHAINS = BUILD / "models" / "chains"
 TOL = 1e-9
 # PyBullet's inertia import (Jacobi diagonalisation stopped at 1e-6, see
 # test_pybullet_crosscheck.py): the robots whose file, as written, costs PyBullet more than
-# TOL in M and tau (found by scripts/validate.py, 1000 samples), and the bound asserted there.
+# TOL in M and tau (found by tests/oracles/validate.py, 1000 samples), and the bound asserted
+# there.
 PYBULLET_INERTIA_LIMITED = {"chain_9dof", "chain_35dof"}
 PYBULLET_LIMITED_TOL = 1e-7
 
@@ -164,15 +165,20 @@ def evaluate(path: Path, function: str, samples: list[dict], floating: bool = Fa
 
 
 # ----------------------------------------------------------------------------- samples
-# The shared sampler of the Python tests and validate.py: seeded explicitly, numpy's
-# Generator (PCG64), so the same seed gives the same samples everywhere.
+# The shared sampler of the Python tests, validate.py and the benchmark's Python runners: seeded
+# explicitly, numpy's Generator (PCG64), so the same seed gives the same samples everywhere.
 
-def random_q(model_info: dict, rng: np.random.Generator) -> np.ndarray:
+def random_q(model_info: dict, rng: np.random.Generator, n: int | None = None) -> np.ndarray:
     """A configuration in casadyn's layout: 1-DOF joints within their limits (an angle in
     [-pi, pi] or a displacement in [-0.5, 0.5] where there are none, or where the limits are
     more than 2 pi apart: that window, within the limits), planar joints (x, y) in [-1, 1] and
-    theta in [-pi, pi], floating joints a position in [-1, 1]^3 and a unit quaternion."""
-    q = np.zeros(model_info["nq"])
+    theta in [-pi, pi], floating joints a position in [-1, 1]^3 and a unit quaternion.
+
+    model_info: `casadyn info --json` of the model, or {"nq": robot.nq, "joints": robot.joints}
+    of a casadyn.Robot (the same joint entries). n: that many configurations, an (n, nq) array
+    (each joint's draws for all n at once); None: one, an (nq,) array."""
+    shape = () if n is None else (n,)
+    q = np.zeros(shape + (model_info["nq"],))
     for j in model_info["joints"]:
         i, t = j["idx_q"], j["type"]
         if t in ("revolute", "prismatic", "continuous"):
@@ -183,12 +189,14 @@ def random_q(model_info: dict, rng: np.random.Generator) -> np.ndarray:
             elif hi - lo > 2 * math.pi:
                 w_lo, w_hi = max(lo, default[0]), min(hi, default[1])
                 lo, hi = (w_lo, w_hi) if w_hi > w_lo else (lo, lo + 2 * math.pi)
-            q[i] = rng.uniform(lo, hi)
+            q[..., i] = rng.uniform(lo, hi, shape)
         elif t == "floating":
-            quat = rng.normal(size=4)
-            q[i:i + 7] = np.concatenate([rng.uniform(-1, 1, 3), quat / np.linalg.norm(quat)])
+            quat = rng.normal(size=shape + (4,))
+            q[..., i:i + 3] = rng.uniform(-1, 1, shape + (3,))
+            q[..., i + 3:i + 7] = quat / np.linalg.norm(quat, axis=-1, keepdims=True)
         elif t == "planar":
-            q[i:i + 3] = [*rng.uniform(-1, 1, 2), rng.uniform(-math.pi, math.pi)]
+            q[..., i:i + 2] = rng.uniform(-1, 1, shape + (2,))
+            q[..., i + 2] = rng.uniform(-math.pi, math.pi, shape)
         else:
             raise ValueError(f"joint {j['name']}: unknown type {t}")
     return q

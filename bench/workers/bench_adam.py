@@ -8,7 +8,7 @@ as casadyn's own functions). Prints the results as JSON on stdout.
 Runs in its own environment (.venv-adam, made by setup.sh: adam's urdfdom-py would replace
 urdf2casadi's urdf_parser_py in .venv), which has adam, casadi and Pinocchio's Python bindings:
 
-    .venv-adam/bin/python scripts/bench_adam.py URDF [--floating] --bench build/casadyn-bench
+    .venv-adam/bin/python bench/workers/bench_adam.py URDF [--floating] --bench build/casadyn-bench
         --work DIR [--samples N] [--repeats R] [--seed S] [--functions LIST]
         [--sizes-only | --save-only]
 
@@ -31,7 +31,7 @@ accelerations and no derivatives (a user would differentiate its SX with CasADi'
 A function whose values differ from Pinocchio's (5 random samples, 1e-8 (1 + |ref|)) is not
 timed: its error goes to "skipped"; where adam fails to build a robot at all, its exception
 does. With --sizes-only nothing is compiled or timed: n_nodes and n_instructions only; with
---save-only the checked functions are saved under --work and not timed (scripts/bench_callgrind.py
+--save-only the checked functions are saved under --work and not timed (bench/runners/bench_callgrind.py
 times them under callgrind).
 """
 import os
@@ -198,7 +198,7 @@ def main():
 
 
 def jacobian_function(ca, f):
-    """One dense Jacobian per (output, input), as scripts/compare_urdf2casadi.py builds them for
+    """One dense Jacobian per (output, input), as bench/runners/compare_urdf2casadi.py builds them for
     urdf2casadi: what a user differentiating adam's SX with CasADi gets (q's raw entries)."""
     xs = f.sx_in()
     ys = f.call(xs)

@@ -7,7 +7,7 @@ is spelled out: the Python version and the venv's place come from the interprete
     robot_data_dir()            the robots/ folder (a Path; it may not exist)
     robot_data("ur_description/urdf/ur5_robot.urdf")   a file in it
 
-As a script (for the shell scripts): `python scripts/robot_data.py [REL]` prints the folder
+As a script (for the shell scripts): `python tests/oracles/robot_data.py [REL]` prints the folder
 or the file.
 """
 from __future__ import annotations

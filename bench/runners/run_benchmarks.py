@@ -3,7 +3,7 @@
 robots, Panda, Talos (fixed and floating) and ANYmal (floating), and on the 1..60 DOF chains,
 and writes docs/benchmarks/ (README.md with the tables, PNG plots, results/*.json as measured).
 
-    .venv/bin/python scripts/run_benchmarks.py [--out docs/benchmarks] [--samples 1000]
+    .venv/bin/python bench/runners/run_benchmarks.py [--out docs/benchmarks] [--samples 1000]
         [--repeats 20] [--only robots|sweep] [--render-only] [--quick]
 
 --render-only rebuilds README.md and the plots from the JSON files already in results/.
@@ -19,9 +19,10 @@ import time
 
 import numpy as np
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from robot_data import robot_data_dir  # noqa: E402  (example-robot-data of this Python)
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+# tests/ for the package `oracles` (tests/oracles/robot_data.py: example-robot-data's paths)
+sys.path.insert(0, os.path.join(ROOT, "tests"))
+from oracles.robot_data import robot_data_dir  # noqa: E402  (example-robot-data of this Python)
 
 ROBOT_DATA = str(robot_data_dir())
 BENCH = os.path.join(ROOT, "build", "casadyn-bench")
@@ -424,13 +425,13 @@ def render(out, command):
               "`.casadi`, compiled by `casadyn-bench --time-casadi` with casadyn's generate flags "
               "(same optimisation levels by instruction count) and called like ours. Serial chains, "
               "fixed base. Derivatives: one dense `jacobian` per input.")
-    md.append("- `adam-compiled` (worker `scripts/bench_adam.py` in `.venv-adam`): adam's CasADi "
+    md.append("- `adam-compiled` (worker `bench/workers/bench_adam.py` in `.venv-adam`): adam's CasADi "
               "functions (BODY_FIXED representation, Pinocchio's free-flyer convention) wrapped to "
               "casadyn's inputs (H built from q's quaternion), checked against Pinocchio, compiled "
               "and called like urdf2casadi's: M, C v, g, ABA (floating base only), CoM (floating "
               "base only). Where adam fails on a robot, the error is in `skipped`. Instruction "
               "counts and sizes: [peers.md](peers.md).")
-    md.append("- `pinocchio-casadi` (worker `scripts/bench_pinocchio_casadi.py` with "
+    md.append("- `pinocchio-casadi` (worker `bench/workers/bench_pinocchio_casadi.py` with "
               "`build/casadyn-bench-pinocchio-casadi`): Pinocchio's own `rnea`, `aba`, `crba`, "
               "`computeRNEADerivatives`, `computeABADerivatives` instantiated on `casadi::SX` "
               "(Pinocchio's free flyer: casadyn's q and v), CSE on, checked against Pinocchio's "
@@ -483,7 +484,7 @@ def render(out, command):
     md.append(derivative_section(docs) + "\n")
     if data:
         md.append("## Scaling over 1..60 DOF chains (Fig. 2)\n")
-        md.append("`build/models/chains/chain_<N>dof.urdf` (scripts/generate_chains.py: mixed "
+        md.append("`build/models/chains/chain_<N>dof.urdf` (tools/generate_chains.py: mixed "
                   "axes). casadyn compiled at every N, every library at N ∈ {%s}. Least-squares "
                   "line t = intercept + slope · N over the measured points:\n" %
                   ", ".join(map(str, KEY_N)))
@@ -527,7 +528,7 @@ def main():
         args.samples, args.repeats, args.max_seconds = 50, 3, 0.5
     results = os.path.join(args.out, "results")
     os.makedirs(results, exist_ok=True)
-    command = "scripts/run_benchmarks.py"
+    command = "bench/runners/run_benchmarks.py"
     if not args.render_only:
         wanted = [t for t in args.robots.split(",") if t]
         if args.only in (None, "robots"):

@@ -11,12 +11,13 @@
 
 Each figure is the best of --repeat runs, in samples per second.
 
-    .venv/bin/python scripts/bench_python.py [--urdf models/paper/ur5_mod.urdf] [--n 20000]
+    .venv/bin/python bench/runners/bench_python.py [--urdf models/paper/ur5_mod.urdf] [--n 20000]
 """
 from __future__ import annotations
 
 import argparse
 import os
+import sys
 import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -27,7 +28,11 @@ import numpy as np
 
 import casadyn
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
+# tests/ for the package `oracles`: q from the tests' shared sampler (crosscheck.random_q)
+sys.path.insert(0, str(ROOT / "tests"))
+from oracles import crosscheck  # noqa: E402
+
 FUNCTIONS = ["inverse_dynamics", "forward_dynamics", "mass_matrix"]
 
 
@@ -52,10 +57,7 @@ def main() -> None:
     robot = casadyn.Robot(args.urdf, floating_base=args.floating)
     n = args.n
     rng = np.random.default_rng(1)
-    q = rng.uniform(-1, 1, (n, robot.nq))
-    if robot.floating_base:  # a unit quaternion
-        quat = rng.normal(size=(n, 4))
-        q[:, 3:7] = quat / np.linalg.norm(quat, axis=1, keepdims=True)
+    q = crosscheck.random_q({"nq": robot.nq, "joints": robot.joints}, rng, n)
     v, x = rng.uniform(-1, 1, (2, n, robot.nv))
     inputs = {"inverse_dynamics": (q, v, x), "forward_dynamics": (q, v, x), "mass_matrix": (q,)}
     out = args.out or tempfile.mkdtemp(prefix="casadyn-bench-python-")

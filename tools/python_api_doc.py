@@ -4,7 +4,7 @@ installed `casadyn` and `casadyn.dask` (inspect: signatures and docstrings, in s
 Rerun after changing a docstring and commit the output; tests/python/test_api_doc.py checks it
 is up to date.
 
-    .venv/bin/python scripts/python_api_doc.py [--check] [--out docs/python_api.md]
+    .venv/bin/python tools/python_api_doc.py [--check] [--out docs/python_api.md]
 """
 from __future__ import annotations
 
@@ -48,7 +48,7 @@ def signature(name: str, value, owner: str = "Robot") -> str:
 
 def render() -> str:
     lines = ["# casadyn Python API", "",
-             "Generated from the docstrings by `scripts/python_api_doc.py`; do not edit by hand.",
+             "Generated from the docstrings by `tools/python_api_doc.py`; do not edit by hand.",
              f"casadyn {casadyn.__version__}, built against CasADi {casadyn.casadi_version}.",
              "", "## Module `casadyn`", "", "```text", doc(casadyn), "```", "",
              "## Exceptions", ""]
@@ -83,7 +83,7 @@ def main() -> int:
     out = Path(args.out)
     if args.check:
         if not out.exists() or out.read_text() != text:
-            print(f"{out} is out of date: run scripts/python_api_doc.py", file=sys.stderr)
+            print(f"{out} is out of date: run tools/python_api_doc.py", file=sys.stderr)
             return 1
         return 0
     out.write_text(text)

@@ -1,4 +1,4 @@
-"""Shared by casadyn-bench's Python workers (scripts/bench_pybullet.py, bench_urdf2casadi.py,
+"""Shared by casadyn-bench's Python workers (bench/workers/bench_pybullet.py, bench_urdf2casadi.py,
 bench_adam.py, bench_pinocchio_casadi.py): their arguments (the worker arguments of
 casadyn-bench-pinocchio), the timing loop of bench/timing.hpp, the JSON they print on stdout,
 and the compile-and-time call of casadyn-bench --time-casadi."""

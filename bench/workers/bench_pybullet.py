@@ -4,7 +4,7 @@ through Python, as the paper did, beside casadyn's compiled functions called thr
 (casadi.external on the lib<robot>.so of casadyn-bench's cache), so that the Python call cost
 is on both sides. Prints the results as JSON on stdout (bench/timing.hpp's worker format).
 
-    .venv/bin/python scripts/bench_pybullet.py URDF --casadyn-lib build/bench-cache/ur5/libur5.so
+    .venv/bin/python bench/workers/bench_pybullet.py URDF --casadyn-lib build/bench-cache/ur5/libur5.so
         [--samples N] [--repeats R] [--seed S] [--functions LIST]
 
 Fixed base only (calculateInverseDynamics of a floating body uses its own base convention);

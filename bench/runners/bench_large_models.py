@@ -3,16 +3,16 @@
 grows with the robot, over serial chains of 1..60 DOF and Talos floating.
 
 For each robot and function: n_nodes and n_instructions (manifest), instructions executed per
-call (callgrind, as scripts/bench_callgrind.py: two runs, 1 and 1 + K passes, the difference per
+call (callgrind, as bench/runners/bench_callgrind.py: two runs, 1 and 1 + K passes, the difference per
 call), Pinocchio's instructions per call beside it, and with --cache-sim the simulated L1
 instruction-cache misses per call (callgrind --cache-sim=yes: a load-independent view of
 whether the code still fits the instruction cache). Wall time per call: casadyn-bench's median,
 noisy on a shared machine unless --realtime (SCHED_FIFO on one CPU, as root), which keeps it
 within a few per cent at a load average of 13; --retime JSON re-times an earlier run that way.
 
-    .venv/bin/python scripts/bench_large_models.py --out DIR [--dofs 1,6,12,...] [--talos]
+    .venv/bin/python bench/runners/bench_large_models.py --out DIR [--dofs 1,6,12,...] [--talos]
         [--functions inverse_dynamics,forward_dynamics,coriolis] [--cache-sim] [--realtime] [--label NAME]
-    .venv/bin/python scripts/bench_large_models.py --out DIR --talos --retime JSON --realtime
+    .venv/bin/python bench/runners/bench_large_models.py --out DIR --talos --retime JSON --realtime
 
 Writes DIR/large_models.json and prints a markdown table. CPU-heavy: run alone, not in CI.
 """
@@ -24,10 +24,10 @@ import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import robot_data  # noqa: E402
-
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+# tests/ for the package `oracles` (tests/oracles/robot_data.py: example-robot-data's paths)
+sys.path.insert(0, os.path.join(ROOT, "tests"))
+from oracles import robot_data  # noqa: E402
 BUILD = os.path.join(ROOT, "build")
 PYTHON = os.path.join(ROOT, ".venv", "bin", "python")
 
@@ -97,7 +97,7 @@ def robots(args):
     chains = os.path.join(args.out, "chains")
     dofs = [int(x) for x in args.dofs.split(",") if x]
     if dofs:
-        subprocess.run([PYTHON, os.path.join(ROOT, "scripts", "generate_chains.py"), "--out",
+        subprocess.run([PYTHON, os.path.join(ROOT, "tools", "generate_chains.py"), "--out",
                         chains, "--max", str(max(dofs))], check=True)
     out = [("chain %d DOF" % n, os.path.join(chains, "chain_%ddof.urdf" % n), [], n) for n in dofs]
     if args.talos:

@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Instructions per call (valgrind --tool=callgrind), stable where wall time is noisy: casadyn
 compiled (casadyn-bench) beside Pinocchio (casadyn-bench-pinocchio) on one robot, and with
---adam adam's functions (scripts/bench_adam.py in .venv-adam, compiled by casadyn-bench
+--adam adam's functions (bench/workers/bench_adam.py in .venv-adam, compiled by casadyn-bench
 --time-casadi with casadyn's flags); --peers pinocchio-casadi adds Pinocchio's algorithms on
-casadi::SX (scripts/bench_pinocchio_casadi.py), compiled likewise; --peers pinocchio-cppadcg,
+casadi::SX (bench/workers/bench_pinocchio_casadi.py), compiled likewise; --peers pinocchio-cppadcg,
 pinocchio-cppadcg-ofast Pinocchio's CppADCodeGen code (build/casadyn-bench-pinocchio-cppadcg),
 compiled with casadyn's flags for the same function (casadyn-bench's manifest) or with -Ofast,
 generated once outside valgrind and loaded with --reuse under it.
@@ -13,7 +13,7 @@ the difference of the two totals over K * samples calls is the per-call count (s
 parsing and sampling cancel out). per_call_by_function splits that count by function
 (callgrind_annotate's own counts; bench/mujoco/bench_mujoco.py).
 
-    .venv/bin/python scripts/bench_callgrind.py URDF [--floating] [--functions LIST]
+    .venv/bin/python bench/runners/bench_callgrind.py URDF [--floating] [--functions LIST]
         [--generated LIST] [--samples 20] [--extra 5] [--markdown] [--adam] [--peers LIST]
         [--numeric] [--per-instruction] [--json FILE [--resume]] [--peer-timeout S] [--march ARCH]
 
@@ -40,7 +40,7 @@ import subprocess
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 BUILD = os.path.join(ROOT, "build")
 DEFAULT = ("inverse_dynamics,forward_dynamics,mass_matrix,gravity,coriolis,"
            "inverse_dynamics_derivatives,forward_dynamics_derivatives")
@@ -268,7 +268,7 @@ def saved_casadi_per_call(args, function, fl, python, script, library, sizes_key
     script's check), "note": why, "n_nodes": the peer's, "generate_s": wall time of the script}."""
     with tempfile.TemporaryDirectory(prefix=library + "-callgrind-") as work:
         t0 = time.time()
-        r = run_limited([python, os.path.join(ROOT, "scripts", script), args.urdf,
+        r = run_limited([python, os.path.join(ROOT, "bench", "workers", script), args.urdf,
                          "--save-only", "--work", work, "--functions", function] + fl,
                         args.peer_timeout)
         out = {"generate_s": time.time() - t0, "instructions": None, "n_nodes": None}
@@ -293,7 +293,7 @@ def saved_casadi_per_call(args, function, fl, python, script, library, sizes_key
 
 
 def adam_per_call(args, function, fl):
-    """adam's compiled function per call (scripts/bench_adam.py in .venv-adam)."""
+    """adam's compiled function per call (bench/workers/bench_adam.py in .venv-adam)."""
     return saved_casadi_per_call(args, function, fl,
                                  os.path.join(ROOT, ".venv-adam", "bin", "python"),
                                  "bench_adam.py", "adam-compiled", "adam_sizes")

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """Expression sizes of casadyn beside the CasADi peers that run here (adam, through
-scripts/bench_adam.py in .venv-adam; with --peer pinocchio-casadi Pinocchio's algorithms on
-casadi::SX, through scripts/bench_pinocchio_casadi.py): n_nodes of each function both offer, as
+bench/workers/bench_adam.py in .venv-adam; with --peer pinocchio-casadi Pinocchio's algorithms on
+casadi::SX, through bench/workers/bench_pinocchio_casadi.py): n_nodes of each function both offer, as
 a markdown table, one robot per row group. Nothing is compiled or timed.
 
-    .venv/bin/python scripts/peer_sizes.py [--robots TAG,...] [--peer adam|pinocchio-casadi]
+    .venv/bin/python bench/runners/peer_sizes.py [--robots TAG,...] [--peer adam|pinocchio-casadi]
 
 Robots are example-robot-data's, by tag (floating ones with a free flyer).
 """
@@ -15,9 +15,10 @@ import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from robot_data import robot_data  # noqa: E402
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+# tests/ for the package `oracles` (tests/oracles/robot_data.py: example-robot-data's paths)
+sys.path.insert(0, os.path.join(ROOT, "tests"))
+from oracles.robot_data import robot_data  # noqa: E402
 
 FUNCTIONS = ["mass_matrix", "coriolis", "gravity", "forward_dynamics", "center_of_mass"]
 PINOCCHIO_CASADI_FUNCTIONS = ["inverse_dynamics", "forward_dynamics", "mass_matrix",
@@ -45,7 +46,7 @@ def casadyn_sizes(urdf, floating, functions):
 
 def adam_sizes(urdf, floating):
     python = os.path.join(ROOT, ".venv-adam", "bin", "python")
-    r = subprocess.run([python, os.path.join(ROOT, "scripts", "bench_adam.py"), urdf, "--sizes-only"]
+    r = subprocess.run([python, os.path.join(ROOT, "bench", "workers", "bench_adam.py"), urdf, "--sizes-only"]
                        + (["--floating"] if floating else []), capture_output=True, text=True)
     doc = json.loads(r.stdout[r.stdout.index("{"):])
     return doc["versions"].get("adam_sizes", {}), doc.get("skipped")
@@ -53,7 +54,7 @@ def adam_sizes(urdf, floating):
 
 def pinocchio_casadi_sizes(urdf, floating):
     with tempfile.TemporaryDirectory() as work:
-        r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "bench_pinocchio_casadi.py"),
+        r = subprocess.run([sys.executable, os.path.join(ROOT, "bench", "workers", "bench_pinocchio_casadi.py"),
                             urdf, "--sizes-only", "--work", work] + (["--floating"] if floating else []),
                            capture_output=True, text=True)
     doc = json.loads(r.stdout[r.stdout.index("{"):])

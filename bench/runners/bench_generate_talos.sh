@@ -3,11 +3,11 @@
 # derivative: `casadyn generate` wall time, the peak RSS of its largest process
 # (/usr/bin/time -v) and the peak of the summed RSS of its whole process tree (casadyn and the
 # compilers it runs at once), sampled every 0.2 s. The budget (issue 3): 3 minutes, 6 GB, 2 cores.
-# Usage: scripts/bench_generate_talos.sh [OUT_DIR [GENERATE_OPTION...]]   (e.g. --cflags "-O2";
+# Usage: bench/runners/bench_generate_talos.sh [OUT_DIR [GENERATE_OPTION...]]   (e.g. --cflags "-O2";
 # the results go in docs/generate.md)
 set -euo pipefail
-root="$(cd "$(dirname "$0")/.." && pwd)"
-urdf="${TALOS_URDF:-$("$root/.venv/bin/python" "$root/scripts/robot_data.py" talos_data/robots/talos_reduced.urdf)}"
+root="$(cd "$(dirname "$0")/../.." && pwd)"
+urdf="${TALOS_URDF:-$("$root/.venv/bin/python" "$root/tests/oracles/robot_data.py" talos_data/robots/talos_reduced.urdf)}"
 out="${1:-$(mktemp -d /tmp/casadyn-talos-XXXXXX)}"
 shift || true
 rm -rf "$out"

@@ -4,7 +4,7 @@ measuring the parts against the whole under a C compiler (issue 11: GCC's -O2 pa
 superlinear in the size of one function body).
 
   casadyn generate URDF --out DIR --floating --derivatives --no-compile --functions ...
-  scripts/split_function.py DIR/inverse_dynamics_derivatives.casadi --parts 1,2,4,8 \\
+  bench/runners/split_function.py DIR/inverse_dynamics_derivatives.casadi --parts 1,2,4,8 \\
       --configs cc:-O1,cc:-O2 [--callgrind] [--json FILE]
 
 The split: the function's algorithm (instruction_id/input/output/constant) cut into K runs of

@@ -4,12 +4,12 @@ chain, saved as .casadi under --work and compiled and timed by `casadyn-bench --
 (casadyn's code generator flags, the same dlopen call as casadyn's own functions): the fair
 comparison of expression quality. Prints the results as JSON on stdout.
 
-    .venv/bin/python scripts/bench_urdf2casadi.py URDF --bench build/casadyn-bench --work DIR
+    .venv/bin/python bench/workers/bench_urdf2casadi.py URDF --bench build/casadyn-bench --work DIR
         [--samples N] [--repeats R] [--seed S] [--functions LIST]
 
 Names are casadyn's: gravity, coriolis, inverse_dynamics, mass_matrix, forward_dynamics_crba,
 forward_dynamics (ABA), and <name>_derivatives (one dense Jacobian per input, as
-scripts/compare_urdf2casadi.py builds them). urdf2casadi's functions are used as it gives
+bench/runners/compare_urdf2casadi.py builds them). urdf2casadi's functions are used as it gives
 them (no CSE added).
 """
 import json
@@ -19,7 +19,11 @@ import subprocess
 import sys
 from importlib.metadata import version
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+# bench/runners/ for compare_urdf2casadi.py: its urdf2casadi functions and dense Jacobians, the
+# same as the expression-size table's
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "runners"))
 import bench_common as bc  # noqa: E402
 
 

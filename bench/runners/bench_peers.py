@@ -4,11 +4,11 @@ beside Pinocchio's numeric library, Pinocchio on casadi::SX (pinocchio-casadi), 
 CppADCodeGen code at casadyn's flags and at -Ofast, and adam where it runs, on UR5, Panda,
 ANYmal floating, Talos floating and the 6..60 DOF chains, with the n_nodes of the CasADi peers.
 
-    .venv/bin/python scripts/bench_peers.py --run [--robots TAG,...] [--peer-timeout 1500]
+    .venv/bin/python bench/runners/bench_peers.py --run [--robots TAG,...] [--peer-timeout 1500]
         [--peers LIST] [--functions LIST] [--remeasure-casadyn LIST]
-    .venv/bin/python scripts/bench_peers.py --render
+    .venv/bin/python bench/runners/bench_peers.py --render
 
---run calls scripts/bench_callgrind.py once per robot (--json results/peers/<tag>.json
+--run calls bench/runners/bench_callgrind.py once per robot (--json results/peers/<tag>.json
 --resume: a robot cut short is resumed where it stopped, and a pass with other --peers adds
 their cells; its log beside it, <tag>.log).
 --render reads results/peers/*.json and writes results/peers/tables.md (the tables, the
@@ -23,9 +23,10 @@ import subprocess
 import sys
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from robot_data import robot_data  # noqa: E402
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+# tests/ for the package `oracles` (tests/oracles/robot_data.py: example-robot-data's paths)
+sys.path.insert(0, os.path.join(ROOT, "tests"))
+from oracles.robot_data import robot_data  # noqa: E402
 
 DOCS = os.path.join(ROOT, "docs", "benchmarks")
 RESULTS = os.path.join(DOCS, "results", "peers")
@@ -61,7 +62,7 @@ def run(args):
         if wanted and tag not in wanted:
             continue
         out = os.path.join(RESULTS, tag + ".json")
-        cmd = [sys.executable, os.path.join(ROOT, "scripts", "bench_callgrind.py"), urdf(),
+        cmd = [sys.executable, os.path.join(ROOT, "bench", "runners", "bench_callgrind.py"), urdf(),
                "--functions", args.functions, "--generated", ",".join(FUNCTIONS),
                "--samples", str(args.samples), "--extra", str(args.extra),
                "--peers", ",".join(p for p in args.peers.split(",") if p != "adam"),
@@ -130,7 +131,7 @@ def fastest_peer(row):
 def render(args):
     docs = load()
     label = {t: l for t, l, _, _ in ROBOTS}
-    md = ["<!-- written by scripts/bench_peers.py --render from results/peers/*.json -->", ""]
+    md = ["<!-- written by bench/runners/bench_peers.py --render from results/peers/*.json -->", ""]
     notes = []
     for tag, doc in docs.items():
         rows = rows_of(doc)

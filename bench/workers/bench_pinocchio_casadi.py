@@ -6,7 +6,7 @@ bindings in .venv), then compiled and timed by `casadyn-bench --time-casadi` wit
 generator flags and the same dlopen call as casadyn's own functions. Prints the results as JSON
 on stdout.
 
-    .venv/bin/python scripts/bench_pinocchio_casadi.py URDF [--floating]
+    .venv/bin/python bench/workers/bench_pinocchio_casadi.py URDF [--floating]
         --bench build/casadyn-bench --work DIR [--samples N] [--repeats R] [--seed S]
         [--functions LIST] [--sizes-only | --save-only]
 
@@ -24,7 +24,7 @@ analytical derivatives. Every function is built with CSE (casadi::Function's "cs
 A function whose values differ from Pinocchio's (5 random samples, 1e-8 (1 + |ref|)) is not
 timed: its error goes to "skipped". With --sizes-only nothing is compiled or timed (n_nodes and
 n_instructions only); with --save-only the checked functions stay under --work, untimed
-(scripts/bench_callgrind.py times them under callgrind).
+(bench/runners/bench_callgrind.py times them under callgrind).
 """
 import json
 import os
@@ -37,7 +37,7 @@ import bench_common as bc  # noqa: E402
 
 LIBRARY = "pinocchio-casadi"
 TOLERANCE = 1e-8
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 FUNCTIONS = ["inverse_dynamics", "forward_dynamics", "mass_matrix",
              "inverse_dynamics_derivatives", "forward_dynamics_derivatives"]
 
