@@ -12,4 +12,9 @@ namespace casadyn::detail {
 // at every configuration), each as "joint 'NAME': why".
 std::vector<std::string> singular_joints(const Model& model);
 
+// A model warning at `line` of `file`: thrown as urdf::ParseError where strict, else kept in
+// model.warnings.
+void warn(Model& model, bool strict, const std::string& file, int line, std::string element,
+          std::string message);
+
 }  // namespace casadyn::detail

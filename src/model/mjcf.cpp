@@ -261,13 +261,7 @@ class MjcfModelBuilder {
   }
 
   void warn(int line, std::string element, std::string message) {
-    urdf::Diagnostic d;
-    d.file = d_.file;
-    d.line = line;
-    d.element = std::move(element);
-    d.message = std::move(message);
-    if (options_.strict) throw urdf::ParseError(d);
-    model_.warnings.push_back(std::move(d));
+    detail::warn(model_, options_.strict, d_.file, line, std::move(element), std::move(message));
   }
 
   void add_sites() {

@@ -134,6 +134,17 @@ std::string singular_reason(const Body& b, const Inertia<double>& Yc, bool leaf)
 
 }  // namespace
 
+void warn(Model& model, bool strict, const std::string& file, int line, std::string element,
+          std::string message) {
+  urdf::Diagnostic d;
+  d.file = file;
+  d.line = line;
+  d.element = std::move(element);
+  d.message = std::move(message);
+  if (strict) throw urdf::ParseError(d);
+  model.warnings.push_back(std::move(d));
+}
+
 std::vector<std::string> singular_joints(const Model& model) {
   const int nb = model.nb();
   // Composite rigid inertia of each subtree at q = 0, expressed in its body frame.
@@ -318,13 +329,8 @@ class ModelBuilder {
   }
 
   void warn_at(int line, std::string element, std::string message) {
-    urdf::Diagnostic d;
-    d.file = robot_.file;
-    d.line = line;
-    d.element = std::move(element);
-    d.message = std::move(message);
-    if (options_.strict) throw urdf::ParseError(d);
-    model_.warnings.push_back(std::move(d));
+    detail::warn(model_, options_.strict, robot_.file, line, std::move(element),
+                 std::move(message));
   }
 
   const urdf::Robot& robot_;
