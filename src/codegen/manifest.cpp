@@ -142,7 +142,7 @@ Json model_manifest(const Model& model, const ParameterOptions& parameters) {
                         {"parent", body.parent},
                         {"joint", body.joints.empty() ? Json(nullptr) : Json(body.joints.front())},
                         {"joints", body.joints},
-                        {"mass", body.mass}});
+                        {"mass", body.inertia.mass}});
     for (const JointModel& joint : model.public_joints) joints_in_q_order.push_back(&joint);
   }
   std::stable_sort(joints_in_q_order.begin(), joints_in_q_order.end(),

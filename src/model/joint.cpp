@@ -30,7 +30,6 @@ JointModel make_joint(const urdf::Joint& joint, int idx_q, int idx_v) {
   JointModel jm = make_joint(kind_of(joint.type), {joint.axis[0], joint.axis[1], joint.axis[2]},
                              {0.0, 0.0, 0.0}, idx_q, idx_v);
   jm.name = joint.name;
-  jm.urdf_type = joint.type;
   jm.type = urdf::to_string(joint.type);
   jm.limit = joint.limit;
   jm.damping = joint.damping;

@@ -8,6 +8,7 @@
 // velocity), which is MuJoCo's qvel. A MuJoCo body without joints moves with its parent.
 // Model::public_bodies keeps MuJoCo's bodies for the interface.
 #include <cmath>
+#include <filesystem>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -31,13 +32,6 @@ Transform<double> placement(const mjcf::Vec3& pos, const mjcf::Quat& quat) {
   return X;
 }
 
-std::string stem_of(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  const std::size_t dot = name.rfind('.');
-  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
-}
-
 }  // namespace
 
 class MjcfModelBuilder {
@@ -50,7 +44,7 @@ class MjcfModelBuilder {
       throw ModelOptionError(
           "--floating does not apply to MJCF: the file says which bodies are free (<freejoint>)");
     if (options_.mimic) throw ModelOptionError("--mimic does not apply to MJCF (no mimic joints)");
-    model_.name = d_.name.empty() ? stem_of(d_.file) : d_.name;
+    model_.name = d_.name.empty() ? std::filesystem::path(d_.file).stem().string() : d_.name;
     model_.urdf_file = d_.file;
     model_.format = "mjcf";
     for (const std::string& f : d_.files)
@@ -82,7 +76,6 @@ class MjcfModelBuilder {
     PublicBody pub;
     pub.name = body_names_[std::size_t(i)];
     pub.parent = b.parent;
-    pub.mass = b.mass;
     // where the MuJoCo body's frame sits at qpos0: in the algorithms' body its parent moves with
     const int parent_body = b.parent < 0 ? -1 : model_.public_bodies[std::size_t(b.parent)].body;
     const Transform<double> X_parent_public =
@@ -176,10 +169,6 @@ class MjcfModelBuilder {
     }
     joint.name = j.name.empty() ? "joint" + std::to_string(id) : j.name;
     joint.type = mjcf::to_string(j.type);
-    joint.urdf_type = j.type == mjcf::JointType::slide                 ? urdf::JointType::prismatic
-                      : j.type == mjcf::JointType::free                ? urdf::JointType::floating
-                      : j.type == mjcf::JointType::hinge && !j.limited ? urdf::JointType::continuous
-                                                                       : urdf::JointType::revolute;
     copy_parameters_from(j, joint);
     return joint;
   }
@@ -188,7 +177,6 @@ class MjcfModelBuilder {
     joint.damping = j.damping;
     joint.armature = j.armature;
     joint.stiffness = j.stiffness;
-    joint.springref = j.springref;
     joint.friction = j.frictionloss;
     if (j.limited && (j.type == mjcf::JointType::hinge || j.type == mjcf::JointType::slide)) {
       joint.limit.lower = j.range[0];
@@ -197,9 +185,9 @@ class MjcfModelBuilder {
   }
 
   static void copy_parameters(const JointModel& from, JointModel& to) {
-    to.name = from.name, to.type = from.type, to.urdf_type = from.urdf_type;
+    to.name = from.name, to.type = from.type;
     to.damping = from.damping, to.armature = from.armature, to.friction = from.friction;
-    to.stiffness = from.stiffness, to.springref = from.springref;
+    to.stiffness = from.stiffness;
   }
 
   // MuJoCo's joint as the interface lists it: a free joint is one joint of 7 q and 6 v.

@@ -74,6 +74,14 @@ int Model::body_of_joint(const std::string& joint_name) const {
   return -1;
 }
 
+std::vector<double> Model::dof_armature() const {
+  std::vector<double> armature(std::size_t(nv), 0.0);
+  for (const Body& body : bodies)
+    for (int k = 0; k < body.joint.nv; ++k)
+      armature[std::size_t(body.joint.idx_v + k)] = body.joint.armature;
+  return armature;
+}
+
 bool Model::additive() const {
   for (const Body& body : bodies)
     if (body.joint.kind != JointKind::revolute && body.joint.kind != JointKind::prismatic)

@@ -155,10 +155,10 @@ SymbolicDynamics::Expressions SymbolicDynamics::forward_dynamics_derivatives_by_
   d.in_names = fd.in_names, d.in = fd.in;
   add_parameters(f, d, data);
   const std::vector<SX> qe = elements(q), ve = elements(v), ae = elements(a);
-  std::vector<SX> fe, f_bodies;
+  std::vector<SX> fe;
   if (fext) fe = elements(fd.in[3]);
-  const SX id = SX::vertcat(rnea(
-      m, data, qe, ve, ae, fext ? body_wrenches_of_public_wrenches(m, fe, f_bodies) : nullptr));
+  const SX id = SX::vertcat(
+      rnea(m, data, qe, ve, ae, fext ? body_wrenches_of_public_wrenches(m, data, fe) : nullptr));
   crba(m, data, qe);
   ltdl_factor(m, data);
   auto solve = [&](const SX& B, double sign) {  // sign * M^-1 B, column by column

@@ -26,10 +26,11 @@ struct ParameterOptions {
 // The v indices of the dofs of friction parameters: every revolute, continuous or prismatic
 // joint's, in q order (floating and planar joints have none).
 std::vector<int> friction_dofs(const Model& model);
-// The length of pi: 10 nb + 10 payloads + 3 friction dofs.
+// The length of pi: 10 nb (nb the interface's bodies) + 10 payloads + 3 friction dofs.
 int parameter_count(const Model& model, const ParameterOptions& options);
-// The URDF's values of that pi: the bodies' (inertial_parameters(model)), 0 for payloads, and
-// fv = <dynamics damping>, fc = <dynamics friction>, Ia = 0 (URDF has no armature).
+// The model's values of that pi: the bodies' (inertial_parameters(model)), 0 for payloads, and
+// fv = damping, fc = friction (URDF's <dynamics>; MJCF's damping, frictionloss), Ia = the
+// joint's armature (MJCF's; 0 for URDF).
 std::vector<double> identified_parameters(const Model& model, const ParameterOptions& options);
 // Throws ModelError where a payload's frame is fixed to the world (no effect on any torque).
 void check_payloads(const Model& model, const std::vector<int>& frames);

@@ -25,10 +25,12 @@ struct Data {
   // the dofs with i on their path all lie in [i, subtree_end(i)): lambda(i) < i)
   std::vector<int> path_first, subtree_end;
   Motion<Scalar> a_gravity;  // the world's fictitious acceleration, -g
-  // Joint parameters per v index (algorithms/identification.hxx; empty: none): armature Ia,
-  // added to M's diagonal (crba) and ABA's D, and viscous fv and Coulomb fc friction, which
-  // the catalogue's evaluation adds to inverse dynamics (and takes from forward dynamics' tau)
+  // Joint parameters per v index (empty: none): armature Ia, the model's (MJCF) or pi's
+  // (algorithms/identification.hxx), added to M's diagonal (crba), ABA's D, ID's Ia a (rnea)
+  // and the kinetic energy; viscous fv and Coulomb fc friction, which the catalogue's
+  // evaluation adds to inverse dynamics (and takes from forward dynamics' tau)
   std::vector<Scalar> armature, viscous, coulomb;
+  std::vector<Scalar> q_spring;  // Model::q_spring (passive_forces' springs rest there)
 
   // Kinematics, written by every algorithm that walks the tree
   std::vector<Transform<Scalar>> X_parent_body;  // ^{lambda(i)}X_i: body i in its parent (liMi)
@@ -80,6 +82,8 @@ struct Data {
   std::vector<Scalar> Ag;           // centroidal_momentum_matrix: 6 x nv
   std::vector<Scalar> dAg;          // centroidal_momentum_matrix_dot: 6 x nv
   std::vector<Scalar> f_ext_of_frames;  // body_wrenches_of_frame_wrenches: 6 x nb, as f_ext
+  // body_wrenches_of_public_wrenches (MJCF): f_ext on the algorithms' bodies, 6 x nb
+  std::vector<Scalar> f_ext_of_public;
   // Contacts (contact.hxx): the contact rows J (m x nv) and drift J-dot v (m), Y = M^-1 J^T
   // (nv x m), the L D L^T factor of G = J Y (m x m), the contact forces or impulses (m), and
   // impulse_dynamics' velocity after the impact (nv)

@@ -36,11 +36,10 @@ Data<Scalar>::Data(const Model& model) {
     X_body_frame.push_back(Transform<Scalar>::cast(frame.X_body_frame));
   a_gravity.lin = Scalar(-1.0) * Vec3<Scalar>::cast(model.gravity);
   // the model's own armature (MJCF's; URDF has none): always on, as in MuJoCo
-  for (const Body& body : model.bodies)
-    for (int k = 0; k < body.joint.nv && body.joint.armature != 0.0; ++k) {
-      armature.resize(std::size_t(nv), Scalar(0.0));
-      armature[std::size_t(body.joint.idx_v + k)] = Scalar(body.joint.armature);
-    }
+  const std::vector<double> Ia = model.dof_armature();
+  if (std::any_of(Ia.begin(), Ia.end(), [](double x) { return x != 0.0; }))
+    for (const double x : Ia) armature.push_back(Scalar(x));
+  for (const double x : model.q_spring) q_spring.push_back(Scalar(x));
 
   X_parent_body.resize(nb), X_world_body.resize(nb);
   v.resize(nb), a.resize(nb), f.resize(nb);

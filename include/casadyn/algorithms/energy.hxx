@@ -8,7 +8,7 @@
 
 namespace casadyn {
 
-// T = 1/2 sum_i v_i . I_i v_i
+// T = 1/2 sum_i v_i . I_i v_i + 1/2 Ia v^2 (the armature's, as M + Ia)
 template <class Scalar>
 Scalar kinetic_energy(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
                       const Vector<Scalar>& v) {
@@ -23,6 +23,8 @@ Scalar kinetic_energy(const Model& model, Data<Scalar>& data, const Vector<Scala
     data.v[i] = parent < 0 ? vJ : X.act_inv(data.v[parent]) + vJ;
     twice_T = twice_T + dot(data.v[i], data.I[i] * data.v[i]);
   }
+  for (std::size_t k = 0; k < data.armature.size(); ++k)
+    twice_T = twice_T + data.armature[k] * v[k] * v[k];
   return Scalar(0.5) * twice_T;
 }
 

@@ -153,11 +153,13 @@ const Vector<Scalar>& body_wrenches_of_frame_wrenches(const Model& model, Data<S
 // f_ext as the interface gives it (6 x Model::n_public_bodies(), column b the wrench on public
 // body b in its frame about its origin) on the algorithms' bodies (6 x nb): the same vector
 // where the bodies are the interface's (URDF), else each public body's wrench moved into the
-// body it moves with (one on a body welded to the world acts on nothing), into `storage`.
+// body it moves with (one on a body welded to the world acts on nothing), into
+// data.f_ext_of_public.
 template <class Scalar>
-const Vector<Scalar>* body_wrenches_of_public_wrenches(const Model& model, const Vector<Scalar>& f,
-                                                       Vector<Scalar>& storage) {
+const Vector<Scalar>* body_wrenches_of_public_wrenches(const Model& model, Data<Scalar>& data,
+                                                       const Vector<Scalar>& f) {
   if (model.public_bodies.empty()) return &f;
+  Vector<Scalar>& storage = data.f_ext_of_public;
   detail::check_size("f_ext", f.size(), 6 * model.n_public_bodies());
   storage.assign(std::size_t(6) * model.nb(), Scalar(0.0));
   for (std::size_t b = 0; b < model.public_bodies.size(); ++b) {

@@ -41,10 +41,8 @@ template <class Scalar>
 void set_friction_parameters(const Model& model, Data<Scalar>& data, const Scalar* pi, int offset) {
   const std::size_t nv = std::size_t(model.nv), nd = friction_dofs(model).size();
   data.viscous.assign(nv, Scalar(0.0)), data.coulomb.assign(nv, Scalar(0.0));
-  data.armature.assign(nv, Scalar(0.0));
-  for (const Body& body : model.bodies)  // the model's, where pi does not give it
-    for (int d = 0; d < body.joint.nv; ++d)
-      data.armature[std::size_t(body.joint.idx_v + d)] = Scalar(body.joint.armature);
+  data.armature.clear();  // the model's, where pi does not give it
+  for (const double x : model.dof_armature()) data.armature.push_back(Scalar(x));
   std::size_t k = 0;  // the friction dof (friction_dofs' order: the 1-dof joints in q order)
   for (const Body& body : model.bodies) {
     if (body.joint.nv != 1) continue;

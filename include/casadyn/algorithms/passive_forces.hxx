@@ -3,29 +3,27 @@
 
 #include "casadyn/algorithms/algorithms.hpp"
 #include "casadyn/algorithms/checks.hpp"
-#include "casadyn/model/jcalc.hxx"
+#include "casadyn/algorithms/configuration.hxx"
 
 namespace casadyn {
 
-// tau = -stiffness (q (-) q_spring) - damping v, joint by joint: q (-) q_spring is the joint's
-// difference (a quaternion's is log(conj(q_spring) q), MuJoCo's mju_subQuat); no spring where
-// the model has no q_spring (URDF: -damping v from <dynamics>).
+// tau = -stiffness (q (-) q_spring) - damping v, joint by joint: q (-) q_spring is `difference`
+// (a quaternion's log(conj(q_spring) q), MuJoCo's mju_subQuat); no spring where the model has no
+// q_spring (URDF: -damping v from <dynamics>).
 template <class Scalar>
 const Vector<Scalar>& passive_forces(const Model& model, Data<Scalar>& data,
                                      const Vector<Scalar>& q, const Vector<Scalar>& v) {
-  detail::check_size("q", q.size(), model.nq);
   detail::check_size("v", v.size(), model.nv);
-  data.tau_passive.assign(std::size_t(model.nv), Scalar(0.0));
-  Vector<Scalar> spring, stretch(std::size_t(model.nv), Scalar(0.0));
-  for (const double x : model.q_spring) spring.push_back(Scalar(x));
+  const Vector<Scalar>* stretch =
+      data.q_spring.empty() ? nullptr : &difference(model, data, data.q_spring, q);
+  data.tau_passive.resize(std::size_t(model.nv));
   for (const Body& body : model.bodies) {
     const JointModel& joint = body.joint;
-    if (!spring.empty() && joint.stiffness != 0.0) joint_difference(joint, spring, q, stretch);
     for (int k = 0; k < joint.nv; ++k) {
       const std::size_t i = std::size_t(joint.idx_v + k);
-      Scalar t = Scalar(-joint.damping) * v[i];
-      if (!spring.empty() && joint.stiffness != 0.0) t = t - Scalar(joint.stiffness) * stretch[i];
-      data.tau_passive[i] = t;
+      data.tau_passive[i] = Scalar(-joint.damping) * v[i];
+      if (stretch && joint.stiffness != 0.0)
+        data.tau_passive[i] = data.tau_passive[i] - Scalar(joint.stiffness) * (*stretch)[i];
     }
   }
   return data.tau_passive;

@@ -114,9 +114,8 @@ void forward_dynamics_derivatives_numeric(const Model& model, Data<Scalar>& data
   using K = FunctionKind;
   check_size("inputs", in.size(), int(f.spec().inputs.size()));
   model.require_forward_dynamics();
-  Vector<Scalar> f_bodies;  // f_ext on the algorithms' bodies
   const Vector<Scalar>* f_ext = f.kind == K::forward_dynamics_fext
-                                    ? body_wrenches_of_public_wrenches(model, in[3], f_bodies)
+                                    ? body_wrenches_of_public_wrenches(model, data, in[3])
                                     : nullptr;
   const Vector<Scalar>&q = in[0], &v = in[1], &tau = in[2];
   const std::size_t nv = std::size_t(model.nv);
@@ -169,9 +168,8 @@ void forward_dynamics_derivative_columns(const Model& model, Data<Scalar>& data,
   using K = FunctionKind;
   detail::check_size("inputs", in.size(), int(f.spec().inputs.size()));
   model.require_forward_dynamics();
-  Vector<Scalar> f_bodies;  // f_ext on the algorithms' bodies
   const Vector<Scalar>* f_ext = f.kind == K::forward_dynamics_fext
-                                    ? body_wrenches_of_public_wrenches(model, in[3], f_bodies)
+                                    ? body_wrenches_of_public_wrenches(model, data, in[3])
                                     : nullptr;
   const Vector<Scalar>&q = in[0], &v = in[1], &tau = in[2];
   // M and its factor (for M^-1), then a = M^-1 (tau - ID(q, v, 0)) with them, for every form
@@ -195,9 +193,8 @@ void evaluate_derivatives(const Model& model, Data<Scalar>& data, const Function
   const FunctionSpec& s = f.spec();
   detail::check_size("inputs", in.size(), int(s.inputs.size()));
   if (s.needs_forward_dynamics) model.require_forward_dynamics();
-  Vector<Scalar> f_bodies;  // f_ext on the algorithms' bodies
   const Vector<Scalar>* f_ext =
-      in.size() > 3 ? body_wrenches_of_public_wrenches(model, in[3], f_bodies) : nullptr;
+      in.size() > 3 ? body_wrenches_of_public_wrenches(model, data, in[3]) : nullptr;
   const Vector<Scalar>* none = nullptr;
   auto zero = [&model] { return Vector<Scalar>(std::size_t(model.nv), Scalar(0.0)); };
   constexpr bool numeric = ScalarTraits<Scalar>::is_numeric;

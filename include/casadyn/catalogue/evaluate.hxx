@@ -122,9 +122,8 @@ void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
   out.resize(s.outputs.size());
   Vector<Scalar>& y = out[0];
   auto scalar = [&y](const Scalar& x) { y.assign(1, x); };
-  Vector<Scalar> f_bodies_storage;  // f_ext on the algorithms' bodies (model.public_bodies)
-  const Vector<Scalar>* f_ext =
-      in.size() > 3 ? body_wrenches_of_public_wrenches(model, in[3], f_bodies_storage) : nullptr;
+  const Vector<Scalar>* f_ext =  // on the algorithms' bodies (Model::public_bodies)
+      in.size() > 3 ? body_wrenches_of_public_wrenches(model, data, in[3]) : nullptr;
   // --friction-parameters: joint friction and armature, the URDF's values unless a caller
   // (symbolic parameters) has set them; the forward kinds take the friction from tau
   const bool friction = options.parameters.friction;
@@ -162,13 +161,9 @@ void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
     case K::coriolis_matrix:
       y = coriolis_matrix(model, data, in[0], in[1]);
       break;
-    case K::kinetic_energy: {
-      Scalar T = kinetic_energy(model, data, in[0], in[1]);
-      for (std::size_t i = 0; i < data.armature.size(); ++i)  // + 1/2 Ia v^2, as M + Ia
-        T = T + Scalar(0.5) * data.armature[i] * in[1][i] * in[1][i];
-      scalar(T);
+    case K::kinetic_energy:
+      scalar(kinetic_energy(model, data, in[0], in[1]));
       break;
-    }
     case K::potential_energy:
       scalar(potential_energy(model, data, in[0]));
       break;

@@ -18,7 +18,6 @@ enum class JointKind { revolute, prismatic, floating, planar, spherical, transla
 struct JointModel {
   std::string name;
   JointKind kind = JointKind::revolute;
-  urdf::JointType urdf_type = urdf::JointType::revolute;
   std::string type;                  // as the file names it: URDF's type, or MJCF's
   Vec3<double> axis{1.0, 0.0, 0.0};  // unit; the plane normal for planar joints
   // The point a revolute or spherical joint turns about, in the child frame (MJCF's joint pos;
@@ -31,8 +30,8 @@ struct JointModel {
   urdf::Limit limit;
   double damping = 0, friction = 0;
   // Joint-space inertia added to M's diagonal on each of the joint's dofs (MJCF's armature;
-  // URDF has none), and the spring of passive forces (MJCF's stiffness and springref).
-  double armature = 0, stiffness = 0, springref = 0;
+  // URDF has none), and the stiffness of passive forces (about Model::q_spring).
+  double armature = 0, stiffness = 0;
 };
 
 // The joint model of a moving URDF joint (not fixed), its q and v slices starting at idx_q

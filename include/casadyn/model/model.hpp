@@ -45,8 +45,7 @@ struct PublicBody {
   std::vector<std::string> joints;  // its joints, in q order (none: welded to its parent)
   int body = -1;                    // the algorithms' body it moves with, -1 for the world
   Transform<double> X_body_public;  // its frame in that body's
-  double mass = 0;
-  Inertia<double> inertia;  // about its origin, its axes (its inertial parameters)
+  Inertia<double> inertia;          // about its origin, its axes (its inertial parameters; .mass)
 };
 
 struct BaseParameters;      // algorithms/base_parameters.hpp
@@ -161,6 +160,8 @@ class Model {
   // Links that are no joint's parent, in file order.
   std::vector<std::string> leaf_links() const;
   int body_of_joint(const std::string& joint_name) const;
+  // The joints' armature per v index (all zero for URDF).
+  std::vector<double> dof_armature() const;
   // Every joint is revolute or prismatic: q is a plain vector, q (+) dv = q + dv, and a raw
   // derivative in q is the tangent one.
   bool additive() const;
