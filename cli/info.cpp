@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "casadyn/codegen/manifest.hpp"
@@ -46,28 +47,26 @@ std::string body_name(const Model& model, int body) {
 constexpr int kMaxIndent = 40;
 
 void print_tree(const Model& model, std::ostream& out) {
-  // Bodies are in topological order: a parent is printed before its children.
-  out << "tree:\n  world\n";
-  if (!model.public_bodies.empty()) {  // MJCF: MuJoCo's bodies
-    std::vector<int> depth(model.public_bodies.size(), 0);
-    for (std::size_t i = 0; i < model.public_bodies.size(); ++i) {
-      const PublicBody& body = model.public_bodies[i];
-      depth[i] = body.parent < 0 ? 1 : depth[std::size_t(body.parent)] + 1;
-      out << std::string(2 * std::min(depth[i], kMaxIndent), ' ') << "  ";
-      if (depth[i] > kMaxIndent) out << "[depth " << depth[i] << "] ";
-      std::string joints;
-      for (const std::string& j : body.joints) joints += (joints.empty() ? "" : ", ") + j;
-      out << body.name << "  (" << (joints.empty() ? "welded" : "joints " + joints) << ")\n";
-    }
-    return;
+  // Each body's parent and its line (MJCF: MuJoCo's bodies, with their joints), in topological
+  // order: a parent is printed before its children.
+  std::vector<std::pair<int, std::string>> nodes;
+  for (const PublicBody& body : model.public_bodies) {
+    std::string joints;
+    for (const std::string& j : body.joints) joints += (joints.empty() ? "" : ", ") + j;
+    nodes.push_back(
+        {body.parent, body.name + "  (" + (joints.empty() ? "welded" : "joints " + joints) + ")"});
   }
-  std::vector<int> depth(model.bodies.size(), 0);
-  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
-    const Body& body = model.bodies[i];
-    depth[i] = body.parent < 0 ? 1 : depth[body.parent] + 1;
+  if (model.public_bodies.empty())
+    for (const Body& body : model.bodies)
+      nodes.push_back(
+          {body.parent, body.name + "  (joint " + body.joint.name + ", " + body.joint.type + ")"});
+  std::vector<int> depth(nodes.size(), 0);
+  out << "tree:\n  world\n";
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    depth[i] = nodes[i].first < 0 ? 1 : depth[std::size_t(nodes[i].first)] + 1;
     out << std::string(2 * std::min(depth[i], kMaxIndent), ' ') << "  ";
     if (depth[i] > kMaxIndent) out << "[depth " << depth[i] << "] ";
-    out << body.name << "  (joint " << body.joint.name << ", " << body.joint.type << ")\n";
+    out << nodes[i].second << '\n';
   }
 }
 
@@ -101,8 +100,8 @@ void print_masses(const Model& model, std::ostream& out) {
     }
   } else {  // MJCF: MuJoCo's bodies, those welded to the world apart
     for (const PublicBody& body : model.public_bodies) {
-      out << "  " << pad(body.name, 24) << number(body.mass) << '\n';
-      if (body.body >= 0) total += body.mass;
+      out << "  " << pad(body.name, 24) << number(body.inertia.mass) << '\n';
+      if (body.body >= 0) total += body.inertia.mass;
     }
   }
   out << "  " << pad("total (moving)", 24) << number(total) << '\n';

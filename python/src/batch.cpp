@@ -3,10 +3,12 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <exception>
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <thread>
+
+#include "ranges.hpp"
 
 namespace casadyn::python {
 
@@ -144,11 +146,10 @@ void BatchFunction::run(const std::vector<BatchArray>& inputs,
   // each worker's memory checked out in this thread (the generated checkout is not thread-safe)
   std::vector<int> memory;
   for (int t = 0; t < workers; ++t) memory.push_back(api.checkout ? api.checkout() : 0);
-  std::vector<std::string> errors(static_cast<std::size_t>(workers));
   std::vector<char> in_place;
   for (std::size_t o = 0; o < f.out.size(); ++o)
     in_place.push_back(f.out[o].direct() || (outputs[o].column_major && dense_output(o)));
-  auto work_unguarded = [&](int t, long begin, long end) {
+  auto work = [&](long t, long begin, long end) {
     std::vector<const double*> arg(std::size_t(std::max<Int>(f.sz_arg, n_in)), nullptr);
     std::vector<double*> res(std::size_t(std::max<Int>(f.sz_res, n_out)), nullptr);
     std::vector<Int> iw(std::size_t(f.sz_iw));
@@ -180,10 +181,8 @@ void BatchFunction::run(const std::vector<BatchArray>& inputs,
           res[std::size_t(o)] =
               outputs[std::size_t(o)].data + std::size_t(s) * std::size_t(p.rows * p.cols);
       }
-      if (api.eval(arg.data(), res.data(), iw.data(), w.data(), memory[std::size_t(t)]) != 0) {
-        errors[std::size_t(t)] = symbol_ + " failed on sample " + std::to_string(s);
-        return;
-      }
+      if (api.eval(arg.data(), res.data(), iw.data(), w.data(), memory[std::size_t(t)]) != 0)
+        throw std::runtime_error(symbol_ + " failed on sample " + std::to_string(s));
       for (Int o = 0; o < n_out; ++o) {
         if (in_place[std::size_t(o)]) continue;
         const Pattern& p = f.out[std::size_t(o)];
@@ -199,23 +198,10 @@ void BatchFunction::run(const std::vector<BatchArray>& inputs,
       }
     }
   };
-  auto work = [&](int t, long begin, long end) {  // no exception leaves a thread
-    try {
-      work_unguarded(t, begin, end);
-    } catch (const std::exception& e) {
-      errors[std::size_t(t)] = e.what();
-    }
-  };
-  std::vector<std::thread> pool;
-  const long chunk = (n + workers - 1) / workers;
-  for (int t = 1; t < workers; ++t)
-    pool.emplace_back(work, t, std::min(n, t * chunk), std::min(n, (t + 1) * chunk));
-  work(0, 0, std::min(n, chunk));
-  for (std::thread& thread : pool) thread.join();
+  const std::exception_ptr error = run_ranges(n, workers, work);
   for (int m : memory)
     if (api.release) api.release(m);
-  for (const std::string& e : errors)
-    if (!e.empty()) throw std::runtime_error(e);
+  if (error) std::rethrow_exception(error);
 }
 
 }  // namespace casadyn::python

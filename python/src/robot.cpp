@@ -7,11 +7,11 @@
 #include <fstream>
 #include <random>
 #include <stdexcept>
-#include <thread>
 #include <utility>
 
 #include "casadyn/codegen/manifest.hpp"
 #include "casadyn/symbolic/dynamics.hpp"
+#include "ranges.hpp"
 
 namespace casadyn::python {
 
@@ -263,23 +263,9 @@ void Robot::evaluate(const std::string& name, const CallOptions& options,
     run_range(0, n);
     return;
   }
-  // a range's first failure; the lowest range's is the first failing sample, as in one thread
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(workers));
-  auto guarded = [&](long t, long begin, long end) {
-    try {
-      run_range(begin, end);
-    } catch (...) {
-      errors[std::size_t(t)] = std::current_exception();
-    }
-  };
-  const long chunk = (n + workers - 1) / workers;
-  std::vector<std::thread> pool;
-  for (long t = 1; t < workers; ++t)
-    pool.emplace_back(guarded, t, std::min(n, t * chunk), std::min(n, (t + 1) * chunk));
-  guarded(0, 0, std::min(n, chunk));
-  for (std::thread& thread : pool) thread.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  if (const std::exception_ptr e =
+          run_ranges(n, workers, [&](long, long begin, long end) { run_range(begin, end); }))
+    std::rethrow_exception(e);
 }
 
 GenerateResult Robot::generate(GenerateOptions options) const {
