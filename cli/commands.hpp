@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "casadyn/catalogue/options.hpp"
 #include "casadyn/model/model.hpp"
 
 namespace casadyn::cli {
@@ -45,9 +46,9 @@ struct ModelCliOptions {
 // model option does not apply to the URDF (ModelOptionError).
 Model load_model(const std::string& urdf_path, const ModelOptions& options);
 
-// The identified-parameter options of eval and generate: --payload LINK (repeatable, or a
-// comma-separated list), --friction-parameters, --symbolic-gravity.
-void add_parameter_options(CLI::App* cmd, std::vector<std::string>& payloads,
-                           bool& friction_parameters, bool& symbolic_gravity);
+// The function options of eval and generate, one CLI flag each (call_option_table).
+void add_call_options(CLI::App* cmd, CallOptions& options);
+// The options with the empty items of their lists dropped ("a,,b" is a and b).
+CallOptions without_empty_items(CallOptions options);
 
 }  // namespace casadyn::cli

@@ -23,12 +23,9 @@ using nlohmann::json;
 
 struct EvalOptions {
   std::string urdf, function;
-  std::vector<std::string> fext_frames;  // link names
-  std::vector<std::string> contacts;     // LINK:3d, LINK:6d
   bool floating = false;
   std::vector<double> gravity;  // empty: the model's (MJCF's <option gravity>, or 0 0 -9.81)
-  std::vector<std::string> payloads;
-  bool symbolic_parameters = false, symbolic_gravity = false, friction_parameters = false;
+  CallOptions call;
   ModelCliOptions model;
 };
 
@@ -200,9 +197,7 @@ int run_eval(const EvalOptions& options) {
   FunctionOptions function_options;
   try {
     // the library's parser of the options (generate's and the Python package's)
-    function_options =
-        casadyn::function_options(model, options.fext_frames, options.contacts, options.payloads,
-                                  options.friction_parameters, options.symbolic_gravity);
+    function_options = without_empty_items(options.call).resolve(model);
     check_options(function, function_options);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
@@ -213,8 +208,7 @@ int run_eval(const EvalOptions& options) {
   // With symbolic pi or gravity (where the function takes them), the symbolic function too, its
   // inputs read from the samples; with friction parameters its derivatives.
   const bool derivative = function.derivative != DerivativeForm::none;
-  const bool extra = (options.symbolic_parameters && depends_on_inertia(function.kind)) ||
-                     (options.symbolic_gravity && depends_on_gravity(function.kind));
+  const bool extra = function_options.adds_inputs(function.kind);
   const bool numeric = !extra && (!derivative || (has_analytical_derivatives(model, function) &&
                                                   !function_options.parameters.friction));
   if (function.spec().needs_forward_dynamics) {
@@ -231,8 +225,6 @@ int run_eval(const EvalOptions& options) {
   if (!numeric) {
     SymbolicOptions symbolic_options;
     symbolic_options.functions = function_options;
-    symbolic_options.symbolic_parameters = options.symbolic_parameters;
-    symbolic_options.symbolic_gravity = options.symbolic_gravity;
     symbolic = SymbolicDynamics(model, symbolic_options).function(function);
     for (casadi_int i = casadi_int(inputs.size()); i < symbolic.n_in(); ++i)  // pi, gravity_vector
       inputs.push_back({symbolic.name_in(i), int(symbolic.size1_in(i)), 1, Argument::vector});
@@ -281,17 +273,7 @@ Command add_eval(CLI::App& app) {
                    "Function name or KIND:FRAME[:derivatives] (docs/design.md catalogue)")
       ->required();
   eval->add_flag("--floating", options->floating, "Add a floating base (joint root_joint)");
-  eval->add_option("--fext-frames", options->fext_frames,
-                   "Links of the wrenches f_frames of *_fext_frames (world axes, at the link)")
-      ->delimiter(',');
-  eval->add_option("--contacts", options->contacts,
-                   "Contacts LINK:3d or LINK:6d of forward_dynamics_contact, impulse_dynamics")
-      ->delimiter(',');
-  eval->add_flag("--symbolic-parameters", options->symbolic_parameters,
-                 "pi (10 per body, then payloads and friction parameters) as the input pi of "
-                 "every function that depends on inertia (CasADi's virtual machine)");
-  add_parameter_options(eval, options->payloads, options->friction_parameters,
-                        options->symbolic_gravity);
+  add_call_options(eval, options->call);
   eval->add_option("--gravity", options->gravity,
                    "Gravity in the world frame (default: MJCF's <option gravity>, or 0 0 -9.81)")
       ->expected(3);

@@ -1,8 +1,7 @@
 // `casadyn generate URDF --out DIR [--floating] [--functions LIST] [--frames LIST]
 // [--derivatives] [--no-derivative-symbols] [--no-compile] [--dense] [--cc COMPILER] [--cflags
 // FLAGS] [--march ARCH]
-// [--prefix P]
-// [--fext-frames LIST] [--contacts LIST]
+// [--prefix P] [the function options of catalogue/options.hpp]
 // [--max-instructions N] [--lock JOINT=VALUE,...]`: manifest.json, <robot>.c,
 // <robot>.h, lib<robot>.so and <function>.casadi in DIR (docs/design.md "Command line").
 #include <algorithm>
@@ -22,15 +21,14 @@ namespace casadyn::cli {
 namespace {
 
 struct GenerateCliOptions {
-  std::string urdf, out, functions, frames, prefix, fext_frames, contacts;
+  std::string urdf, out, functions, frames, prefix;
   std::string cflags, compiler, march;
   long long max_instructions = GenerateOptions().max_instructions;
   long long max_second_order_nodes = GenerateOptions().max_second_order_nodes;
   std::string derivatives_method = "analytical";
   bool floating = false, derivatives = false, no_compile = false, no_cse = false, dense = false;
   bool no_derivative_symbols = false;
-  bool symbolic_parameters = false, symbolic_gravity = false, friction_parameters = false;
-  std::vector<std::string> payloads;
+  CallOptions call;
   ModelCliOptions model;
 };
 
@@ -74,8 +72,7 @@ int run_generate(const GenerateCliOptions& o) {
   options.out_dir = o.out;
   options.functions = split_list(o.functions);
   options.frames = split_list(o.frames);
-  options.fext_frames = split_list(o.fext_frames);
-  options.contacts = split_list(o.contacts);
+  options.call = without_empty_items(o.call);
   options.derivatives = o.derivatives;
   options.derivative_symbols = !o.no_derivative_symbols;
   options.max_second_order_nodes = o.max_second_order_nodes;
@@ -85,10 +82,6 @@ int run_generate(const GenerateCliOptions& o) {
   options.compiler = o.compiler;
   options.derivatives_method =
       o.derivatives_method == "ad" ? DerivativesMethod::ad : DerivativesMethod::analytical;
-  options.symbolic_parameters = o.symbolic_parameters;
-  options.symbolic_gravity = o.symbolic_gravity;
-  options.friction_parameters = o.friction_parameters;
-  options.payloads = o.payloads;
   if (!o.cflags.empty()) options.policy = CompilePolicy::exactly(o.cflags);
   options.policy.march = o.march;
   options.prefix = o.prefix;
@@ -143,10 +136,7 @@ Command add_generate(CLI::App& app) {
                   "analytical (where a function has them, else AD) or ad (CasADi's AD everywhere)")
       ->check(CLI::IsMember({"analytical", "ad"}))
       ->capture_default_str();
-  cmd->add_flag("--symbolic-parameters", o->symbolic_parameters,
-                "The inertial parameters pi (manifest inertial_parameters) as the last input of "
-                "every function that depends on inertia");
-  add_parameter_options(cmd, o->payloads, o->friction_parameters, o->symbolic_gravity);
+  add_call_options(cmd, o->call);
   cmd->add_flag("--no-compile", o->no_compile, "Write the C code, do not compile it");
   cmd->add_flag("--no-cse", o->no_cse,
                 "Skip common subexpression elimination (for comparing expression sizes)");
@@ -166,11 +156,6 @@ Command add_generate(CLI::App& app) {
                   "CPUs (default: none, any x86-64)")
       ->allow_extra_args(false);
   cmd->add_option("--prefix", o->prefix, "Prefix for every exported C symbol");
-  cmd->add_option("--fext-frames", o->fext_frames,
-                  "Comma-separated links of the wrenches f_frames of *_fext_frames");
-  cmd->add_option("--contacts", o->contacts,
-                  "Comma-separated contacts LINK:3d or LINK:6d (forward_dynamics_contact, "
-                  "impulse_dynamics)");
   cmd->add_option("--max-instructions", o->max_instructions,
                   "Refuse where the functions would total more instructions than this "
                   "(0: no limit)")

@@ -1,4 +1,5 @@
 // casadyn: the command-line tool (docs/design.md "Command line").
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <vector>
@@ -41,18 +42,27 @@ Model load_model(const std::string& urdf_path, const ModelOptions& options) {
   return model;
 }
 
-void add_parameter_options(CLI::App* cmd, std::vector<std::string>& payloads,
-                           bool& friction_parameters, bool& symbolic_gravity) {
-  cmd->add_option("--payload", payloads,
-                  "A payload's 10 inertial parameters at a link (its axes, about its origin), "
-                  "after the bodies' in pi; repeatable or comma-separated")
-      ->delimiter(',');
-  cmd->add_flag("--friction-parameters", friction_parameters,
-                "Joint friction fv v + fc tanh(v/0.01) and armature Ia (URDF <dynamics> values; "
-                "in pi after the payloads) in the dynamics and the regressors");
-  cmd->add_flag("--symbolic-gravity", symbolic_gravity,
-                "The gravity vector as the input gravity_vector (after pi) of every function "
-                "gravity enters");
+void add_call_options(CLI::App* cmd, CallOptions& options) {
+  for (const CallOption& o : call_option_table()) {
+    const std::string flag = std::string("--") + o.flag;
+    if (o.on) {
+      cmd->add_flag(flag, options.*o.on, o.help);
+      continue;
+    }
+    cmd->add_option(flag, options.*o.list, std::string(o.help) + " (comma-separated; repeatable)")
+        ->delimiter(',')
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  }
+}
+
+CallOptions without_empty_items(CallOptions options) {
+  for (const CallOption& o : call_option_table()) {
+    if (!o.list) continue;
+    std::vector<std::string>& items = options.*o.list;
+    items.erase(std::remove(items.begin(), items.end(), std::string()), items.end());
+  }
+  return options;
 }
 
 }  // namespace casadyn::cli

@@ -9,6 +9,7 @@ set(CASADYN_CORE_SOURCES
   ${_casadyn_root}/src/catalogue/catalogue.cpp
   ${_casadyn_root}/src/catalogue/instantiate.cpp
   ${_casadyn_root}/src/catalogue/names.cpp
+  ${_casadyn_root}/src/catalogue/options.cpp
   ${_casadyn_root}/src/mjcf/compile.cpp
   ${_casadyn_root}/src/mjcf/convex_hull.cpp
   ${_casadyn_root}/src/mjcf/document.cpp

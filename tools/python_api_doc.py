@@ -60,6 +60,8 @@ def render() -> str:
     for name, value in members(casadyn.Robot):
         target = value.fget if isinstance(value, property) else value
         lines += [f"### `{signature(name, value)}`", "", doc(target) or "(no docstring)", ""]
+    lines += ["## `casadyn.FunctionOptions` (the keywords `**options`)", "",
+              doc(casadyn.FunctionOptions), ""]
     lines += ["## `casadyn._robot.GeneratedFunctions` (what `Robot.generate` returns)", "",
               doc(GeneratedFunctions), ""]
     for name, value in members(GeneratedFunctions):

@@ -46,10 +46,10 @@ from ._casadyn import (  # noqa: E402  (after the version check, on purpose)
     NumericError,
     URDFError,
 )
-from ._robot import Robot  # noqa: E402
+from ._robot import FunctionOptions, Robot  # noqa: E402
 
 __version__ = _build_info.casadyn_version
 casadi_version = _build_info.casadi_version
 
-__all__ = ["Robot", "Error", "URDFError", "ModelError", "NumericError", "CodegenError",
-           "InstructionLimitError", "__version__", "casadi_version"]
+__all__ = ["Robot", "FunctionOptions", "Error", "URDFError", "ModelError", "NumericError",
+           "CodegenError", "InstructionLimitError", "__version__", "casadi_version"]

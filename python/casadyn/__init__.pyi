@@ -3,10 +3,13 @@ import os
 from pathlib import Path
 from typing import Any, Mapping, Optional, Sequence, Union
 
+from typing_extensions import Unpack
+
 import casadi
 import numpy as np
 import numpy.typing as npt
 
+from ._robot import FunctionOptions as FunctionOptions
 from ._casadyn import (CodegenError as CodegenError, Error as Error,
                        InstructionLimitError as InstructionLimitError, ModelError as ModelError,
                        NumericError as NumericError, URDFError as URDFError)
@@ -17,6 +20,7 @@ casadi_version: str
 _PathLike = Union[str, os.PathLike[str]]
 _Array = npt.ArrayLike
 _Out = Union[float, npt.NDArray[np.float64]]
+
 
 class GeneratedFunctions(dict[str, casadi.Function]):
     manifest: dict[str, Any]
@@ -67,25 +71,12 @@ class Robot:
     def base_parameters(self) -> Optional[dict[str, Any]]: ...
     @property
     def catalogue(self) -> list[dict[str, Any]]: ...
-    def describe(self, name: str, *, contacts: Union[str, Sequence[Union[str, tuple[str, Union[int, str]]]], None] = ...,
-                 fext_frames: Union[str, Sequence[str], None] = ...,
-                 symbolic_parameters: bool = ..., payloads: Any = ...,
-                 symbolic_gravity: bool = ...,
-                 friction_parameters: bool = ...) -> dict[str, Any]: ...
+    def describe(self, name: str, **options: Unpack[FunctionOptions]) -> dict[str, Any]: ...
     def function_names(self, derivatives: bool = ...) -> list[str]: ...
-    def function(self, name: str, dense: bool = ..., prefix: str = ..., *,
-                 contacts: Union[str, Sequence[Union[str, tuple[str, Union[int, str]]]], None] = ...,
-                 fext_frames: Union[str, Sequence[str], None] = ...,
-                 symbolic_parameters: bool = ..., payloads: Any = ...,
-                 symbolic_gravity: bool = ...,
-                 friction_parameters: bool = ...) -> casadi.Function: ...
-    def evaluate(self, name: str, *inputs: _Array,
-                 contacts: Union[str, Sequence[Union[str, tuple[str, Union[int, str]]]], None] = ...,
-                 fext_frames: Union[str, Sequence[str], None] = ...,
-                 symbolic_parameters: bool = ..., payloads: Any = ...,
-                 symbolic_gravity: bool = ...,
-                 friction_parameters: bool = ...,
-                 threads: int = ...) -> Union[_Out, tuple[_Out, ...]]: ...
+    def function(self, name: str, dense: bool = ..., prefix: str = ...,
+                 **options: Unpack[FunctionOptions]) -> casadi.Function: ...
+    def evaluate(self, name: str, *inputs: _Array, threads: int = ...,
+                 **options: Unpack[FunctionOptions]) -> Union[_Out, tuple[_Out, ...]]: ...
     def inverse_dynamics(self, q: _Array, v: _Array, a: _Array, *,
                          threads: int = ...) -> npt.NDArray[np.float64]: ...
     def inverse_dynamics_fext(self, q: _Array, v: _Array, a: _Array,
@@ -117,11 +108,6 @@ class Robot:
                  frames: Optional[Sequence[str]] = ..., derivatives: bool = ...,
                  compile: bool = ..., cflags: Optional[str] = ..., prefix: Optional[str] = ...,
                  derivatives_method: str = ..., cse: bool = ..., max_instructions: int = ...,
-                 jobs: int = ..., *,
-                 contacts: Union[str, Sequence[Union[str, tuple[str, Union[int, str]]]], None] = ...,
-                 fext_frames: Union[str, Sequence[str], None] = ...,
-                 symbolic_parameters: bool = ..., payloads: Any = ...,
-                 symbolic_gravity: bool = ...,
-                 friction_parameters: bool = ..., march: Optional[str] = ...,
-                 derivative_symbols: bool = ...,
-                 max_second_order_nodes: int = ...) -> GeneratedFunctions: ...
+                 jobs: int = ..., *, march: Optional[str] = ...,
+                 derivative_symbols: bool = ..., max_second_order_nodes: int = ...,
+                 **options: Unpack[FunctionOptions]) -> GeneratedFunctions: ...

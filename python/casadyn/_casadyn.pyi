@@ -23,13 +23,9 @@ class RobotOptions:
     def __init__(self) -> None: ...
 
 class CallOptions:
-    fext_frames: list[str]
-    contacts: list[str]
-    symbolic_parameters: bool
-    payloads: list[str]
-    friction_parameters: bool
-    symbolic_gravity: bool
-    def __init__(self) -> None: ...
+    def __init__(self, values: dict[str, Any]) -> None: ...
+
+def call_options() -> list[tuple[str, str]]: ...
 
 class Robot:
     @staticmethod

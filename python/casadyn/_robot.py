@@ -5,7 +5,7 @@ import json
 import operator
 import os
 from pathlib import Path
-from typing import Any, Mapping, Optional, Sequence, Union
+from typing import Any, Mapping, Optional, Sequence, TypedDict, Union
 
 import casadi
 import numpy as np
@@ -65,23 +65,73 @@ def _names(value: Any, what: str) -> list:
     return list(value)
 
 
-def _call_options(contacts: Any, fext_frames: Any, symbolic_parameters: bool,
-                  payloads: Any = None, symbolic_gravity: bool = False,
-                  friction_parameters: bool = False) -> tuple:
-    """The function options as a hashable key (fext_frames, contacts, symbolic_parameters,
-    payloads, friction_parameters, symbolic_gravity); parsed and checked by the library
-    (casadyn::function_options), as the CLI's."""
-    frames = _names(fext_frames, "fext_frames")
-    for f in frames:
-        if not isinstance(f, str):
-            raise ValueError(f"fext_frames holds link names (str), not {f!r}")
-    links = _names(payloads, "payloads")
-    for f in links:
-        if not isinstance(f, str):
-            raise ValueError(f"payloads holds link names (str), not {f!r}")
-    specs = [_contact_spec(c) for c in _names(contacts, "contacts")]
-    return (tuple(frames), tuple(specs), bool(symbolic_parameters), tuple(links),
-            bool(friction_parameters), bool(symbolic_gravity))
+class FunctionOptions(TypedDict, total=False):
+    """The function options: the keywords of Robot.describe, function, evaluate and generate,
+    the CLI's flags of the same names (`--payload` for payloads), parsed and checked by the
+    same library code (casadyn::CallOptions).
+
+    - `fext_frames` [link, ...] (or one comma-separated str): the links of the wrenches
+      f_frames of *_fext_frames.
+    - `contacts` ['LINK:3d', 'LINK:6d', ...] (or (link, 3|6) pairs, or one comma-separated
+      str): the contacts of forward_dynamics_contact and impulse_dynamics.
+    - `payloads` [link, ...] (or one comma-separated str): a 10-block each after the bodies'
+      in pi, a rigid body at the link in its axes about its origin (zero in the model's
+      values), also in the regressors' columns and the base parameters.
+    - `friction_parameters`: per 1-dof joint viscous fv, Coulomb fc (fc tanh(v / 0.01)) and
+      armature Ia, three blocks [fv; fc; Ia] after the payloads in pi (URDF values: <dynamics
+      damping friction>, Ia 0), in inverse and forward dynamics, the mass matrix, the kinetic
+      energy and the regressors.
+    - `symbolic_parameters`: pi (10 nb, Pinocchio's dynamicParameters layout, then the
+      payloads' and friction parameters) as the last input of every function that depends on
+      inertia (derivatives then also have d<out>_dpi).
+    - `symbolic_gravity`: the gravity vector as the input gravity_vector (3, after pi) of
+      every function gravity enters (inverse and forward dynamics, gravity, potential_energy,
+      regressor, potential_energy_regressor, base_regressor).
+
+    Unknown links, bad or rank-deficient contact sets, and a function without the options it
+    needs raise ValueError; an unknown keyword TypeError.
+    """
+    fext_frames: Union[str, Sequence[str], None]
+    contacts: Union[str, Sequence[Union[str, tuple]], None]
+    payloads: Union[str, Sequence[str], None]
+    friction_parameters: bool
+    symbolic_parameters: bool
+    symbolic_gravity: bool
+
+
+# The function options as the library lists them (casadyn::call_option_table): (name, "list"
+# or "flag"), in its order.
+_OPTION_KINDS = tuple(_casadyn.call_options())
+
+
+def _call_options(options: Mapping[str, Any]) -> tuple:
+    """The function options (keywords; the Robot class's text), normalised into a hashable key
+    in the library's order: lists as tuples of str (a str: its comma-separated items), flags
+    as bools. Parsed and checked by the library (CallOptions::resolve), as the CLI's. Raises
+    TypeError for an unknown keyword, ValueError for a list holding other than names."""
+    unknown = [k for k in options if k not in dict(_OPTION_KINDS)]
+    if unknown:
+        raise TypeError(f"unexpected keyword argument {unknown[0]!r} (the function options: "
+                        f"{', '.join(name for name, _ in _OPTION_KINDS)})")
+    key = []
+    for name, kind in _OPTION_KINDS:
+        value = options.get(name)
+        if kind == "flag":
+            key.append(bool(value))
+            continue
+        items = _names(value, name)
+        if name == "contacts":  # also (link, 3|6) pairs
+            items = [_contact_spec(c) for c in items]
+        for item in items:
+            if not isinstance(item, str):
+                raise ValueError(f"{name} holds link names (str), not {item!r}")
+        key.append(tuple(items))
+    return tuple(key)
+
+
+def _core_options(key: tuple) -> Any:
+    return _casadyn.CallOptions({name: list(value) if kind == "list" else value
+                                 for (name, kind), value in zip(_OPTION_KINDS, key)})
 
 
 def _threads(threads: Any) -> int:
@@ -92,17 +142,6 @@ def _threads(threads: Any) -> int:
     if count < 1:
         raise ValueError(f"threads must be 1 or more, not {count}")
     return count
-
-
-def _core_options(key: tuple) -> Any:
-    options = _casadyn.CallOptions()
-    options.fext_frames = list(key[0])
-    options.contacts = list(key[1])
-    options.symbolic_parameters = key[2]
-    options.payloads = list(key[3])
-    options.friction_parameters = key[4]
-    options.symbolic_gravity = key[5]
-    return options
 
 
 class GeneratedFunctions(dict):
@@ -235,25 +274,8 @@ class Robot:
     model, as `casadyn info --json` gives it), inertial_parameters (the URDF's pi) and
     base_parameters (manifest.json's, for system identification).
 
-    Function options (keywords of function, evaluate, describe and generate; the CLI's
-    `--contacts`, `--fext-frames`, `--symbolic-parameters`, parsed and checked by the same
-    library code): `contacts` ['LINK:3d', 'LINK:6d', ...] (or (link, 3|6) pairs, or one
-    comma-separated str) for forward_dynamics_contact and impulse_dynamics; `fext_frames`
-    [link, ...] (or a comma-separated str), the links of the wrenches f_frames of
-    *_fext_frames; `symbolic_parameters` pi (10 nb, Pinocchio's dynamicParameters layout,
-    then the payloads' and friction parameters) as the last input of every function that
-    depends on inertia (derivatives then also have d<out>_dpi); `payloads` [link, ...] (or a
-    comma-separated str): a 10-block each after the bodies' in pi, a rigid body at the link
-    in its axes about its origin (zero in the URDF's values), also in the regressors' columns
-    and the base parameters; `friction_parameters`: per 1-dof joint viscous fv, Coulomb fc
-    (fc tanh(v / 0.01)) and armature Ia, three blocks [fv; fc; Ia] after the payloads in pi
-    (URDF values: <dynamics damping friction>, Ia 0), in inverse and forward dynamics, the
-    mass matrix, the kinetic energy and the regressors; `symbolic_gravity`: the gravity
-    vector as the input gravity_vector (3, after pi) of every function gravity enters
-    (inverse and forward dynamics, gravity, potential_energy, regressor,
-    potential_energy_regressor, base_regressor).
-    Unknown links, bad or rank-deficient contact sets, and a function without the options it
-    needs raise ValueError.
+    Function options: the keywords of describe, function, evaluate and generate, as the
+    class FunctionOptions lists them.
     """
 
     def __init__(self, path: PathLike, floating_base: bool = False,
@@ -386,9 +408,7 @@ class Robot:
         return f"<casadyn.Robot {self.name!r}: nq={self.nq}, nv={self.nv}, nb={self.nb}{base}>"
 
     # ------------------------------------------------------------------ names
-    def describe(self, name: str, *, contacts: Any = None, fext_frames: Any = None,
-                 symbolic_parameters: bool = False, payloads: Any = None,
-                 symbolic_gravity: bool = False, friction_parameters: bool = False) -> dict:
+    def describe(self, name: str, **options: Any) -> dict:
         """The function `name` (any spelling) with these function options (the class's text):
         a dict with name (the plain name), spelling (KIND:FRAME[:derivatives]), inputs and
         outputs (each: name, rows, cols, shape 'scalar', 'vector' or 'matrix', configuration),
@@ -396,9 +416,7 @@ class Robot:
         double code; else CasADi's virtual machine). The sizes follow the options (f_frames:
         (6, len(fext_frames)); lambda: the contact rows; pi: (10 nb,)).
         Raises ValueError for an unknown or ambiguous name or bad options."""
-        key = (name, _call_options(contacts, fext_frames, symbolic_parameters, payloads,
-                                   symbolic_gravity, friction_parameters))
-        return self._describe(*key)
+        return self._describe(name, _call_options(options))
 
     def _describe(self, name: str, options: tuple) -> dict:
         key = (name, options)
@@ -414,30 +432,24 @@ class Robot:
         return list(self._core.function_names(bool(derivatives)))
 
     # ------------------------------------------------------------------ symbolic
-    def function(self, name: str, dense: bool = False, prefix: str = "", *,
-                 contacts: Any = None, fext_frames: Any = None,
-                 symbolic_parameters: bool = False, payloads: Any = None,
-                 symbolic_gravity: bool = False,
-                 friction_parameters: bool = False) -> casadi.Function:
+    def function(self, name: str, dense: bool = False, prefix: str = "",
+                 **options: Any) -> casadi.Function:
         """The catalogue function `name` as a casadi.Function (SX), with the catalogue's input
         and output names (`robot.function("forward_dynamics")`: a = f(q, v, tau)); its name is
         `prefix` + the plain name. It crosses from C++ by CasADi's serialisation.
 
         dense: every output as a dense matrix (by default matrix outputs carry their structural
         sparsity, as generate's: a floating humanoid's M stores about half its entries).
-        contacts, fext_frames, symbolic_parameters: the function options (the class's text;
+        **options: the function options (the class's text;
         `robot.function("forward_dynamics_contact", contacts=["FL_FOOT:3d"])`: a, lambda =
-        f(q, v, tau); symbolic_parameters=True: pi the last input; symbolic_gravity=True:
-        gravity_vector after it); payloads, friction_parameters as the class's text.
+        f(q, v, tau)).
         Raises ValueError for an unknown or ambiguous name or bad options, ModelError for
         forward dynamics of a structurally singular model."""
-        options = _call_options(contacts, fext_frames, symbolic_parameters, payloads,
-                                symbolic_gravity, friction_parameters)
-        key = (name, prefix, options)
+        key = (name, prefix, _call_options(options))
         text = self._serialized.get(key)
         if text is None:
             text = self._serialized[key] = self._core.serialized_function(
-                name, prefix, _core_options(options))
+                name, prefix, _core_options(key[2]))
         f = casadi.Function.deserialize(text)
         if dense and not all(f.sparsity_out(i).is_dense() for i in range(f.n_out())):
             args = [casadi.SX.sym(f.name_in(i), f.sparsity_in(i)) for i in range(f.n_in())]
@@ -446,10 +458,7 @@ class Robot:
         return f
 
     # ------------------------------------------------------------------ numeric
-    def evaluate(self, name: str, *inputs: Any, contacts: Any = None, fext_frames: Any = None,
-                 symbolic_parameters: bool = False, payloads: Any = None,
-                 symbolic_gravity: bool = False, friction_parameters: bool = False,
-                 threads: int = 1) -> Any:
+    def evaluate(self, name: str, *inputs: Any, threads: int = 1, **options: Any) -> Any:
         """Evaluates the catalogue function `name` (any spelling, derivatives included) on
         numbers, through the library's double path (the analytical code; a derivative without
         analytical form through the symbolic function on CasADi's virtual machine).
@@ -464,10 +473,8 @@ class Robot:
         matrix (rows, cols) (or (N, rows, cols)), a scalar a float (or (N,)); one output
         returned as such, several as a tuple in the catalogue's order.
 
-        contacts, fext_frames, symbolic_parameters, payloads, friction_parameters,
-        symbolic_gravity (keywords): the function options (the class's text), as
-        robot.function's; with symbolic_parameters pi is the last input (then gravity_vector
-        with symbolic_gravity) and the function runs on CasADi's virtual machine.
+        **options: the function options (the class's text), as robot.function's; where they
+        add inputs (pi, gravity_vector) the function runs on CasADi's virtual machine.
 
         Raises ValueError for an unknown name, bad options, a wrong number of inputs, ragged
         batches or shapes, threads < 1; ModelError for forward dynamics of a structurally
@@ -475,9 +482,8 @@ class Robot:
         names the first such sample, whatever `threads`). Values are not checked: a NaN in
         gives NaN out (forward dynamics: NumericError)."""
         threads = _threads(threads)
-        options = _call_options(contacts, fext_frames, symbolic_parameters, payloads,
-                                symbolic_gravity, friction_parameters)
-        info = self._describe(name, options)
+        key = _call_options(options)
+        info = self._describe(name, key)
         specs = info["inputs"]
         if len(inputs) != len(specs):
             names = ", ".join(s["name"] for s in specs)
@@ -503,7 +509,7 @@ class Robot:
                                                  else f"a batch of {batch}"))
             batch = n
             arrays.append(np.ascontiguousarray(a.reshape(1 if n is None else n, s["rows"], s["cols"])))
-        outs = self._core.evaluate(name, _core_options(options), arrays, threads)
+        outs = self._core.evaluate(name, _core_options(key), arrays, threads)
         results = []
         for y, s in zip(outs, info["outputs"]):
             if s["shape"] == "scalar":
@@ -598,13 +604,9 @@ class Robot:
                  compile: bool = True, cflags: Optional[str] = None,
                  prefix: Optional[str] = None, derivatives_method: str = "analytical",
                  cse: bool = True, max_instructions: int = 5_000_000,
-                 jobs: int = 0, *, contacts: Any = None, fext_frames: Any = None,
-                 symbolic_parameters: bool = False, payloads: Any = None,
-                 symbolic_gravity: bool = False,
-                 friction_parameters: bool = False,
-                 march: Optional[str] = None,
+                 jobs: int = 0, *, march: Optional[str] = None,
                  derivative_symbols: bool = True,
-                 max_second_order_nodes: int = 1_000_000) -> GeneratedFunctions:
+                 max_second_order_nodes: int = 1_000_000, **options: Any) -> GeneratedFunctions:
         """`casadyn generate` in-process (the library's casadyn::generate, not the CLI):
         writes manifest.json, <robot>.c/.h, lib<robot>.so (compile) and <symbol>.casadi into
         out_dir, with the CLI's options: functions (names, any spelling; None: the default
@@ -615,11 +617,8 @@ class Robot:
         runs only on such CPUs; None: any x86-64),
         prefix (of every C symbol), derivatives_method ('analytical' or 'ad'), cse,
         max_instructions (0: no limit), jobs (compiler processes; 0: the hardware threads);
-        the function options contacts, fext_frames (needed by the functions that take them,
-        named in functions), symbolic_parameters (pi the last input of every function that
-        depends on inertia), payloads, friction_parameters, symbolic_gravity, as the CLI's
-        --contacts, --fext-frames, --symbolic-parameters, --payload, --friction-parameters,
-        --symbolic-gravity; derivative_symbols (default True): jac_<f>, adj1_<f> and
+        **options, the function options (the class's text; those a function named in
+        functions needs are required); derivative_symbols (default True): jac_<f>, adj1_<f> and
         jac_adj1_<f> in the library beside every function but the *_derivatives ones, so that
         the casadi.external objects returned are differentiable to second order (cs.jacobian,
         cs.jtimes, cs.hessian, IPOPT's exact Hessian) with casadyn's analytical derivatives;
@@ -632,14 +631,13 @@ class Robot:
         the library, or the .casadi file where compile=False), with .manifest, .library,
         .cached, .left_out. Raises ValueError for unknown names or options, ModelError,
         CodegenError, InstructionLimitError. Holds the GIL (CasADi is not thread-safe)."""
-        options = _call_options(contacts, fext_frames, symbolic_parameters, payloads,
-                                symbolic_gravity, friction_parameters)
+        key = _call_options(options)
         out = Path(out_dir)
         result = self._core.generate(
             os.fspath(out), list(functions or []), list(frames or []), bool(derivatives),
             bool(derivative_symbols), int(max_second_order_nodes), derivatives_method,
             bool(compile), cflags or "", cflags is not None, march or "", prefix or "",
-            bool(cse), int(max_instructions), int(jobs), _core_options(options))
+            bool(cse), int(max_instructions), int(jobs), _core_options(key))
         generated = GeneratedFunctions.load(out)
         generated.cached = bool(result["cached"])
         generated.left_out = list(result["left_out"])

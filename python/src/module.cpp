@@ -180,12 +180,7 @@ nb::dict generate(const Robot& robot, const std::string& out_dir,
                   bool cflags_given, const std::string& march, const std::string& prefix, bool cse,
                   long long max_instructions, int jobs, const CallOptions& call) {
   GenerateOptions options;
-  options.fext_frames = call.fext_frames;
-  options.contacts = call.contacts;
-  options.symbolic_parameters = call.symbolic_parameters;
-  options.payloads = call.payloads;
-  options.friction_parameters = call.friction_parameters;
-  options.symbolic_gravity = call.symbolic_gravity;
+  options.call = call;
   options.out_dir = out_dir;
   options.functions = functions;
   options.frames = frames;
@@ -296,14 +291,25 @@ NB_MODULE(_casadyn, m) {
       .def_rw("lock_values", &RobotOptions::lock_values)
       .def_rw("mimic", &RobotOptions::mimic);
 
+  // casadyn::CallOptions from a dict {name: value} of call_option_table's names, each a list
+  // of str or a bool (casadyn._robot checks and normalises the keywords first)
+  using casadyn::CallOption, casadyn::CallOptions, casadyn::call_option_table;
   nb::class_<CallOptions>(m, "CallOptions")
-      .def(nb::init<>())
-      .def_rw("fext_frames", &CallOptions::fext_frames)
-      .def_rw("contacts", &CallOptions::contacts)
-      .def_rw("symbolic_parameters", &CallOptions::symbolic_parameters)
-      .def_rw("payloads", &CallOptions::payloads)
-      .def_rw("friction_parameters", &CallOptions::friction_parameters)
-      .def_rw("symbolic_gravity", &CallOptions::symbolic_gravity);
+      .def("__init__", [](CallOptions* self, const nb::dict& values) {
+        new (self) CallOptions();
+        for (const CallOption& o : call_option_table()) {
+          if (!values.contains(o.name)) continue;
+          if (o.list) self->*o.list = nb::cast<std::vector<std::string>>(values[o.name]);
+          else self->*o.on = nb::cast<bool>(values[o.name]);
+        }
+      });
+  // [(name, "list" | "flag")] in call_option_table's order
+  m.def("call_options", [] {
+    nb::list out;
+    for (const CallOption& o : call_option_table())
+      out.append(nb::make_tuple(o.name, o.list ? "list" : "flag"));
+    return out;
+  });
 
   nb::class_<Robot>(m, "Robot")
       .def_static("from_file", &Robot::from_file, nb::arg("path"), nb::arg("options"))

@@ -91,9 +91,7 @@ std::pair<FunctionName, FunctionOptions> Robot::checked(const std::string& name,
                                                         const CallOptions& options) const {
   const FunctionName f = names_.parse(name);
   // the library's parser of the options, as generate's and the CLI's
-  FunctionOptions function_options =
-      casadyn::function_options(model_, options.fext_frames, options.contacts, options.payloads,
-                                options.friction_parameters, options.symbolic_gravity);
+  FunctionOptions function_options = options.resolve(model_);
   try {
     check_options(f, function_options);
   } catch (const std::invalid_argument& e) {
@@ -102,14 +100,13 @@ std::pair<FunctionName, FunctionOptions> Robot::checked(const std::string& name,
   return {f, std::move(function_options)};
 }
 
-SymbolicOptions Robot::symbolic_options(const CallOptions& options,
-                                        const FunctionOptions& function_options) const {
+namespace {
+SymbolicOptions symbolic_options(const FunctionOptions& function_options) {
   SymbolicOptions out;
   out.functions = function_options;
-  out.symbolic_parameters = options.symbolic_parameters;
-  out.symbolic_gravity = options.symbolic_gravity;
   return out;
 }
+}  // namespace
 
 FunctionInfo Robot::describe(const std::string& name, const CallOptions& options) const {
   const auto [f, function_options] = checked(name, options);
@@ -122,8 +119,8 @@ FunctionInfo Robot::describe(const std::string& name, const CallOptions& options
   info.derivative = f.derivative != DerivativeForm::none;
   info.analytical = !info.derivative || (has_analytical_derivatives(model_, f) &&
                                          !function_options.parameters.friction);
-  const bool pi = options.symbolic_parameters && depends_on_inertia(f.kind);
-  const bool gravity = options.symbolic_gravity && depends_on_gravity(f.kind);
+  const bool pi = function_options.takes_pi(f.kind);
+  const bool gravity = function_options.takes_gravity_vector(f.kind);
   if (pi || gravity) {
     // pi, gravity_vector the last inputs; the double path takes neither: CasADi's virtual
     // machine
@@ -137,7 +134,7 @@ FunctionInfo Robot::describe(const std::string& name, const CallOptions& options
       // the outputs d<out>_dpi are the symbolic function's: read its arguments
       if (f.spec().needs_forward_dynamics) model_.require_forward_dynamics();
       const casadi::Function g =
-          SymbolicDynamics(model_, symbolic_options(options, function_options)).function(f);
+          SymbolicDynamics(model_, symbolic_options(function_options)).function(f);
       auto arguments = [](const std::vector<Argument>& catalogue,
                           const std::vector<std::string>& names, auto sparsity) {
         std::vector<Argument> out;
@@ -181,7 +178,7 @@ std::string Robot::serialized_function(const std::string& name, const std::strin
                                        const CallOptions& options) const {
   const auto [f, function_options] = checked(name, options);
   if (f.spec().needs_forward_dynamics) model_.require_forward_dynamics();
-  return SymbolicDynamics(model_, symbolic_options(options, function_options))
+  return SymbolicDynamics(model_, symbolic_options(function_options))
       .function(f, prefix)
       .serialize();
 }
@@ -217,7 +214,7 @@ void Robot::evaluate(const std::string& name, const CallOptions& options,
 
   casadi::Function symbolic;
   if (!info.analytical)
-    symbolic = SymbolicDynamics(model_, symbolic_options(options, function_options)).function(f);
+    symbolic = SymbolicDynamics(model_, symbolic_options(function_options)).function(f);
   // samples [begin, end) with one Data workspace; the first failure stops the range
   auto run_range = [&, &f_name = f, &f_options = function_options](long begin, long end) {
     Data<double> data(model_);

@@ -28,16 +28,8 @@ struct RobotOptions {
   bool mimic = false;  // ModelOptions::mimic
 };
 
-// The function options of robot.function/evaluate/describe (docs/design.md "Python"): link
-// names and contact specs LINK:3d|LINK:6d as the CLI's --fext-frames and --contacts take them,
-// parsed and checked by the library's casadyn::function_options (the one parser, which generate
-// uses too); symbolic_parameters as generate's --symbolic-parameters (pi the last input);
-// payloads (link names), friction_parameters, symbolic_gravity as --payload,
-// --friction-parameters, --symbolic-gravity (gravity_vector after pi).
-struct CallOptions {
-  std::vector<std::string> fext_frames, contacts, payloads;
-  bool symbolic_parameters = false, friction_parameters = false, symbolic_gravity = false;
-};
+// The function options of robot.function/evaluate/describe/generate are casadyn::CallOptions
+// (catalogue/options.hpp), parsed and checked by CallOptions::resolve as the CLI's.
 
 // One catalogue function of a model, as Python sees it.
 struct FunctionInfo {
@@ -77,7 +69,7 @@ class Robot {
 
   // Throws FunctionNameError (std::invalid_argument) for an unknown or ambiguous name, an
   // unknown link in the options, a bad or rank-deficient contact set, or a function whose
-  // options are missing (a *_fext_frames function without fext_frames).
+  // options are missing (a *_fext_frames function without its frames).
   FunctionInfo describe(const std::string& name, const CallOptions& options = {}) const;
   // The frame-less functions of generate's default set, then pose_, jacobian_, jacobian_local_
   // of every link; each followed by its _derivatives where `derivatives`.
@@ -107,8 +99,6 @@ class Robot {
   // The parsed function name and its options, checked (describe's exceptions).
   std::pair<FunctionName, FunctionOptions> checked(const std::string& name,
                                                    const CallOptions& options) const;
-  SymbolicOptions symbolic_options(const CallOptions& options,
-                                   const FunctionOptions& function_options) const;
   Model model_;
   FunctionNames names_;
   std::string xml_;  // the URDF text where the model was read from a string

@@ -9,18 +9,8 @@
 
 namespace casadyn::codegen {
 
-// The model's size as the estimator uses it: depth[i] is the number of velocity coordinates on
-// the path from the world to body i, own joint included.
-struct TreeSize {
-  explicit TreeSize(const Model& model);
-  double nv = 0, nq = 0, nb = 0;
-  double sum_depth = 0;     // sum over bodies of depth (mass_matrix, coriolis_matrix work)
-  double mass_entries = 0;  // structural non-zeros of the mass matrix
-  double sum_depth2 = 0;    // sum of depth^2 (the Cholesky factorisation of forward_dynamics_crba)
-  std::vector<double> depth;
-};
-
-// analytical: the derivatives method is (DerivativesMethod::analytical)
+// Its row's estimate (catalogue/table.hxx); with `analytical` (DerivativesMethod::analytical)
+// a derivative's by the analytical algorithms where f has them, else by CasADi's AD.
 double estimate(const Model& model, const TreeSize& tree, const FunctionName& f, bool analytical);
 
 // "the functions asked for would be <amount> instructions (limit N): ..."; `amount`: "about

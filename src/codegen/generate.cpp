@@ -132,7 +132,7 @@ class Generator {
   // The resource limit, before anything is built: an estimate from the model's size alone (a
   // huge model's Data<SX> and nv x nv matrices alone could exhaust memory).
   void check_estimate() {
-    const codegen::TreeSize tree(model_);
+    const TreeSize tree(model_);
     double total = 0;
     for (const FunctionName& f : functions_) {
       estimates_.push_back(codegen::estimate(
@@ -153,10 +153,8 @@ class Generator {
   void build_all() {
     SymbolicOptions symbolic;
     symbolic.cse = options_.cse;
-    symbolic.functions = function_options(model_, options_);
+    symbolic.functions = options_.call.resolve(model_);
     symbolic.derivatives = options_.derivatives_method;
-    symbolic.symbolic_parameters = options_.symbolic_parameters;
-    symbolic.symbolic_gravity = options_.symbolic_gravity;
     symbolic.dense = options_.dense;
     const SymbolicDynamics dynamics(model_, symbolic);
     long long total_instructions = 0;   // of the functions kept so far
@@ -374,7 +372,7 @@ class Generator {
   }
 
   void write_manifest(const path& dir) {
-    const Json fields = model_manifest(model_, function_options(model_, options_).parameters);
+    const Json fields = model_manifest(model_, options_.call.resolve(model_).parameters);
     Json manifest;
     manifest["casadyn_version"] = version;
     manifest["robot"] = fields.at("robot");
@@ -417,15 +415,11 @@ class Generator {
     manifest["library"] = options_.compile ? Json(library_) : Json(nullptr);
     manifest["cflags"] = options_.policy.cflags;
     manifest["cse"] = options_.cse;
-    manifest["symbolic_parameters"] = options_.symbolic_parameters;
-    manifest["symbolic_gravity"] = options_.symbolic_gravity;
-    manifest["payloads"] = options_.payloads;
-    manifest["friction_parameters"] = options_.friction_parameters;
+    const Json call = call_options_json(options_.call);
+    for (auto it = call.begin(); it != call.end(); ++it) manifest[it.key()] = it.value();
     manifest["dense"] = options_.dense;
     manifest["derivative_symbols"] = options_.derivative_symbols;
     manifest["prefix"] = options_.prefix;
-    manifest["fext_frames"] = options_.fext_frames;
-    manifest["contacts"] = options_.contacts;
     manifest["casadi_version"] = casadi_version();
     manifest["compiler"] = compiler_;
     manifest["compiler_command"] = options_.compile ? options_.compiler : "";
@@ -465,40 +459,6 @@ class Generator {
 
 }  // namespace
 
-FunctionOptions function_options(const Model& model, const GenerateOptions& options) {
-  return function_options(model, options.fext_frames, options.contacts, options.payloads,
-                          options.friction_parameters, options.symbolic_gravity);
-}
-
-FunctionOptions function_options(const Model& model, const std::vector<std::string>& fext_frames,
-                                 const std::vector<std::string>& contacts,
-                                 const std::vector<std::string>& payloads, bool friction_parameters,
-                                 bool symbolic_gravity) {
-  const FunctionNames names(model);
-  FunctionOptions out;
-  for (const std::string& link : fext_frames) out.fext_frames.push_back(names.frame(link));
-  for (const std::string& link : payloads) out.parameters.payloads.push_back(names.frame(link));
-  try {
-    check_payloads(model, out.parameters.payloads);
-  } catch (const ModelError& e) {
-    throw FunctionNameError(e.what());
-  }
-  // The friction parameters are per DOF of the model's joints; under --mimic the functions are
-  // composed from the full model, whose DOFs those are not (not supported yet).
-  if (friction_parameters && model.mimic) {
-    throw FunctionNameError("--friction-parameters with --mimic is not supported");
-  }
-  out.parameters.friction = friction_parameters;
-  out.parameters.any_gravity = symbolic_gravity;
-  out.contacts = names.contacts(contacts);
-  try {
-    check_contacts(model, out.contacts);
-  } catch (const std::invalid_argument& e) {
-    throw FunctionNameError(e.what());
-  }
-  return out;
-}
-
 std::vector<FunctionName> generate_functions(const Model& model, const GenerateOptions& options) {
   const FunctionNames names(model);
   std::vector<FunctionName> base;
@@ -511,7 +471,7 @@ std::vector<FunctionName> generate_functions(const Model& model, const GenerateO
   auto add = [&](const FunctionName& f) {
     if (std::find(functions.begin(), functions.end(), f) == functions.end()) functions.push_back(f);
   };
-  const FunctionOptions function_options = casadyn::function_options(model, options);
+  const FunctionOptions function_options = options.call.resolve(model);
   for (const FunctionName& f : base) {
     try {
       check_options(f, function_options);

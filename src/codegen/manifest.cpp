@@ -108,6 +108,13 @@ Json function_manifest(const std::string& name, const casadi::Function& f) {
           {"n_nodes", code_size(f).n_nodes}};
 }
 
+Json call_options_json(const CallOptions& options) {
+  Json fields = Json::object();
+  for (const CallOption& o : call_option_table())
+    fields[o.name] = o.list ? Json(options.*o.list) : Json(options.*o.on);
+  return fields;
+}
+
 Json model_options_json(const Model& model) {
   Json lock = Json::object();
   for (const LockedJoint& locked : model.locked) lock[locked.joint] = locked.value;

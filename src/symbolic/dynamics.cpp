@@ -27,59 +27,6 @@ SX matrix(const std::vector<SX>& column_major, casadi_int rows, casadi_int cols)
 
 }  // namespace
 
-bool depends_on_inertia(FunctionKind kind) {
-  using K = FunctionKind;
-  switch (kind) {
-    case K::inverse_dynamics:
-    case K::inverse_dynamics_fext:
-    case K::forward_dynamics:
-    case K::forward_dynamics_fext:
-    case K::forward_dynamics_crba:
-    case K::mass_matrix:
-    case K::coriolis:
-    case K::gravity:
-    case K::coriolis_matrix:
-    case K::kinetic_energy:
-    case K::potential_energy:
-    case K::center_of_mass:
-    // issue 13's kinds that take the inertias
-    case K::inverse_dynamics_fext_frames:
-    case K::forward_dynamics_fext_frames:
-    case K::forward_dynamics_contact:
-    case K::impulse_dynamics:
-    case K::center_of_mass_velocity:
-    case K::center_of_mass_jacobian:
-    case K::centroidal_momentum:
-    case K::centroidal_momentum_matrix:
-    case K::centroidal_momentum_matrix_dot:
-      return true;
-    default:
-      return false;
-  }
-}
-
-bool depends_on_gravity(FunctionKind kind) {
-  using K = FunctionKind;
-  switch (kind) {
-    case K::inverse_dynamics:
-    case K::inverse_dynamics_fext:
-    case K::inverse_dynamics_fext_frames:
-    case K::forward_dynamics:
-    case K::forward_dynamics_fext:
-    case K::forward_dynamics_crba:
-    case K::forward_dynamics_fext_frames:
-    case K::forward_dynamics_contact:
-    case K::gravity:
-    case K::potential_energy:
-    case K::regressor:
-    case K::potential_energy_regressor:
-    case K::base_regressor:
-      return true;
-    default:
-      return false;
-  }
-}
-
 struct SymbolicDynamics::Expressions {
   std::vector<std::string> in_names, out_names;
   std::vector<SX> in, out;
@@ -213,20 +160,20 @@ void SymbolicDynamics::add_parameters(const FunctionName& f, Expressions& e, Dat
     e.in.push_back(SX::sym(name, n));
     return elements(e.in.back());
   };
-  const ParameterOptions& parameters = options_.functions.parameters;
-  if (options_.symbolic_parameters && depends_on_inertia(f.kind)) {
+  const FunctionOptions& options = options_.functions;
+  const ParameterOptions& parameters = options.parameters;
+  if (options.takes_pi(f.kind)) {
     const std::vector<SX> pi = input("pi", parameter_count(model_, parameters));
     set_identified_parameters(model_, data, parameters, pi.data());
   }
-  if (options_.symbolic_gravity && depends_on_gravity(f.kind)) {
+  if (options.takes_gravity_vector(f.kind)) {
     const std::vector<SX> g = input("gravity_vector", 3);
     data.a_gravity.lin = Vec3<SX>(-g[0], -g[1], -g[2]);
   }
 }
 
 bool SymbolicDynamics::has_extra_inputs(const FunctionName& f) const {
-  return (options_.symbolic_parameters && depends_on_inertia(f.kind)) ||
-         (options_.symbolic_gravity && depends_on_gravity(f.kind));
+  return options_.functions.adds_inputs(f.kind);
 }
 
 SymbolicDynamics::Expressions SymbolicDynamics::analytical_derivatives(

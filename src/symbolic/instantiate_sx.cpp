@@ -6,6 +6,7 @@
 
 namespace casadyn {
 CASADYN_ALGORITHMS(, casadi::SX)
+template const std::vector<CatalogueEntry<casadi::SX>>& catalogue_entries();
 template void evaluate(const Model&, Data<casadi::SX>&, const FunctionName&,
                        const std::vector<Vector<casadi::SX>>&, std::vector<Vector<casadi::SX>>&,
                        const FunctionOptions&);

@@ -34,7 +34,7 @@ TEST_P(SymbolicParameters, AtTheUrdfParametersEqualTheFunctionsWithout) {
   if (contacts) options.contacts = {Contact{last, 3}};
   SymbolicOptions without, with;
   without.functions = with.functions = options;
-  with.symbolic_parameters = true;
+  with.functions.symbolic_parameters = true;
   const SymbolicDynamics plain(model, without), parametric(model, with);
   const std::vector<double> pi = inertial_parameters(model);
   test::Sampler s(model, 61);

@@ -16,6 +16,7 @@
 
 #include "casadyn/algorithms/algorithms.hpp"
 #include "casadyn/algorithms/base_parameters.hpp"
+#include "casadyn/catalogue/options.hpp"
 
 namespace casadyn {
 
@@ -63,25 +64,6 @@ enum class FunctionKind {
   passive_forces,
 };
 
-// The function options (docs/design.md "Function catalogue"): what some functions take
-// besides the model, the same for every function of a run.
-struct FunctionOptions {
-  // The frames (indices in Model::frames) of f_frames' columns, in order (--fext-frames).
-  std::vector<int> fext_frames;
-  // The contacts of forward_dynamics_contact and impulse_dynamics, in order (--contacts).
-  std::vector<Contact> contacts;
-  int contact_rows() const;  // m: 3 per 3d contact, 6 per 6d one
-  // What pi holds besides the bodies (--payload, --friction-parameters; any_gravity with
-  // --symbolic-gravity): the regressors' columns, the base parameters, and with friction
-  // the joint friction and armature in the dynamics (algorithms/identification.hxx).
-  ParameterOptions parameters;
-};
-
-// Throws std::invalid_argument where the contacts' rows are dependent for the model (two 6d
-// contacts on one body, a contact on a link fixed to the world, ...): J M^-1 J^T is singular
-// at a generic configuration.
-void check_contacts(const Model& model, const std::vector<Contact>& contacts);
-
 // A size in terms of the model: a constant, nq, nv, nb, the number of fext frames, the
 // contact rows, value x nb (per_body), the length of pi (parameter_count), or the number of
 // base parameters (0 where the model is too large for them, base_parameters.hpp).
@@ -91,7 +73,7 @@ struct Dim {
     nq,
     nv,
     nb,
-    fext_frames,
+    frames,
     contact_rows,
     per_body,
     parameters,
@@ -119,6 +101,35 @@ struct Argument {
   int numel() const { return rows * cols; }
 };
 
+// The model's size as the instruction estimates use it (FunctionSpec::estimate; the resource
+// limit of docs/generate.md): depth[i] is the number of velocity coordinates on the path from
+// the world to body i, own joint included.
+struct TreeSize {
+  explicit TreeSize(const Model& model);
+  double nv = 0, nq = 0, nb = 0;
+  double sum_depth = 0;     // sum over bodies of depth (mass_matrix, coriolis_matrix work)
+  double mass_entries = 0;  // structural non-zeros of the mass matrix
+  double sum_depth2 = 0;    // sum of depth^2 (the factorisation of forward_dynamics_crba)
+  double ball_joints = 0;   // floating and spherical joints (a quaternion each)
+  std::vector<double> depth;
+  std::vector<double> frame_depth;  // per frame, its body's depth (0 on the world)
+  // the input entries a derivative effectively depends on, as vectors of nv: each output entry
+  // depends on its body's ancestors and descendants, mass_entries / nv of them on average
+  double coupling() const { return nv > 0 ? mass_entries / nv : 0; }
+};
+
+// A function's n_instructions (with CSE) from the model's size alone, and what CasADi's AD
+// makes of it: its derivative is about f + ratio f inputs instructions.
+struct EstimateTerms {
+  double f = 0, inputs = 0, ratio = 0;
+};
+
+struct FunctionName;
+template <class Scalar>
+struct Call;  // catalogue/evaluate.hxx: one evaluation's model, data, inputs and outputs
+
+// A catalogue entry: one row of the table (catalogue/table.hxx) holds all that the library
+// knows of a function.
 struct FunctionSpec {
   FunctionKind kind;
   const char* name;  // "inverse_dynamics", "jacobian_local", ...
@@ -126,9 +137,29 @@ struct FunctionSpec {
   std::vector<ArgumentSpec> inputs, outputs;
   bool needs_forward_dynamics;  // refused (ModelError) where the model is structurally singular
   bool in_default_set;          // generate's default set (frame kinds: for each frame of --frames)
+  // pi enters it (FunctionOptions::takes_pi): the dynamics, energies, centre of mass
+  // and centroidal quantities, not kinematics, integrate, difference, the regressors or the
+  // parameter functions
+  bool depends_on_inertia;
+  bool depends_on_gravity;  // gravity enters it (FunctionOptions::takes_gravity_vector)
+  bool with_mimic;          // composed under --mimic (catalogue/mimic.hxx), else refused
+  EstimateTerms (*estimate)(const TreeSize&, const FunctionName&);
+  // Its analytical derivatives' n_instructions (catalogue/derivatives.hxx) from the function's
+  // estimate f, their solves by kernel or written out; null: it has none (CasADi's AD).
+  double (*analytical_estimate)(const TreeSize&, double f, bool kernel);
 };
 
-// The whole catalogue, in the order of docs/design.md.
+// What a table entry evaluates on one scalar type: the function's outputs from its inputs.
+template <class Scalar>
+struct CatalogueEntry {
+  FunctionSpec spec;
+  void (*evaluate)(Call<Scalar>& call);
+};
+// The table (catalogue/table.hxx) on double or casadi::SX, in FunctionKind's order.
+template <class Scalar>
+const std::vector<CatalogueEntry<Scalar>>& catalogue_entries();
+
+// The whole catalogue, in the order of docs/design.md (catalogue_entries' specs).
 const std::vector<FunctionSpec>& catalogue();
 const FunctionSpec& spec(FunctionKind kind);
 
@@ -161,9 +192,6 @@ std::vector<Argument> inputs(const Model& model, const FunctionName& f,
 std::vector<Argument> outputs(const Model& model, const FunctionName& f,
                               const FunctionOptions& options = {});
 
-// Throws std::invalid_argument where f needs an option that `options` lacks (the fext frames).
-void check_options(const FunctionName& f, const FunctionOptions& options);
-
 // Evaluates the base function (f.derivative is ignored): `in` holds the inputs in catalogue
 // order, each column-major of its size; `out` receives the outputs likewise (resized; on double
 // it allocates only on the first call with a given `out`). Throws std::invalid_argument for an
@@ -180,14 +208,18 @@ extern template void evaluate(const Model&, Data<double>&, const FunctionName&,
 
 // Whether a kind has analytical derivatives (catalogue/derivatives.hxx): inverse and forward
 // dynamics (and _fext), coriolis, gravity. Others are differentiated by CasADi's AD.
-bool has_analytical_derivatives(FunctionKind kind);
+inline bool has_analytical_derivatives(FunctionKind kind) {
+  return spec(kind).analytical_estimate != nullptr;
+}
+inline bool depends_on_inertia(FunctionKind kind) { return spec(kind).depends_on_inertia; }
+inline bool depends_on_gravity(FunctionKind kind) { return spec(kind).depends_on_gravity; }
 
 // Whether the derivative f is one of the analytical ones on this model: its kind has them and
 // it is the tangent form, or the raw one where every joint is additive (the two are one then).
 bool has_analytical_derivatives(const Model& model, const FunctionName& f);
 // What --mimic composes (catalogue/mimic.hxx): every kind but forward_dynamics_contact,
 // impulse_dynamics and base_regressor (FunctionNames::parse refuses those).
-bool available_with_mimic(FunctionKind kind);
+inline bool available_with_mimic(FunctionKind kind) { return spec(kind).with_mimic; }
 
 // The tangent-space derivatives of f by the analytical algorithms, as outputs(model, f) with
 // f.derivative = tangent; `in` as evaluate's. Throws std::invalid_argument for a kind

@@ -38,13 +38,7 @@ void assign_motion(const Motion<Scalar>& m, Vector<Scalar>& y) {
   y.assign({m.lin[0], m.lin[1], m.lin[2], m.ang[0], m.ang[1], m.ang[2]});
 }
 
-// The unsuffixed frame kinds are in world axes (LOCAL_WORLD_ALIGNED), the _local ones in the
-// frame's.
-inline JacobianFrame axes_of(bool world) {
-  return world ? JacobianFrame::world : JacobianFrame::local;
-}
-
-// The regressors of pi with its payloads and friction parameters (identification.hxx).
+// The regressors of pi with the blocks it holds besides the bodies (identification.hxx).
 template <class Scalar>
 void identified_regressor(const Model& model, Data<Scalar>& data, FunctionKind kind,
                           const std::vector<Vector<Scalar>>& in, const ParameterOptions& options,
@@ -110,158 +104,66 @@ void per_body_parameters(const Model& model, FunctionKind kind, const Vector<Sca
 
 }  // namespace detail
 
+// One evaluation, as a table entry's evaluate sees it: the inputs in the row's order, the
+// outputs sized for it, and what several rows share.
+template <class Scalar>
+struct Call {
+  const Model& model;
+  Data<Scalar>& data;
+  const FunctionName& f;
+  const std::vector<Vector<Scalar>>& in;
+  std::vector<Vector<Scalar>>& out;
+  const FunctionOptions& options;
+
+  Vector<Scalar>& y() { return out[0]; }
+  void scalar(const Scalar& x) { out[0].assign(1, x); }
+  // f_ext (input 3) on the algorithms' bodies (Model::public_bodies)
+  const Vector<Scalar>* f_ext() { return body_wrenches_of_public_wrenches(model, data, in[3]); }
+  // f_frames (input 3, at options.fext_frames) as body wrenches
+  const Vector<Scalar>* f_frames() {
+    return &body_wrenches_of_frame_wrenches(model, data, in[0], options.fext_frames, in[3]);
+  }
+  // forward dynamics' tau (input 2), less the joint friction with --friction-parameters: what
+  // forward dynamics leaves the bodies
+  const Vector<Scalar>& tau() {
+    if (!options.parameters.friction) return in[2];
+    tau_bodies = detail::tau_without_friction(data, in[1], in[2]);
+    return tau_bodies;
+  }
+  // inverse dynamics' y plus the joint friction with --friction-parameters
+  void add_friction() {
+    if (options.parameters.friction) add_joint_friction(data, in[1], 1.0, out[0]);
+  }
+  // a frame function's axes: world for the unsuffixed kinds (LOCAL_WORLD_ALIGNED), the frame's
+  // for the _local ones
+  JacobianFrame axes(FunctionKind world_kind) const {
+    return f.kind == world_kind ? JacobianFrame::world : JacobianFrame::local;
+  }
+
+  Vector<Scalar> tau_bodies;  // tau()'s, with friction
+};
+
 template <class Scalar>
 void evaluate(const Model& model, Data<Scalar>& data, const FunctionName& f,
               const std::vector<Vector<Scalar>>& in, std::vector<Vector<Scalar>>& out,
               const FunctionOptions& options) {
-  const FunctionSpec& s = f.spec();
+  const CatalogueEntry<Scalar>& entry =
+      catalogue_entries<Scalar>().at(static_cast<std::size_t>(f.kind));
+  const FunctionSpec& s = entry.spec;
   detail::check_size("inputs", in.size(), int(s.inputs.size()));
   check_options(f, options);
   if (s.needs_forward_dynamics) model.require_forward_dynamics();
   if (model.mimic) return detail::evaluate_mimic(model, data, f, in, out, options);
   out.resize(s.outputs.size());
-  Vector<Scalar>& y = out[0];
-  auto scalar = [&y](const Scalar& x) { y.assign(1, x); };
-  const Vector<Scalar>* f_ext =  // on the algorithms' bodies (Model::public_bodies)
-      in.size() > 3 ? body_wrenches_of_public_wrenches(model, data, in[3]) : nullptr;
   // --friction-parameters: joint friction and armature, the URDF's values unless a caller
-  // (symbolic parameters) has set them; the forward kinds take the friction from tau
-  const bool friction = options.parameters.friction;
-  if (friction && data.viscous.empty()) set_friction_parameters<Scalar>(model, data, nullptr, 0);
-  using K = FunctionKind;
-  const bool forward = f.kind == K::forward_dynamics || f.kind == K::forward_dynamics_fext ||
-                       f.kind == K::forward_dynamics_crba ||
-                       f.kind == K::forward_dynamics_fext_frames ||
-                       f.kind == K::forward_dynamics_contact;
-  const Vector<Scalar> tau_bodies =
-      friction && forward ? detail::tau_without_friction(data, in[1], in[2]) : Vector<Scalar>{};
-  const Vector<Scalar>& tau = friction && forward ? tau_bodies : in.size() > 2 ? in[2] : in[0];
-  switch (f.kind) {
-    case K::inverse_dynamics:
-    case K::inverse_dynamics_fext:
-      y = rnea(model, data, in[0], in[1], in[2], f_ext);
-      if (friction) add_joint_friction(data, in[1], 1.0, y);
-      break;
-    case K::forward_dynamics:
-    case K::forward_dynamics_fext:
-      y = aba(model, data, in[0], in[1], tau, f_ext);
-      break;
-    case K::forward_dynamics_crba:
-      y = forward_dynamics_crba(model, data, in[0], in[1], tau);
-      break;
-    case K::mass_matrix:
-      y = crba(model, data, in[0]);
-      break;
-    case K::coriolis:
-      y = coriolis(model, data, in[0], in[1]);
-      break;
-    case K::gravity:
-      y = gravity(model, data, in[0]);
-      break;
-    case K::coriolis_matrix:
-      y = coriolis_matrix(model, data, in[0], in[1]);
-      break;
-    case K::kinetic_energy:
-      scalar(kinetic_energy(model, data, in[0], in[1]));
-      break;
-    case K::potential_energy:
-      scalar(potential_energy(model, data, in[0]));
-      break;
-    case K::center_of_mass: {
-      const Vec3<Scalar> com = center_of_mass(model, data, in[0]);
-      y.assign({com[0], com[1], com[2]});
-      break;
-    }
-    case K::integrate:
-      y = integrate(model, data, in[0], in[1]);
-      break;
-    case K::difference:
-      y = difference(model, data, in[0], in[1]);
-      break;
-    case K::pose:
-      forward_kinematics(model, data, in[0]);
-      detail::assign_pose(frame_pose(model, data, f.frame), y);
-      break;
-    case K::jacobian:
-    case K::jacobian_local: {
-      const JacobianFrame axes =
-          f.kind == K::jacobian ? JacobianFrame::world : JacobianFrame::local;
-      y = frame_jacobian(model, data, in[0], f.frame, axes);
-      break;
-    }
-    case K::velocity:
-    case K::velocity_local:
-      forward_kinematics(model, data, in[0], in[1]);
-      detail::assign_motion(
-          frame_velocity(model, data, f.frame, detail::axes_of(f.kind == K::velocity)), y);
-      break;
-    case K::acceleration:
-    case K::acceleration_local:
-      forward_kinematics(model, data, in[0], in[1], in[2]);
-      detail::assign_motion(frame_classical_acceleration(
-                                model, data, f.frame, detail::axes_of(f.kind == K::acceleration)),
-                            y);
-      break;
-    case K::jacobian_dot:
-    case K::jacobian_dot_local:
-      y = frame_jacobian_time_variation(model, data, in[0], in[1], f.frame,
-                                        detail::axes_of(f.kind == K::jacobian_dot));
-      break;
-    case K::center_of_mass_velocity: {
-      const Vec3<Scalar> vcom = center_of_mass_velocity(model, data, in[0], in[1]);
-      y.assign({vcom[0], vcom[1], vcom[2]});
-      break;
-    }
-    case K::center_of_mass_jacobian:
-      y = center_of_mass_jacobian(model, data, in[0]);
-      break;
-    case K::centroidal_momentum: {
-      const Force<Scalar> h = centroidal_momentum(model, data, in[0], in[1]);
-      y.assign({h.lin[0], h.lin[1], h.lin[2], h.ang[0], h.ang[1], h.ang[2]});
-      break;
-    }
-    case K::centroidal_momentum_matrix:
-      y = centroidal_momentum_matrix(model, data, in[0]);
-      break;
-    case K::centroidal_momentum_matrix_dot:
-      y = centroidal_momentum_matrix_dot(model, data, in[0], in[1]);
-      break;
-    case K::inverse_dynamics_fext_frames:
-    case K::forward_dynamics_fext_frames: {
-      const Vector<Scalar>& f_bodies =
-          body_wrenches_of_frame_wrenches(model, data, in[0], options.fext_frames, in[3]);
-      y = f.kind == K::inverse_dynamics_fext_frames
-              ? rnea(model, data, in[0], in[1], in[2], &f_bodies)
-              : aba(model, data, in[0], in[1], tau, &f_bodies);
-      if (friction && !forward) add_joint_friction(data, in[1], 1.0, y);
-      break;
-    }
-    case K::forward_dynamics_contact:
-      y = forward_dynamics_contact(model, data, in[0], in[1], tau, options.contacts);
-      out[1] = data.lambda_c;
-      break;
-    case K::impulse_dynamics:
-      y = impulse_dynamics(model, data, in[0], in[1], options.contacts);
-      out[1] = data.lambda_c;
-      break;
-    case K::regressor:
-    case K::kinetic_energy_regressor:
-    case K::potential_energy_regressor:
-      detail::identified_regressor(model, data, f.kind, in, options.parameters, y);
-      break;
-    case K::base_regressor:
-      detail::base_regressor(model, data, in, options.parameters, y);
-      break;
-    case K::pseudo_inertia:
-    case K::inertial_parameters_from_log_cholesky:
-      detail::per_body_parameters(model, f.kind, in[0], y);
-      break;
-    case K::passive_forces:
-      y = passive_forces(model, data, in[0], in[1]);
-      break;
-  }
+  // (symbolic parameters) has set them
+  if (options.parameters.friction && data.viscous.empty())
+    set_friction_parameters<Scalar>(model, data, nullptr, 0);
+  Call<Scalar> call{model, data, f, in, out, options, {}};
+  entry.evaluate(call);
 }
 
 }  // namespace casadyn
 
 #include "casadyn/catalogue/mimic.hxx"  // detail::evaluate_mimic
+#include "casadyn/catalogue/table.hxx"  // catalogue_entries

@@ -32,10 +32,9 @@ struct GenerateOptions {
   // Link names whose pose_/jacobian_/jacobian_local_ functions are added. Empty: the leaf
   // links where `functions` is empty, none otherwise.
   std::vector<std::string> frames;
-  // Function options: the links of f_frames' wrenches (*_fext_frames; --fext-frames).
-  std::vector<std::string> fext_frames;
-  // The contacts LINK:3d / LINK:6d of forward_dynamics_contact, impulse_dynamics (--contacts).
-  std::vector<std::string> contacts;
+  // The function options of every function (catalogue/options.hpp: --fext-frames, --contacts,
+  // --payload, --friction-parameters, --symbolic-parameters, --symbolic-gravity).
+  CallOptions call;
   bool derivatives = false;  // also <name>_derivatives for every function
   // jac_<f>, adj1_<f>, jac_adj1_<f> beside every function f but the *_derivatives ones, so
   // that casadi::external(f) is differentiable to second order (docs/design.md "Derivative
@@ -54,13 +53,6 @@ struct GenerateOptions {
   bool dense = false;
   // analytical derivatives where a function has them (manifest functions[].method)
   DerivativesMethod derivatives_method = DerivativesMethod::analytical;
-  // pi as the last input of every function that depends on inertia (SymbolicOptions)
-  bool symbolic_parameters = false;
-  // Identified parameters (FunctionOptions::parameters): the links of payloads (--payload),
-  // friction parameters (--friction-parameters); gravity_vector after pi (--symbolic-gravity).
-  std::vector<std::string> payloads;
-  bool friction_parameters = false;
-  bool symbolic_gravity = false;
   CompilePolicy policy;  // the flags of each function (codegen/compile_policy.hpp)
   // In the default set (`functions` empty), derivatives of matrix outputs (mass_matrix,
   // coriolis_matrix) bigger than this many instructions are left out, with a message.
@@ -128,20 +120,8 @@ GenerateResult generate(const Model& model, const GenerateOptions& options,
 
 // The functions generate() would build for these options (before the size limits). Throws
 // FunctionNameError for an unknown or ambiguous function name, an unknown link, or a function
-// whose options are missing (a *_fext_frames function without fext_frames).
+// whose options are missing (a *_fext_frames function without its frames).
 std::vector<FunctionName> generate_functions(const Model& model, const GenerateOptions& options);
-
-// The function options of a run: fext_frames (link names) as frame indices, the contacts
-// (LINK:3d, LINK:6d) parsed and checked. Throws FunctionNameError for an unknown link, a bad
-// contact or rank-deficient contacts. The one parser of these options: generate, the CLI's
-// eval and the Python package call it. payloads: link names (a link fixed to the world is
-// refused); symbolic_gravity sets ParameterOptions::any_gravity.
-FunctionOptions function_options(const Model& model, const std::vector<std::string>& fext_frames,
-                                 const std::vector<std::string>& contacts,
-                                 const std::vector<std::string>& payloads = {},
-                                 bool friction_parameters = false, bool symbolic_gravity = false);
-// The same of options' fext_frames, contacts, payloads, friction_parameters, symbolic_gravity.
-FunctionOptions function_options(const Model& model, const GenerateOptions& options);
 
 // The default C compiler: "cc" (GCC here). Measured against clang 14 (docs/benchmarks/
 // compilers.md): GCC at its levels compiles the large functions faster and runs the small ones

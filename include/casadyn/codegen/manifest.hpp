@@ -8,6 +8,7 @@
 #include <string>
 
 #include "casadyn/algorithms/base_parameters.hpp"
+#include "casadyn/catalogue/options.hpp"
 #include "casadyn/model/model.hpp"
 
 namespace casadyn {
@@ -18,12 +19,14 @@ using Json = nlohmann::ordered_json;
 // in the order given, "mimic": bool, and under --mimic "mimic_joints": [{joint, target,
 // multiplier, offset}].
 Json model_options_json(const Model& model);
+// The function options by name (call_option_table): manifest.json's fields and the cache key's.
+Json call_options_json(const CallOptions& options);
 
 // {robot, floating_base, gravity, model_options, nq, nv, joints, bodies, frames, warnings}: joints
 // in q order, bodies with their parent index, frames with their body, placement and C identifier
 // (catalogue/names.hpp), warnings as "FILE:LINE: warning: message"; inertial_parameters
-// and base_parameters of the pi of `parameters` (payloads and friction parameters; base_parameters
-// null under --mimic).
+// and base_parameters of the pi of `parameters` (the bodies' and the blocks the options add;
+// base_parameters null under --mimic).
 Json model_manifest(const Model& model, const ParameterOptions& parameters = {});
 
 // The catalogue for this model (`info --json`'s "catalogue"): per kind its name, whether it

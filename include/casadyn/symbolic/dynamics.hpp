@@ -26,14 +26,11 @@ enum class DerivativesMethod { analytical, ad };
 struct SymbolicOptions {
   bool cse = true;  // CasADi's common subexpression elimination on every function
   DerivativesMethod derivatives = DerivativesMethod::analytical;
-  FunctionOptions functions;  // the function options of every function built (fext frames)
-  // The inertial parameters pi (10 nb, algorithms/inertial_parameters.hxx) as the last input
-  // of every function that depends on inertia (takes_parameters); their derivatives are then
-  // CasADi's AD, with an output d<out>_dpi.
-  bool symbolic_parameters = false;
-  // The gravity vector g (3) as the input gravity_vector, after pi, of every function that
-  // depends on gravity (depends_on_gravity); derivatives then by CasADi's AD.
-  bool symbolic_gravity = false;
+  // The function options of every function built (catalogue/options.hpp). Where they make pi
+  // (10 nb, algorithms/inertial_parameters.hxx) and the gravity vector g (3) inputs
+  // (FunctionOptions::takes_pi, takes_gravity_vector), they come last, pi then gravity_vector,
+  // and the derivatives are CasADi's AD, with outputs d<out>_dpi, d<out>_dgravity_vector.
+  FunctionOptions functions;
   // Every output dense. Otherwise a matrix output (Argument::matrix: M, C, J, every derivative)
   // stores only its structural nonzeros, the entries that are not the constant 0 (docs/design.md
   // "Sparsity"); vectors and scalars are always dense.
@@ -45,15 +42,6 @@ struct SymbolicOptions {
   // always.
   double solve_kernel_above = 200000;
 };
-
-// Whether a kind depends on the inertias: the dynamics (fext_frames and contact variants
-// included), the energies, the centre of mass and its velocity and Jacobian, the centroidal
-// momentum and its matrices (not kinematics, integrate, difference, the regressors or the
-// parameter functions).
-bool depends_on_inertia(FunctionKind kind);
-// Whether gravity enters a kind: inverse and forward dynamics (every variant, contact
-// included), gravity, potential_energy, and the regressors of torque and potential energy.
-bool depends_on_gravity(FunctionKind kind);
 
 // Whether forward dynamics' analytical derivatives (f their tangent or raw form) apply M^-1 by
 // one solve kernel called per column, a casadi::Function with calls (docs/design.md "Symbolic
