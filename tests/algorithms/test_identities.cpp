@@ -28,6 +28,24 @@ class Identities : public ::testing::TestWithParam<test::RobotCase> {
   std::unique_ptr<Model> model_;
 };
 
+// A dense Cholesky factorisation of the symmetric n x n matrix A (any storage order): true
+// where every pivot is positive, i.e. A is positive definite.
+bool cholesky_succeeds(std::vector<double> A, int n) {
+  for (int j = 0; j < n; ++j) {
+    double d = A[j * n + j];
+    for (int k = 0; k < j; ++k) d -= A[j * n + k] * A[j * n + k];
+    if (!(d > 0)) return false;
+    const double l = std::sqrt(d);
+    A[j * n + j] = l;
+    for (int i = j + 1; i < n; ++i) {
+      double x = A[i * n + j];
+      for (int k = 0; k < j; ++k) x -= A[i * n + k] * A[j * n + k];
+      A[i * n + j] = x / l;
+    }
+  }
+  return true;
+}
+
 TEST_P(Identities, MassMatrixIsSymmetricPositiveDefiniteAndEqualsRneaColumns) {
   const Model& model = *model_;
   Data<double> data(model);
@@ -46,8 +64,10 @@ TEST_P(Identities, MassMatrixIsSymmetricPositiveDefiniteAndEqualsRneaColumns) {
                    column, 1e-10, "M column " + std::to_string(i));
       for (int j = 0; j < model.nv; ++j) ASSERT_EQ(M[i * model.nv + j], M[j * model.nv + i]);
     }
-    // positive definite: the factorisation in forward_dynamics_crba checks every pivot
+    // positive definite: the factorisation in forward_dynamics_crba checks every pivot, and
+    // (independently) a plain dense Cholesky here has every pivot > 0
     EXPECT_NO_THROW(forward_dynamics_crba(model, data, q, zero, zero));
+    EXPECT_TRUE(cholesky_succeeds(M, model.nv)) << "M is not positive definite";
   }
 }
 

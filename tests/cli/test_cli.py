@@ -9,6 +9,8 @@ import math
 import numpy as np
 import pytest
 
+from oracles import crosscheck as peers  # tests/oracles/crosscheck.py
+
 UR5_JOINTS = ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
               "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]
 
@@ -46,6 +48,12 @@ def ur5_info(casadyn, ur5):
 def ur5_sampler(sampler, ur5_info):
     """The shared sampler on the UR5, seeded afresh for each test."""
     return sampler(ur5_info())
+
+
+@pytest.fixture(scope="module")
+def ur5_pinocchio():
+    """Pinocchio's model of the same URDF, the independent reference (tests/oracles)."""
+    return peers.PinocchioRobot(peers.robot_by_name("ur5_mod"))
 
 
 @pytest.fixture
@@ -154,18 +162,25 @@ def test_missing_file(casadyn):
 
 # --- eval --------------------------------------------------------------------------------
 
-def test_eval_inverse_dynamics_identities(evaluate, random_state):
+def test_eval_inverse_dynamics_identities(evaluate, random_state, ur5_pinocchio):
+    # References: Pinocchio's rnea and crba; the identities tau = M a + c + g, FD(ID(a)) = a,
+    # C v = c, T = 1/2 v^T M v, M symmetric positive definite (numpy's Cholesky).
     samples = [random_state() for _ in range(3)]
     taus = evaluate("inverse_dynamics", *samples)
     assert len(taus) == 3
     for s, out in zip(samples, taus):
         q, v, a = s["q"], s["v"], s["a"]
         tau = np.array(out["tau"])
+        np.testing.assert_allclose(tau, ur5_pinocchio.evaluate("inverse_dynamics", s),
+                                   rtol=0, atol=1e-9 * (1 + np.max(np.abs(tau))))
         [M] = evaluate("mass_matrix", {"q": q})
         [c] = evaluate("coriolis", {"q": q, "v": v})
         [g] = evaluate("gravity", {"q": q})
         M = np.array(M["M"])
         assert M.shape == (6, 6) and np.allclose(M, M.T)
+        np.linalg.cholesky(M)  # raises LinAlgError unless positive definite
+        np.testing.assert_allclose(M, ur5_pinocchio.evaluate("mass_matrix", s), rtol=0,
+                                   atol=1e-10)
         assert np.allclose(M @ a + c["c"] + g["g"], tau, atol=1e-9)
         [fd] = evaluate("forward_dynamics", {"q": q, "v": v, "tau": tau.tolist()})
         [fd_crba] = evaluate("forward_dynamics_crba", {"q": q, "v": v, "tau": tau.tolist()})
@@ -176,15 +191,23 @@ def test_eval_inverse_dynamics_identities(evaluate, random_state):
         assert isinstance(T["T"], float) and T["T"] == pytest.approx(0.5 * np.dot(v, M @ v))
 
 
-def test_eval_full_precision(evaluate, random_state):
+def test_eval_full_precision(evaluate, random_state, ur5):
     # Outputs round-trip: the same sample twice gives bit-identical numbers, printed in full.
+    # Reference: the Python package's inverse_dynamics (the same numeric C++ code with no text
+    # in between), bit for bit: any rounding in the printing shows.
+    import casadyn
     s = random_state()
     a, b = evaluate("inverse_dynamics", s, s)
     assert a == b
     assert any(len(repr(x)) > 12 for x in a["tau"])
+    direct = casadyn.Robot(ur5).inverse_dynamics(*(np.array(s[k]) for k in ("q", "v", "a")))
+    assert a["tau"] == direct.tolist()
 
 
-def test_eval_fext(evaluate, random_state, ur5_sampler):
+def test_eval_fext(evaluate, random_state, ur5_sampler, ur5_pinocchio):
+    # References: Pinocchio's rnea and aba with the wrenches (each in its link frame, about
+    # its origin); tau_fext = tau - sum_b J_b^T f_b with J_b the local Jacobian of body b's
+    # link; and the FD(ID) round trip.
     s = random_state()
     zero = [[0.0] * 6] * 6
     [plain] = evaluate("inverse_dynamics", s)
@@ -192,24 +215,65 @@ def test_eval_fext(evaluate, random_state, ur5_sampler):
     assert np.allclose(plain["tau"], with_zero["tau"])
     f_ext = ur5_sampler.f_ext().tolist()
     [tau] = evaluate("inverse_dynamics_fext", {**s, "f_ext": f_ext})
+    np.testing.assert_allclose(
+        tau["tau"], ur5_pinocchio.evaluate("inverse_dynamics_fext", {**s, "f_ext": f_ext}),
+        rtol=0, atol=1e-9 * (1 + np.max(np.abs(tau["tau"]))))
+    bodies = [b["name"] for b in ur5_pinocchio.info["bodies"]]
+    expected = np.array(plain["tau"])
+    for body, f in zip(bodies, f_ext):
+        [J] = evaluate(f"jacobian_local:{body}", {"q": s["q"]})
+        expected -= np.array(J["J"]).T @ f
+    np.testing.assert_allclose(tau["tau"], expected, rtol=0, atol=1e-10)
     [a] = evaluate("forward_dynamics_fext",
                    {"q": s["q"], "v": s["v"], "tau": tau["tau"], "f_ext": f_ext})
     assert np.allclose(a["a"], s["a"], atol=1e-8)
+    fd_ref = ur5_pinocchio.evaluate("forward_dynamics_fext",
+                                    {"q": s["q"], "v": s["v"], "tau": tau["tau"], "f_ext": f_ext})
+    np.testing.assert_allclose(a["a"], fd_ref, rtol=0, atol=1e-8)
 
 
-def test_eval_kinematics_shapes(evaluate, random_state):
-    q = {"q": random_state()["q"]}
-    [pose] = evaluate("pose_tool0", q)
+def rotation_vee(W):
+    """The vector w of a skew-symmetric W = [w]x (its antisymmetric part, for a difference)."""
+    A = 0.5 * (W - W.T)
+    return np.array([A[2, 1], A[0, 2], A[1, 0]])
+
+
+def test_eval_kinematics_shapes(evaluate, random_state, ur5_pinocchio):
+    # References: Pinocchio (oMf, centerOfMass, computePotentialEnergy); the Jacobians against
+    # central differences of the pose; U = -m_total g . com (DESIGN.md); M's identity for T.
+    q = random_state()["q"]
+    [pose] = evaluate("pose_tool0", {"q": q})
     T = np.array(pose["T"])
     assert T.shape == (4, 4) and T[3].tolist() == [0, 0, 0, 1]
     assert np.allclose(T[:3, :3] @ T[:3, :3].T, np.eye(3))
-    for name in ("jacobian_tool0", "jacobian_local_tool0"):
-        [J] = evaluate(name, q)
-        assert np.array(J["J"]).shape == (6, 6)
-    [com] = evaluate("center_of_mass", q)
+    np.testing.assert_allclose(T, ur5_pinocchio.evaluate("pose", {"q": q}, "tool0"),
+                               rtol=0, atol=1e-9)
+    h = 1e-6
+    steps = [np.array(q) + s * h * e for e in np.eye(6) for s in (1, -1)]
+    poses = [np.array(p["T"]) for p in evaluate("pose_tool0", *[{"q": x.tolist()} for x in steps])]
+    R = T[:3, :3]
+    world, local = np.zeros((6, 6)), np.zeros((6, 6))
+    for k in range(6):
+        plus, minus = poses[2 * k], poses[2 * k + 1]
+        dp = (plus[:3, 3] - minus[:3, 3]) / (2 * h)
+        dR = (plus[:3, :3] - minus[:3, :3]) / (2 * h)
+        world[:, k] = np.concatenate([dp, rotation_vee(dR @ R.T)])
+        local[:, k] = np.concatenate([R.T @ dp, rotation_vee(R.T @ dR)])
+    for name, reference in (("jacobian_tool0", world), ("jacobian_local_tool0", local)):
+        [J] = evaluate(name, {"q": q})
+        J = np.array(J["J"])
+        assert J.shape == (6, 6)
+        np.testing.assert_allclose(J, reference, rtol=0, atol=1e-8, err_msg=name)
+    [com] = evaluate("center_of_mass", {"q": q})
     assert len(com["com"]) == 3
-    [U] = evaluate("potential_energy", q)
+    np.testing.assert_allclose(com["com"], ur5_pinocchio.evaluate("center_of_mass", {"q": q}),
+                               rtol=0, atol=1e-10)
+    [U] = evaluate("potential_energy", {"q": q})
     assert isinstance(U["U"], float)
+    m_total = sum(b["mass"] for b in ur5_pinocchio.info["bodies"])
+    assert U["U"] == pytest.approx(m_total * 9.81 * com["com"][2], rel=1e-12, abs=1e-12)
+    assert U["U"] == pytest.approx(
+        float(ur5_pinocchio.evaluate("potential_energy", {"q": q})), rel=1e-9, abs=1e-9)
 
 
 def test_eval_gravity_option(evaluate, random_state):
@@ -221,12 +285,56 @@ def test_eval_gravity_option(evaluate, random_state):
     [g1] = evaluate("gravity", q, options=["--gravity", 0, 0, -1])
     [g2] = evaluate("gravity", q)
     assert np.allclose(np.array(g1["g"]) * 9.81, g2["g"])
+    # Reference: Pinocchio with model.gravity tilted to the same vector
+    tilted = (1.5, -2.0, -7.0)
+    [g3] = evaluate("gravity", q, options=["--gravity", *tilted])
+    pin_tilted = peers.PinocchioRobot(peers.robot_by_name("ur5_mod"), gravity=tilted)
+    np.testing.assert_allclose(g3["g"], pin_tilted.evaluate("gravity", q), rtol=0, atol=1e-9)
 
 
-def test_eval_floating(evaluate):
-    q = [0.1, 0.2, 0.3, 0, 0, 0, 1] + [0.0] * 6
-    [g] = evaluate("gravity", {"q": q}, options=["--floating"])
-    assert len(g["g"]) == 12
+def quaternion_rotation(x, y, z, w):
+    """The rotation matrix of a unit quaternion (x, y, z, w), DESIGN.md's order."""
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def test_eval_floating(evaluate, ur5_sampler, ur5_info):
+    # References, closed forms of the floating UR5 at rest (v = 0): the base rows of g are the
+    # total weight and its moment about the base origin, in the base frame (nv = [linear,
+    # angular] in the child frame, DESIGN.md): g_lin = m R^T (0, 0, 9.81), g_ang = R^T ((c - p)
+    # x m (0, 0, 9.81)); the joint rows are the fixed-base arm's gravity under gravity R^T g;
+    # the com is the arm's (fixed-base) com moved by the base pose, with base_link's 4 kg at
+    # its origin; and g = ID(q, 0, 0).
+    info = ur5_info("--floating")
+    m_total = sum(b["mass"] for b in info["bodies"])
+    m_base = next(b["mass"] for b in info["bodies"] if b["name"] == "base_link")
+    rng = np.random.default_rng(17)
+    quat = rng.normal(size=4)
+    quats = [np.array([0.0, 0, 0, 1]), quat / np.linalg.norm(quat)]
+    for quat in quats:
+        p = np.array([0.1, 0.2, 0.3])
+        joints = ur5_sampler.q()
+        q = np.concatenate([p, quat, joints]).tolist()
+        R = quaternion_rotation(*quat)
+        [g] = evaluate("gravity", {"q": q}, options=["--floating"])
+        g = np.array(g["g"])
+        assert g.shape == (12,)
+        [c] = evaluate("center_of_mass", {"q": q}, options=["--floating"])
+        [c_arm] = evaluate("center_of_mass", {"q": joints.tolist()})
+        c = np.array(c["com"])
+        np.testing.assert_allclose(
+            c, p + (m_total - m_base) / m_total * (R @ np.array(c_arm["com"])),
+            rtol=0, atol=1e-12)
+        weight = m_total * np.array([0, 0, 9.81])
+        np.testing.assert_allclose(g[:3], R.T @ weight, rtol=0, atol=1e-10)
+        np.testing.assert_allclose(g[3:6], R.T @ np.cross(c - p, weight), rtol=0, atol=1e-10)
+        [g_arm] = evaluate("gravity", {"q": joints.tolist()},
+                           options=["--gravity", *map(repr, map(float, R.T @ [0, 0, -9.81]))])
+        np.testing.assert_allclose(g[6:], g_arm["g"], rtol=0, atol=1e-10)
+        [tau] = evaluate("inverse_dynamics", {"q": q, "v": [0.0] * 12, "a": [0.0] * 12},
+                         options=["--floating"])
+        np.testing.assert_allclose(g, tau["tau"], rtol=0, atol=1e-12)
 
 
 def test_eval_empty_lines_skipped_but_counted(casadyn, random_state, ur5):

@@ -285,7 +285,9 @@ TEST(Codegen, Ur5CompiledFunctionsEqualTheNumericPath) {
   EXPECT_EQ(g.manifest.at("cflags"), "-O3");
   EXPECT_EQ(g.manifest.at("nv"), 6);
   EXPECT_EQ(g.manifest.at("urdf"), "models/paper/ur5_mod.urdf");
-  EXPECT_EQ(g.manifest.at("urdf_sha256").get<std::string>().size(), 64u);
+  // the SHA-256 of the file (a URDF includes nothing), by the tested sha256_hex below
+  EXPECT_EQ(g.manifest.at("urdf_sha256").get<std::string>(),
+            sha256_hex(read(test::source_path("models/paper/ur5_mod.urdf"))));
   for (const char* f : {"ur5.c", "ur5.h", "libur5.so", "manifest.json", "inverse_dynamics.casadi",
                         "inverse_dynamics_derivatives.casadi", "pose_tool0.casadi"})
     EXPECT_TRUE(fs::exists(g.dir / f)) << f;

@@ -10,6 +10,8 @@ import casadi
 import numpy as np
 import pytest
 
+from oracles import crosscheck as peers  # tests/oracles/crosscheck.py
+
 FUNCTIONS = "inverse_dynamics,forward_dynamics,mass_matrix"
 
 
@@ -48,6 +50,20 @@ def test_library_and_casadi_files_agree_with_eval(tmp_path, casadyn, ur5, sample
     r = casadyn("eval", ur5, "--function", "mass_matrix", stdin=json.dumps({"q": q.tolist()}) + "\n")
     assert np.max(np.abs(M - np.array(json.loads(r.stdout)["M"]))) <= 1e-10 * (1 + np.max(np.abs(M)))
 
+    # References: Pinocchio's rnea, crba and frame pose; forward dynamics inverts them
+    pr = peers.PinocchioRobot(peers.robot_by_name("ur5_mod"))
+    s = {"q": q, "v": v, "a": a}
+    tau_pin = pr.evaluate("inverse_dynamics", s)
+    assert np.max(np.abs(tau - tau_pin)) <= 1e-9 * (1 + np.max(np.abs(tau_pin)))
+    assert np.max(np.abs(M - pr.evaluate("mass_matrix", s))) <= 1e-10 * (1 + np.max(np.abs(M)))
+    fd = casadi.external("forward_dynamics", str(out / "libur5.so"))
+    assert np.max(np.abs(np.array(fd(q, v, tau_pin)).ravel() - a)) <= 1e-8
+    pose = np.array(casadi.external("pose_tool0", str(out / "libur5.so"))(q))
+    assert np.max(np.abs(pose - pr.evaluate("pose", s, "tool0"))) <= 1e-10
+    for name, kind in (("jacobian_tool0", "jacobian"), ("jacobian_local_tool0", "jacobian_local")):
+        J = np.array(casadi.external(name, str(out / "libur5.so"))(q))
+        assert np.max(np.abs(J - pr.evaluate(kind, s, "tool0"))) <= 1e-10, name
+
     # the same command again: the cache, nothing rewritten
     before = {p.name: p.stat().st_mtime_ns for p in out.iterdir()}
     r = casadyn("generate", "--no-derivative-symbols", ur5, "--out", out, "--functions", FUNCTIONS, "--frames", "tool0")
@@ -65,6 +81,12 @@ def test_cflags_and_prefix(tmp_path, casadyn, ur5):
     assert manifest["functions"][0]["symbol"] == "ur5_gravity"
     g = casadi.external("ur5_gravity", str(tmp_path / "libur5.so"))
     assert g.size1_out(0) == 6
+    # Reference: Pinocchio's computeGeneralizedGravity at seeded configurations
+    pr = peers.PinocchioRobot(peers.robot_by_name("ur5_mod"))
+    for q in peers.random_q(pr.info, np.random.default_rng(21), 3):
+        want = pr.evaluate("gravity", {"q": q})
+        got = np.array(g(q)).ravel()
+        assert np.max(np.abs(got - want)) <= 1e-9 * (1 + np.max(np.abs(want)))
 
 
 def test_no_compile(tmp_path, casadyn, ur5):
@@ -73,6 +95,12 @@ def test_no_compile(tmp_path, casadyn, ur5):
     assert not (tmp_path / "libur5.so").exists()
     assert (tmp_path / "ur5.c").exists() and (tmp_path / "ur5.h").exists()
     assert json.loads((tmp_path / "manifest.json").read_text())["library"] is None
+    # the .casadi file it writes against Pinocchio's computeGeneralizedGravity
+    g = casadi.Function.load(str(tmp_path / "gravity.casadi"))
+    pr = peers.PinocchioRobot(peers.robot_by_name("ur5_mod"))
+    for q in peers.random_q(pr.info, np.random.default_rng(22), 3):
+        want = pr.evaluate("gravity", {"q": q})
+        assert np.max(np.abs(np.array(g(q)).ravel() - want)) <= 1e-9 * (1 + np.max(np.abs(want)))
 
 
 def test_exit_statuses(tmp_path, casadyn, ur5):

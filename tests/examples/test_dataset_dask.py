@@ -11,6 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from oracles import crosscheck as peers  # tests/oracles/crosscheck.py
+
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLE = ROOT / "examples/dataset_dask.py"
 DASK = Path(sys.executable).parent / "dask"
@@ -76,3 +78,14 @@ def test_scheduler_address_and_zarr(tmp_path):
     a, = lib.evaluate_batch("forward_dynamics", group["q"][:100], group["v"][:100],
                             group["tau"][:100])
     np.testing.assert_array_equal(group["a"][:100], a)
+    # Reference: Pinocchio's aba and its derivatives (computeABADerivatives) on a few rows
+    pr = peers.PinocchioRobot(peers.robot_by_name("ur5_mod"))
+    for k in (0, 1, 4999):
+        s = {name: np.asarray(group[name][k]) for name in ("q", "v", "tau")}
+        want = pr.evaluate("forward_dynamics", s)
+        np.testing.assert_allclose(group["a"][k], want, rtol=0,
+                                   atol=1e-9 * (1 + np.max(np.abs(want))))
+        d = pr.derivatives("forward_dynamics", s)
+        for name, key in (("da_dq", "da_dq"), ("da_dv", "da_dv"), ("da_dtau", "da_dtau")):
+            np.testing.assert_allclose(group[name][k], d[key], rtol=0,
+                                       atol=1e-9 * (1 + np.max(np.abs(d[key]))), err_msg=name)

@@ -9,8 +9,10 @@ import os
 import random
 import subprocess
 
+import numpy as np
 import pytest
 
+from oracles import crosscheck as peers  # tests/oracles/crosscheck.py
 from urdf_chains import write_chain
 
 TIMEOUT = 20  # seconds; a hang fails the test (subprocess.TimeoutExpired)
@@ -79,6 +81,39 @@ def test_long_chain_eval(long_chain, function, inputs, run):
     assert r.returncode == 0, r.stderr.decode()[-2000:]
     outputs = [json.loads(line) for line in r.stdout.splitlines()]
     assert len(outputs) == 2 and outputs[0] == outputs[1]
+    # References: the chain's closed forms at q = 0.001 everywhere (write_chain: joint i turns
+    # link i by 0.001 about y, 0.01 above link i - 1's origin; 1 kg at each link's origin):
+    # link k's angle 0.001 k, its origin p_k = sum_{j<k} 0.01 (sin 0.001 j, 0, cos 0.001 j);
+    # joint i's gravity torque -9.81 sum_{k>=i} (x_k - x_i). Dynamics: FD and ID invert each
+    # other (the residual ID(FD(tau)) - tau is sensitive to any error of FD, M being large).
+    theta = 0.001 * np.arange(CHAIN_LINKS)
+    x = np.concatenate([[0.0], np.cumsum(0.01 * np.sin(theta[:-1]))])
+    z = np.concatenate([[0.0], np.cumsum(0.01 * np.cos(theta[:-1]))])
+    gravity = (-9.81 * (np.cumsum(x[::-1])[::-1] - (CHAIN_LINKS - np.arange(CHAIN_LINKS)) * x))[1:]
+    out = outputs[0]
+
+    def other(name, **inputs):
+        line = json.dumps({k: np.asarray(v).tolist() for k, v in inputs.items()})
+        r = run("eval", long_chain, "--function", name, stdin=samples(line))
+        assert r.returncode == 0, r.stderr.decode()[-2000:]
+        return json.loads(r.stdout)
+
+    q = np.full(n, 0.001)
+    if function == "gravity":
+        np.testing.assert_allclose(out["g"], gravity, rtol=0, atol=1e-12 * np.max(np.abs(gravity)))
+        at_rest = other("inverse_dynamics", q=q, v=np.zeros(n), a=np.zeros(n))["tau"]
+        np.testing.assert_allclose(at_rest, gravity, rtol=0, atol=1e-12 * np.max(np.abs(gravity)))
+    elif function == "pose_l19999":
+        t = theta[-1]
+        T = [[np.cos(t), 0, np.sin(t), x[-1]], [0, 1, 0, 0], [-np.sin(t), 0, np.cos(t), z[-1]],
+             [0, 0, 0, 1]]
+        np.testing.assert_allclose(out["T"], T, rtol=0, atol=1e-10)
+    elif function == "inverse_dynamics":  # FD(ID(a)) = a, a = 0.001
+        a = other("forward_dynamics", q=q, v=q, tau=out["tau"])["a"]
+        np.testing.assert_allclose(a, q, rtol=0, atol=2e-5)
+    else:  # ID(FD(tau)) = tau, tau = 0.001
+        tau = other("inverse_dynamics", q=q, v=q, a=out["a"])["tau"]
+        np.testing.assert_allclose(tau, q, rtol=0, atol=5e-6)
 
 
 def test_long_chain_eval_bad_length(long_chain, run):
@@ -180,7 +215,7 @@ def test_fifo_with_a_writer_is_read(tmp_path, casadyn_bin, single):
         writer.write(open(single).read())
     out, err = reader.communicate(timeout=TIMEOUT)
     assert reader.returncode == 0, err
-    assert "nq" in out
+    assert "nq = 1, nv = 1" in out and "single_link" in out  # the file's robot, read whole
 
 
 @pytest.mark.parametrize("args", [
@@ -275,7 +310,17 @@ def test_many_samples_stream(run, ur5):
     stdin = samples(*[good_sample()] * 20000)
     r = run("eval", ur5, "--function", "inverse_dynamics", stdin=stdin)
     assert r.returncode == 0, r.stderr.decode()[-2000:]
-    assert len(r.stdout.splitlines()) == 20000
+    lines = r.stdout.splitlines()
+    assert len(lines) == 20000
+    # every answer is the one of the same sample alone, and that one is Pinocchio's rnea
+    assert len(set(lines)) == 1
+    alone = run("eval", ur5, "--function", "inverse_dynamics", stdin=samples(good_sample()))
+    assert alone.stdout.splitlines() == lines[:1]
+    pr = peers.PinocchioRobot(peers.robot_by_name("ur5_mod"))
+    tau = np.array(json.loads(lines[0])["tau"])
+    want = pr.evaluate("inverse_dynamics", {k: np.array(v) for k, v in
+                                            json.loads(good_sample()).items()})
+    np.testing.assert_allclose(tau, want, rtol=0, atol=1e-9 * (1 + np.max(np.abs(want))))
 
 
 def test_binary_stdin(run, ur5):

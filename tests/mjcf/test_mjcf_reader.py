@@ -163,7 +163,25 @@ def test_mesh_read_only_where_needed(tmp_path):
                          '<geom type="mesh" mesh="m" group="3"/></body>',
                          '<compiler inertiagrouprange="0 2"/>'
                          '<asset><mesh name="m" file="missing.stl"/></asset>'))
-    assert len(read(path)["bodies"]) == 2
+    ours = read(path)
+    assert len(ours["bodies"]) == 2
+    # References: the closed forms (the <inertial>: 1 kg, diag(1, 1, 1); the sphere of radius
+    # 1 at MuJoCo's default density 1000: m = 4000 pi / 3, I = 2/5 m r^2), and MuJoCo on the
+    # same model without the meshes, which count for nothing here
+    sphere = 4000 * np.pi / 3
+    close("masses", [b["mass"] for b in ours["bodies"]], [1.0, sphere])
+    close("inertial", tensor(ours["bodies"][0]["iquat"], ours["bodies"][0]["inertia"]), np.eye(3))
+    close("sphere", tensor(ours["bodies"][1]["iquat"], ours["bodies"][1]["inertia"]),
+          0.4 * sphere * np.eye(3))
+    without = tmp_path / "without.xml"
+    without.write_text(wrap('<body><joint/><inertial pos="0 0 0" mass="1" diaginertia="1 1 1"/>'
+                            '</body><body><joint/><geom size="1"/></body>'))
+    model = mujoco.MjModel.from_xml_path(str(without))
+    for i, body in enumerate(ours["bodies"], start=1):
+        close(f"body {i} mass", body["mass"], model.body_mass[i])
+        close(f"body {i} ipos", body["ipos"], model.body_ipos[i])
+        close(f"body {i} inertia", tensor(body["iquat"], body["inertia"]),
+              tensor(model.body_iquat[i], model.body_inertia[i]))
 
 
 def binary_stl(triangles):

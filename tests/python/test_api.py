@@ -66,6 +66,9 @@ def test_from_string_and_gravity():
     np.testing.assert_array_equal(g, ref)
     cli = peers.evaluate(UR5, "gravity", [{"q": q}], gravity=(0.0, 1.0, -3.0))[0]["g"]
     np.testing.assert_allclose(g, cli, rtol=0, atol=1e-12)
+    # Reference: Pinocchio with model.gravity (0, 1, -3)
+    tilted = peers.PinocchioRobot(peers.robot_by_name("ur5_mod"), gravity=(0.0, 1.0, -3.0))
+    np.testing.assert_allclose(g, tilted.evaluate("gravity", {"q": q}), rtol=0, atol=1e-10)
     assert "warning" in casadyn.Robot(SINGULAR).warnings[0]
 
 
@@ -113,6 +116,7 @@ def test_batches_equal_single_samples(ur5, solo):
 
 
 def test_numeric_shapes_and_methods(ur5):
+    # The shapes and types, and each method's value against a reference (below).
     q, v = np.full(6, 0.2), np.full(6, -0.3)
     assert isinstance(ur5.kinetic_energy(q, v), float)
     assert ur5.mass_matrix(q).shape == (6, 6) and ur5.pose("tool0", q).shape == (4, 4)
@@ -126,12 +130,42 @@ def test_numeric_shapes_and_methods(ur5):
     np.testing.assert_allclose(ur5.difference(q, ur5.integrate(q, v)), v, atol=1e-14)
     assert ur5.center_of_mass(q).shape == (3,)
     assert isinstance(ur5.potential_energy(q), float)
+    # References: Pinocchio (centerOfMass, computePotentialEnergy, frame pose and Jacobian);
+    # U = -m_total g . com; g = ID(q, 0, 0); the derivatives against central differences
+    pr = peers.PinocchioRobot(peers.robot_by_name("ur5_mod"))
+    sample = {"q": q, "v": v}
+    np.testing.assert_allclose(ur5.center_of_mass(q), pr.evaluate("center_of_mass", sample),
+                               rtol=0, atol=1e-10)
+    m_total = sum(b["mass"] for b in ur5.bodies)
+    assert ur5.potential_energy(q) == pytest.approx(
+        -m_total * np.dot(ur5.gravity, ur5.center_of_mass(q)), rel=1e-12)
+    assert ur5.potential_energy(q) == pytest.approx(
+        float(pr.evaluate("potential_energy", sample)), rel=1e-9)
+    np.testing.assert_allclose(ur5.pose("tool0", q), pr.evaluate("pose", sample, "tool0"),
+                               rtol=0, atol=1e-10)
+    np.testing.assert_allclose(ur5.jacobian("tool0", q), pr.evaluate("jacobian", sample, "tool0"),
+                               rtol=0, atol=1e-10)
+    np.testing.assert_allclose(ur5.gravity_torques(q),
+                               ur5.inverse_dynamics(q, np.zeros(6), np.zeros(6)), atol=1e-12)
     np.testing.assert_array_equal(ur5.jacobian_local("tool0", q),
                                   ur5.evaluate("jacobian_local_tool0", q))
-    d = ur5.evaluate("forward_dynamics_derivatives", q, v, np.ones(6))
+    np.testing.assert_allclose(ur5.jacobian_local("tool0", q),
+                               pr.evaluate("jacobian_local", sample, "tool0"), rtol=0, atol=1e-10)
+    tau = np.ones(6)
+    d = ur5.evaluate("forward_dynamics_derivatives", q, v, tau)
     assert isinstance(d, tuple) and [x.shape for x in d] == [(6, 6)] * 3
+    h = 1e-6
+    args = (q, v, tau)
+    for k, x in enumerate(args):
+        fd = np.column_stack([
+            (ur5.forward_dynamics(*(y + h * e if i == k else y for i, y in enumerate(args)))
+             - ur5.forward_dynamics(*(y - h * e if i == k else y for i, y in enumerate(args))))
+            / (2 * h) for e in np.eye(6)])
+        np.testing.assert_allclose(d[k], fd, rtol=0, atol=1e-6 * (1 + np.max(np.abs(fd))),
+                                   err_msg=f"da/d{['q', 'v', 'tau'][k]}")
     # lists work as arrays
     assert ur5.gravity_torques(list(q)).shape == (6,)
+    np.testing.assert_array_equal(ur5.gravity_torques(list(q)), ur5.gravity_torques(q))
 
 
 def test_names_and_spellings():
@@ -274,3 +308,14 @@ def test_dense_option(ur5):
     assert all(f.sparsity_out(i).is_dense() for i in range(f.n_out()))
     g = ur5.function("mass_matrix", prefix="my_")
     assert g.name() == "my_mass_matrix"
+    # the values: the sparse function's densified, and Pinocchio's (the reference)
+    pr = peers.PinocchioRobot(peers.robot_by_name("ur5_mod"))
+    sparse = ur5.function("jacobian:tool0")
+    assert not sparse.sparsity_out(0).is_dense()
+    for q in peers.random_q(pr.info, np.random.default_rng(8), 3):
+        J = np.array(f(q))
+        np.testing.assert_array_equal(J, np.array(casadi.densify(sparse(q))))
+        np.testing.assert_allclose(J, pr.evaluate("jacobian", {"q": q}, "tool0"), rtol=0,
+                                   atol=1e-10)
+        np.testing.assert_allclose(np.array(g(q)), pr.evaluate("mass_matrix", {"q": q}), rtol=0,
+                                   atol=1e-10)

@@ -1,11 +1,13 @@
 // Derivatives in the tangent space (docs/design.md "Function catalogue", derivatives): q's
 // columns of <name>_derivatives equal central differences along integrate, a configuration
 // output's rows those of difference; <name>_derivatives_raw equals CasADi's Jacobian of the
-// function; and integrate/difference derivatives are finite at the identity.
+// function; and integrate/difference derivatives are finite at the identity, the closed forms
+// there.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "casadyn/symbolic/dynamics.hpp"
 #include "test_support.hpp"
@@ -110,15 +112,25 @@ TEST_P(Tangent, RawDerivativesAreCasadisJacobian) {
   }
 }
 
+// At the identity (dv = 0, q0 = q1) the tangent derivatives are finite and have their closed
+// forms (Pinocchio's dIntegrate and dDifference there): d(q + 0)/dq = d(q + 0)/ddv = I,
+// d(q1 - q0)/dq0 = -I and d(q1 - q0)/dq1 = I.
 TEST_P(Tangent, ConfigurationDerivativesAreFiniteAtTheIdentity) {
   const Model& m = *model_;
   test::Sampler sampler(m, 43);
   const std::vector<double> q = sampler.q(), zero(std::size_t(m.nv), 0.0);
-  for (const auto& [name, second] :
-       {std::pair<std::string, std::vector<double>>{"integrate_derivatives", zero},
-        {"difference_derivatives", q}}) {
-    for (const DM& d : dynamics_->function(name)(std::vector<DM>{DM(q), DM(second)}))
-      for (double x : values(d)) EXPECT_TRUE(std::isfinite(x)) << name;
+  std::vector<double> eye(std::size_t(m.nv * m.nv), 0.0), minus_eye = eye;
+  for (int k = 0; k < m.nv; ++k) eye[k * (m.nv + 1)] = 1, minus_eye[k * (m.nv + 1)] = -1;
+  for (const auto& [name, second, expected] :
+       {std::tuple<std::string, std::vector<double>, std::vector<std::vector<double>>>{
+            "integrate_derivatives", zero, {eye, eye}},
+        {"difference_derivatives", q, {minus_eye, eye}}}) {
+    const std::vector<DM> d = dynamics_->function(name)(std::vector<DM>{DM(q), DM(second)});
+    ASSERT_EQ(d.size(), expected.size()) << name;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      for (double x : values(d[k])) EXPECT_TRUE(std::isfinite(x)) << name;
+      EXPECT_LT(test::max_diff(values(d[k]), expected[k]), 1e-13) << name << " output " << k;
+    }
   }
 }
 

@@ -241,6 +241,13 @@ TEST(UrdfFields, LimitLowerUpperOptionalAndOtherTypesNeedNoLimit) {
   EXPECT_EQ(robot.joints[0].limit.effort, 5);
   for (const char* type : {"continuous", "fixed", "floating", "planar"}) {
     EXPECT_NO_THROW(read_string(two_links(type))) << type;
+    // read as written: that type, no limit, no warning
+    const Robot r = read_string(two_links(type));
+    EXPECT_EQ(std::string(to_string(r.joints[0].type)), type);
+    EXPECT_FALSE(r.joints[0].limit.lower || r.joints[0].limit.upper || r.joints[0].limit.effort ||
+                 r.joints[0].limit.velocity)
+        << type;
+    EXPECT_TRUE(r.warnings.empty()) << type;
   }
   const Robot partial = read_string(two_links("continuous", R"(<limit velocity="2"/>)"));
   EXPECT_EQ(partial.joints[0].limit.velocity, 2);
@@ -337,11 +344,17 @@ TEST(UrdfFields, HarmlessOdditiesLoadSilently) {
     <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="2.0000000001"/></inertial></link>
     </robot>)";
   EXPECT_NO_THROW(read_string(edge, ReadOptions{true}));
+  const Robot edge_robot = read_string(edge, ReadOptions{true});  // kept as written
+  EXPECT_EQ(edge_robot.links[0].inertial->izz, 2.0000000001);
+  EXPECT_EQ(edge_robot.links[0].inertial->ixx, 1);
   // A thin rod turned 45 degrees about z: principal moments 0, 0.5, 0.5 exactly on the edge.
   const char* rod = R"(<robot name="r"><link name="a"><inertial><mass value="1"/>
     <inertia ixx="0.25" ixy="-0.25" ixz="0" iyy="0.25" iyz="0" izz="0.5"/></inertial></link>
     </robot>)";
   EXPECT_NO_THROW(read_string(rod, ReadOptions{true}));
+  const Robot rod_robot = read_string(rod, ReadOptions{true});  // kept as written
+  EXPECT_EQ(rod_robot.links[0].inertial->ixy, -0.25);
+  EXPECT_EQ(rod_robot.links[0].inertial->izz, 0.5);
 }
 
 // --- Errors that the corpus files cannot show. ---
