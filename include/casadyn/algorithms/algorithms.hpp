@@ -24,12 +24,12 @@ const Vector<Scalar>& rnea(const Model& model, Data<Scalar>& data, const Vector<
                            const Vector<Scalar>& v, const Vector<Scalar>& a,
                            const Vector<Scalar>* f_ext = nullptr);
 
-// C(q, v) v: RNEA with a = 0 and gravity off.
+// C(q, v) v: RNEA with a = 0 and gravity off; data.Cv.
 template <class Scalar>
 const Vector<Scalar>& coriolis(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
                                const Vector<Scalar>& v);
 
-// g(q): RNEA with v = a = 0.
+// g(q): RNEA with v = a = 0; data.g.
 template <class Scalar>
 const Vector<Scalar>& gravity(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q);
 
@@ -107,8 +107,8 @@ const Vector<Scalar>& frame_jacobian(const Model& model, Data<Scalar>& data,
                                      const Vector<Scalar>& q, int frame, JacobianFrame axes);
 
 // Forward kinematics to second order (frame_kinematics.hxx): the poses, and per body the world
-// velocity data.ov and (with a) the world acceleration without gravity data.oa_kinematic,
-// spatial, about the world origin; data.oJ the world joint axes.
+// velocity data.v_world and (with a) the world acceleration without gravity data.a_world,
+// spatial, about the world origin; data.S_world the world joint axes.
 template <class Scalar>
 void forward_kinematics(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
                         const Vector<Scalar>& v);
@@ -170,7 +170,7 @@ struct Contact {
   int dim = 3;
 };
 
-// Contact-constrained forward dynamics (contact.hxx): a (data.ddq) and the contact forces
+// Contact-constrained forward dynamics (contact.hxx): a (data.ddq_contact) and the contact forces
 // data.lambda_c (m, the contacts' rows in order, world axes; a 6d one [f; n], n about the frame
 // origin) with J a + J-dot v = 0 and M a + b = tau + J^T lambda. On double, contact rows that
 // are dependent at q throw NumericError.
@@ -197,7 +197,8 @@ const Vector<Scalar>& body_wrenches_of_frame_wrenches(const Model& model, Data<S
                                                       const Vector<Scalar>& f_frames);
 
 // The inertial-parameter regressors (algorithms/regressor.hxx), pi as inertial_parameters():
-// tau = Y pi (nv x 10 nb), T = Y_T pi and U = Y_U pi (1 x 10 nb); data.Y, column-major.
+// tau = Y pi (nv x 10 nb), T = Y_T pi and U = Y_U pi (1 x 10 nb); data.Y, data.Y_kinetic and
+// data.Y_potential, column-major.
 template <class Scalar>
 const Vector<Scalar>& joint_torque_regressor(const Model& model, Data<Scalar>& data,
                                              const Vector<Scalar>& q, const Vector<Scalar>& v,

@@ -2,8 +2,8 @@
 // Orin, Goswami & Lee 2013) and Ag's time variation, Pinocchio's centerOfMass(q, v),
 // jacobianCenterOfMass, computeCentroidalMomentum, computeCentroidalMap and
 // computeCentroidalMapTimeVariation. Moving bodies only (as center_of_mass), world frame: the
-// column of dof c of body j is the momentum oYc_j oJ_c of j's subtree moving along the world
-// joint axis oJ_c, about the world origin, then moved to the CoM.
+// column of dof c of body j is the momentum IC_world_j S_world_c of j's subtree moving along
+// the world joint axis S_world_c, about the world origin, then moved to the CoM.
 #pragma once
 
 #include "casadyn/algorithms/frame_kinematics.hxx"
@@ -18,41 +18,42 @@ Force<Scalar> about(const Force<Scalar>& f, const Vec3<Scalar>& c) {
   return {f.lin, f.ang - cross(c, f.lin)};
 }
 
-// The world joint axes oJ (after forward_kinematics(q)).
+// The world joint axes data.S_world (after forward_kinematics(q)).
 template <class Scalar>
 void world_axes(const Model& model, Data<Scalar>& data) {
   for (int i = 0; i < model.nb(); ++i)
     for (int k = 0; k < model.bodies[i].joint.nv; ++k)
-      data.oJ[model.bodies[i].joint.idx_v + k] = data.X_world_body[i].act(data.S[i][k]);
+      data.S_world[model.bodies[i].joint.idx_v + k] = data.X_world_body[i].act(data.S[i][k]);
 }
 
-// The subtrees' composite inertias in the world, data.oYcrb, and their sum over the roots:
+// The subtrees' composite inertias in the world, data.IC_world, and their sum over the roots:
 // the whole (moving) robot's. With `rates` (after forward_kinematics(q, v)) also their time
-// derivatives, data.oYcrb_dot: d/dt oI = ov x* oI - oI ov x, six force columns each.
+// derivatives, data.dIC_world: d/dt I_world = v_world x* I_world - I_world v_world x, six
+// force columns each.
 template <class Scalar>
 Inertia<Scalar> composite_world_inertias(const Model& model, Data<Scalar>& data, bool rates) {
   const int nb = model.nb();
   for (int i = 0; i < nb; ++i) {
-    const Inertia<Scalar> oI = data.X_world_body[i].act(data.I[i]);
-    data.oYcrb[i] = oI;
+    const Inertia<Scalar> I_world = data.X_world_body[i].act(data.I[i]);
+    data.IC_world[i] = I_world;
     if (!rates) continue;
     for (int e = 0; e < 6; ++e) {
       Motion<Scalar> u;
       u[e] = Scalar(1.0);
-      data.oYcrb_dot[i][std::size_t(e)] =
-          cross_force(data.ov[i], oI * u) - oI * cross_motion(data.ov[i], u);
+      data.dIC_world[i][std::size_t(e)] =
+          cross_force(data.v_world[i], I_world * u) - I_world * cross_motion(data.v_world[i], u);
     }
   }
   Inertia<Scalar> total;
   for (int i = nb - 1; i >= 0; --i) {
     const int parent = model.bodies[i].parent;
     if (parent < 0) {
-      total += data.oYcrb[i];
+      total += data.IC_world[i];
       continue;
     }
-    data.oYcrb[parent] += data.oYcrb[i];
+    data.IC_world[parent] += data.IC_world[i];
     if (rates)
-      for (std::size_t e = 0; e < 6; ++e) data.oYcrb_dot[parent][e] += data.oYcrb_dot[i][e];
+      for (std::size_t e = 0; e < 6; ++e) data.dIC_world[parent][e] += data.dIC_world[i][e];
   }
   return total;
 }
@@ -64,9 +65,9 @@ Force<Scalar> world_momentum(const Model& model, const Data<Scalar>& data, Inert
   Force<Scalar> h;
   total = Inertia<Scalar>();
   for (int i = 0; i < model.nb(); ++i) {
-    const Inertia<Scalar> oI = data.X_world_body[i].act(data.I[i]);
-    total += oI;
-    h += oI * data.ov[i];
+    const Inertia<Scalar> I_world = data.X_world_body[i].act(data.I[i]);
+    total += I_world;
+    h += I_world * data.v_world[i];
   }
   return h;
 }
@@ -101,11 +102,11 @@ const Vector<Scalar>& center_of_mass_jacobian(const Model& model, Data<Scalar>& 
   data.Jcom.assign(std::size_t(3) * model.nv, Scalar(0.0));
   for (int j = 0; j < model.nb(); ++j) {
     const JointModel& joint = model.bodies[j].joint;
-    const Inertia<Scalar>& Y = data.oYcrb[j];
+    const Inertia<Scalar>& Y = data.IC_world[j];
     for (int k = 0; k < joint.nv; ++k) {
       const int c = joint.idx_v + k;
-      const Motion<Scalar>& s = data.oJ[c];
-      // the subtree's linear momentum along oJ_c, over the total mass: m (s.lin + s.ang x c)
+      const Motion<Scalar>& s = data.S_world[c];
+      // the subtree's linear momentum along S_world_c, over the total mass: m (s.lin + s.ang x c)
       const Vec3<Scalar> lin = inv_mass * (Y.mass * s.lin - cross(Y.h, s.ang));
       for (int r = 0; r < 3; ++r) data.Jcom[std::size_t(3 * c + r)] = lin[r];
     }
@@ -125,8 +126,8 @@ const Vector<Scalar>& centroidal_momentum_matrix(const Model& model, Data<Scalar
     const JointModel& joint = model.bodies[j].joint;
     for (int k = 0; k < joint.nv; ++k) {
       const int c = joint.idx_v + k;
-      // Ag_c = the subtree's momentum oYc_j oJ_c about the CoM
-      const Force<Scalar> F = detail::about(data.oYcrb[j] * data.oJ[c], com);
+      // Ag_c = the subtree's momentum IC_world_j S_world_c about the CoM
+      const Force<Scalar> F = detail::about(data.IC_world[j] * data.S_world[c], com);
       for (int r = 0; r < 6; ++r) data.Ag[std::size_t(6 * c + r)] = F[r];
     }
   }
@@ -148,12 +149,13 @@ const Vector<Scalar>& centroidal_momentum_matrix_dot(const Model& model, Data<Sc
     const JointModel& joint = model.bodies[j].joint;
     for (int k = 0; k < joint.nv; ++k) {
       const int c = joint.idx_v + k;
-      const Motion<Scalar>& s = data.oJ[c];
-      // F = oYc oJ about the world origin; dF/dt = (d/dt oYc) oJ + oYc (ov_j x oJ); about the
-      // moving CoM: d/dt (F.ang - com x F.lin) = dF.ang - com x dF.lin - vcom x F.lin
-      const Force<Scalar> F = data.oYcrb[j] * s;
-      Force<Scalar> dF = data.oYcrb[j] * cross_motion(data.ov[j], s);
-      for (int e = 0; e < 6; ++e) dF += s[e] * data.oYcrb_dot[j][std::size_t(e)];
+      const Motion<Scalar>& s = data.S_world[c];
+      // F = IC s about the world origin (IC = IC_world_j, s = S_world_c); dF/dt = (d/dt IC) s +
+      // IC (v_world_j x s); about the moving CoM: d/dt (F.ang - com x F.lin) = dF.ang -
+      // com x dF.lin - vcom x F.lin
+      const Force<Scalar> F = data.IC_world[j] * s;
+      Force<Scalar> dF = data.IC_world[j] * cross_motion(data.v_world[j], s);
+      for (int e = 0; e < 6; ++e) dF += s[e] * data.dIC_world[j][std::size_t(e)];
       dF = detail::about(dF, com);
       dF.ang -= cross(vcom, F.lin);
       for (int r = 0; r < 6; ++r) data.dAg[std::size_t(6 * c + r)] = dF[r];

@@ -120,19 +120,19 @@ const Vector<Scalar>& forward_dynamics_contact(const Model& model, Data<Scalar>&
   detail::check_size("tau", tau.size(), model.nv);
   detail::contact_rows(model, data, q, &v, contacts);
   // a0 = M^-1 (tau - b)
-  data.bias = detail::rnea<Scalar>(model, data, q, &v, nullptr, nullptr, data.a_gravity);
+  detail::rnea<Scalar>(model, data, q, &v, nullptr, nullptr, data.a_gravity, data.bias);
   crba(model, data, q);
   ltdl_factor(model, data);
-  for (int i = 0; i < model.nv; ++i) data.ddq[i] = tau[i] - data.bias[i];
-  ltdl_solve(model, data, data.ddq.data());
+  for (int i = 0; i < model.nv; ++i) data.ddq_contact[i] = tau[i] - data.bias[i];
+  ltdl_solve(model, data, data.ddq_contact.data());
   detail::operational_space_inverse(model, data);
   // lambda = -G^-1 (J a0 + gamma); a = a0 + M^-1 J^T lambda
-  data.lambda_c = detail::contact_times(data, data.ddq);
+  data.lambda_c = detail::contact_times(data, data.ddq_contact);
   for (std::size_t r = 0; r < data.lambda_c.size(); ++r)
     data.lambda_c[r] = Scalar(-1.0) * (data.lambda_c[r] + data.gamma[r]);
   detail::operational_space_solve(data, data.lambda_c);
-  detail::add_contact_motion(data, data.lambda_c, data.ddq);
-  return data.ddq;
+  detail::add_contact_motion(data, data.lambda_c, data.ddq_contact);
+  return data.ddq_contact;
 }
 
 template <class Scalar>

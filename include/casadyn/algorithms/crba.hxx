@@ -16,14 +16,14 @@ const Vector<Scalar>& crba(const Model& model, Data<Scalar>& data, const Vector<
   const int nv = model.nv;
   for (int i = 0; i < model.nb(); ++i) {
     data.X_parent_body[i] = data.X_parent_joint[i] * jcalc(model.bodies[i].joint, q);
-    data.Ic[i] = data.I[i];
+    data.IC[i] = data.I[i];
   }
   data.M.assign(std::size_t(nv) * nv, Scalar(0.0));  // allocates on the first call only
   for (int i = model.nb() - 1; i >= 0; --i) {
     const JointModel& joint = model.bodies[i].joint;
     for (int k = 0; k < joint.nv; ++k) {
       const int col = joint.idx_v + k;
-      Force<Scalar> F = data.Ic[i] * data.S[i][k];
+      Force<Scalar> F = data.IC[i] * data.S[i][k];
       for (int l = 0; l <= k; ++l) {
         Scalar m = dot(data.S[i][l], F);
         if (l == k && !data.armature.empty()) m = m + data.armature[std::size_t(col)];  // M + Ia
@@ -42,7 +42,7 @@ const Vector<Scalar>& crba(const Model& model, Data<Scalar>& data, const Vector<
       }
     }
     const int parent = model.bodies[i].parent;
-    if (parent >= 0) data.Ic[parent] += data.X_parent_body[i].act(data.Ic[i]);
+    if (parent >= 0) data.IC[parent] += data.X_parent_body[i].act(data.IC[i]);
   }
   return data.M;
 }
@@ -89,7 +89,7 @@ const Vector<Scalar>& forward_dynamics_crba(const Model& model, Data<Scalar>& da
                                             const Vector<Scalar>& q, const Vector<Scalar>& v,
                                             const Vector<Scalar>& tau) {
   detail::check_size("tau", tau.size(), model.nv);
-  data.bias = detail::rnea<Scalar>(model, data, q, &v, nullptr, nullptr, data.a_gravity);
+  detail::rnea<Scalar>(model, data, q, &v, nullptr, nullptr, data.a_gravity, data.bias);
   crba(model, data, q);
   ltdl_factor(model, data);
   for (int i = 0; i < model.nv; ++i) data.ddq[i] = tau[i] - data.bias[i];

@@ -41,19 +41,19 @@ Data<Scalar>::Data(const Model& model) {
     for (const double x : Ia) armature.push_back(Scalar(x));
   for (const double x : model.q_spring) q_spring.push_back(Scalar(x));
 
-  X_parent_body.resize(nb), X_world_body.resize(nb);
-  v.resize(nb), a.resize(nb), f.resize(nb);
+  X_parent_body.resize(nb), X_world_body.resize(nb), v.resize(nb), a.resize(nb);
+  f.resize(nb), subtree_mass.assign(nb, Scalar(0.0)), subtree_first_moment.resize(nb);
   IA.resize(nb), pA.resize(nb), c.resize(nb), U.resize(nb);
   Dinv.resize(nb), u.resize(nb);
   for (auto& d : Dinv) d.fill(Scalar(0.0));
   for (auto& x : u) x.fill(Scalar(0.0));
-  Ic.resize(nb), Bc.resize(nb);
-  for (auto& b : Bc) b.fill(Scalar(0.0));
-  Jw.resize(nv), dJw.resize(nv);
-  ov.resize(nb), oa.resize(nb), oF.resize(nb), oYcrb.resize(nb), doYcrb.resize(nb);
-  oJ.resize(nv), dVdq.resize(nv), dAdq.resize(nv), dAdv.resize(nv);
-  oa_kinematic.resize(nb), oYcrb_dot.resize(nb);
-  tau.assign(nv, Scalar(0.0)), ddq.assign(nv, Scalar(0.0)), bias.assign(nv, Scalar(0.0));
+  IC.resize(nb);
+  S_world.resize(nv), v_world.resize(nb), a_world.resize(nb);
+  IC_world.resize(nb), dIC_world.resize(nb), dS_world.resize(nv), hC_world.resize(nb);
+  X_o_body.resize(nb), ov.resize(nb), oa.resize(nb), oF.resize(nb), oYcrb.resize(nb);
+  doYcrb.resize(nb), oJ.resize(nv), dVdq.resize(nv), dAdq.resize(nv), dAdv.resize(nv);
+  tau.assign(nv, Scalar(0.0)), Cv.assign(nv, Scalar(0.0)), g.assign(nv, Scalar(0.0));
+  ddq.assign(nv, Scalar(0.0)), ddq_contact.assign(nv, Scalar(0.0)), bias.assign(nv, Scalar(0.0));
   // M and C (nv x nv) are sized by their first use (crba, coriolis_matrix): a 20 000-dof
   // chain's 3 GB each must not come with every Data, e.g. for inverse dynamics alone.
   J.assign(std::size_t(6) * nv, Scalar(0.0));

@@ -2,8 +2,8 @@
 // classical accelerations and Jacobian time variations (Pinocchio's getFrameVelocity,
 // getFrameClassicalAcceleration, getFrameJacobianTimeVariation), in world axes at the frame
 // origin (LOCAL_WORLD_ALIGNED) or in the frame's axes (LOCAL). Everything is computed in the
-// world frame, where a joint axis moves as d/dt oJ = ov x oJ (S is constant in the child frame
-// for every joint kind, model/jcalc.hxx).
+// world frame, where a joint axis moves as d/dt S_world = v_world x S_world (S is constant in
+// the child frame for every joint kind, model/jcalc.hxx).
 #pragma once
 
 #include "casadyn/algorithms/algorithms.hpp"
@@ -24,20 +24,21 @@ void forward_kinematics(const Model& model, Data<Scalar>& data, const Vector<Sca
   for (int i = 0; i < model.nb(); ++i) {
     const JointModel& joint = model.bodies[i].joint;
     const int parent = model.bodies[i].parent;
-    // ov_i = ov_parent + oJ vJ, oJ = 0X_i S
-    Motion<Scalar>& ov = data.ov[i] = parent < 0 ? Motion<Scalar>() : data.ov[parent];
+    // v_world_i = v_world_parent + S_world qd, S_world = 0X_i S
+    Motion<Scalar>& v_world = data.v_world[i] =
+        parent < 0 ? Motion<Scalar>() : data.v_world[parent];
     for (int k = 0; k < joint.nv; ++k) {
       const int c = joint.idx_v + k;
-      data.oJ[c] = data.X_world_body[i].act(data.S[i][k]);
-      ov += v[c] * data.oJ[c];
+      data.S_world[c] = data.X_world_body[i].act(data.S[i][k]);
+      v_world += v[c] * data.S_world[c];
     }
     if (!a) continue;
-    // oa_i = oa_parent + oJ aJ + (ov_i x oJ) vJ
-    Motion<Scalar>& oa = data.oa_kinematic[i] =
-        parent < 0 ? Motion<Scalar>() : data.oa_kinematic[parent];
+    // a_world_i = a_world_parent + S_world qdd + (v_world_i x S_world) qd
+    Motion<Scalar>& a_world = data.a_world[i] =
+        parent < 0 ? Motion<Scalar>() : data.a_world[parent];
     for (int k = 0; k < joint.nv; ++k) {
       const int c = joint.idx_v + k;
-      oa += (*a)[c] * data.oJ[c] + v[c] * cross_motion(ov, data.oJ[c]);
+      a_world += (*a)[c] * data.S_world[c] + v[c] * cross_motion(v_world, data.S_world[c]);
     }
   }
 }
@@ -52,8 +53,8 @@ Motion<Scalar> in_axes(const Motion<Scalar>& m, const Mat3<Scalar>& R_world_fram
 
 // The velocity of the frame origin p and the angular velocity, world axes.
 template <class Scalar>
-Motion<Scalar> point_velocity(const Motion<Scalar>& ov, const Vec3<Scalar>& p) {
-  return {ov.lin + cross(ov.ang, p), ov.ang};
+Motion<Scalar> point_velocity(const Motion<Scalar>& v_world, const Vec3<Scalar>& p) {
+  return {v_world.lin + cross(v_world.ang, p), v_world.ang};
 }
 
 }  // namespace detail
@@ -76,7 +77,7 @@ Motion<Scalar> frame_velocity(const Model& model, const Data<Scalar>& data, int 
   const int body = model.frames.at(frame).body;
   if (body < 0) return {};
   const Transform<Scalar> X = frame_pose(model, data, frame);
-  return detail::in_axes(detail::point_velocity(data.ov[body], X.p), X.R, axes);
+  return detail::in_axes(detail::point_velocity(data.v_world[body], X.p), X.R, axes);
 }
 
 template <class Scalar>
@@ -85,11 +86,11 @@ Motion<Scalar> frame_classical_acceleration(const Model& model, const Data<Scala
   const int body = model.frames.at(frame).body;
   if (body < 0) return {};
   const Transform<Scalar> X = frame_pose(model, data, frame);
-  const Motion<Scalar>& ov = data.ov[body];
-  const Motion<Scalar>& oa = data.oa_kinematic[body];
-  // d/dt (ov.lin + ov.ang x p) = oa.lin + oa.ang x p + ov.ang x pdot
-  const Vec3<Scalar> pdot = ov.lin + cross(ov.ang, X.p);
-  const Motion<Scalar> classical{oa.lin + cross(oa.ang, X.p) + cross(ov.ang, pdot), oa.ang};
+  const Motion<Scalar>& v = data.v_world[body];
+  const Motion<Scalar>& a = data.a_world[body];
+  // d/dt (v.lin + v.ang x p) = a.lin + a.ang x p + v.ang x pdot
+  const Vec3<Scalar> pdot = v.lin + cross(v.ang, X.p);
+  const Motion<Scalar> classical{a.lin + cross(a.ang, X.p) + cross(v.ang, pdot), a.ang};
   return detail::in_axes(classical, X.R, axes);
 }
 
@@ -104,14 +105,15 @@ const Vector<Scalar>& frame_jacobian_time_variation(const Model& model, Data<Sca
   if (body < 0) return data.dJ;
   const Transform<Scalar> X = frame_pose(model, data, frame);
   const Vec3<Scalar>& p = X.p;
-  const Vec3<Scalar>& w = data.ov[body].ang;  // the frame's angular velocity
-  const Vec3<Scalar> pdot = data.ov[body].lin + cross(w, p);
+  const Vec3<Scalar>& w = data.v_world[body].ang;  // the frame's angular velocity
+  const Vec3<Scalar> pdot = data.v_world[body].lin + cross(w, p);
   for (int j = body; j >= 0; j = model.bodies[j].parent) {
     const JointModel& joint = model.bodies[j].joint;
     for (int k = 0; k < joint.nv; ++k) {
       const int c = joint.idx_v + k;
-      const Motion<Scalar>& s = data.oJ[c];
-      const Motion<Scalar> ds = cross_motion(data.ov[j], s);  // d/dt oJ = ov_j x oJ
+      const Motion<Scalar>& s = data.S_world[c];
+      const Motion<Scalar> ds =
+          cross_motion(data.v_world[j], s);  // d/dt S_world = v_world_j x S_world
       // the world-axes column [s.lin + s.ang x p; s.ang] and its rate
       const Motion<Scalar> J{s.lin + cross(s.ang, p), s.ang};
       Motion<Scalar> dJ{ds.lin + cross(ds.ang, p) + cross(s.ang, pdot), ds.ang};

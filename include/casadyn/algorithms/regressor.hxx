@@ -104,7 +104,7 @@ const Vector<Scalar>& kinetic_energy_regressor(const Model& model, Data<Scalar>&
                                                const Vector<Scalar>& q, const Vector<Scalar>& v) {
   detail::check_size("q", q.size(), model.nq);
   detail::check_size("v", v.size(), model.nv);
-  data.Y.assign(10 * std::size_t(model.nb()), Scalar(0.0));
+  data.Y_kinetic.assign(10 * std::size_t(model.nb()), Scalar(0.0));
   const Scalar half(0.5);
   for (int i = 0; i < model.nb(); ++i) {
     const JointModel& joint = model.bodies[i].joint;
@@ -114,13 +114,13 @@ const Vector<Scalar>& kinetic_energy_regressor(const Model& model, Data<Scalar>&
     data.v[i] = parent < 0 ? vJ : X.act_inv(data.v[parent]) + vJ;
     const Vec3<Scalar>&vl = data.v[i].lin, &w = data.v[i].ang;
     const Vec3<Scalar> vxw = cross(vl, w);
-    Scalar* y = data.Y.data() + 10 * i;
+    Scalar* y = data.Y_kinetic.data() + 10 * i;
     y[0] = half * dot(vl, vl);
     y[1] = vxw[0], y[2] = vxw[1], y[3] = vxw[2];
     y[4] = half * w[0] * w[0], y[5] = w[0] * w[1], y[6] = half * w[1] * w[1];
     y[7] = w[0] * w[2], y[8] = w[1] * w[2], y[9] = half * w[2] * w[2];
   }
-  return data.Y;
+  return data.Y_kinetic;
 }
 
 // Y_U (1 x 10 nb): U = -g . (m p_i + R_i h) for body i at (R_i, p_i) in the world; the
@@ -129,16 +129,16 @@ template <class Scalar>
 const Vector<Scalar>& potential_energy_regressor(const Model& model, Data<Scalar>& data,
                                                  const Vector<Scalar>& q) {
   forward_kinematics(model, data, q);
-  data.Y.assign(10 * std::size_t(model.nb()), Scalar(0.0));
+  data.Y_potential.assign(10 * std::size_t(model.nb()), Scalar(0.0));
   const Vec3<Scalar> g = Scalar(-1.0) * data.a_gravity.lin;  // the model's, or symbolic
   for (int i = 0; i < model.nb(); ++i) {
     const Transform<Scalar>& X = data.X_world_body[i];
     const Vec3<Scalar> g_body = X.R.transpose_times(g);
-    Scalar* y = data.Y.data() + 10 * i;
+    Scalar* y = data.Y_potential.data() + 10 * i;
     y[0] = Scalar(-1.0) * dot(g, X.p);
     for (int k = 0; k < 3; ++k) y[1 + k] = Scalar(-1.0) * g_body[k];
   }
-  return data.Y;
+  return data.Y_potential;
 }
 
 }  // namespace casadyn

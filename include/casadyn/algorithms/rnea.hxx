@@ -9,12 +9,13 @@ namespace casadyn {
 
 namespace detail {
 
-// The RNEA passes (RBDA table 5.1) with a given base acceleration (-g, or 0 to drop gravity).
-// v or a may be null: zero.
+// The RNEA passes (RBDA table 5.1) with a given base acceleration (-g, or 0 to drop gravity),
+// the joint forces into tau (nv). v or a may be null: zero.
 template <class Scalar>
 const Vector<Scalar>& rnea(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
                            const Vector<Scalar>* v, const Vector<Scalar>* a,
-                           const Vector<Scalar>* f_ext, const Motion<Scalar>& a_base) {
+                           const Vector<Scalar>* f_ext, const Motion<Scalar>& a_base,
+                           Vector<Scalar>& tau) {
   check_size("q", q.size(), model.nq);
   if (v) check_size("v", v->size(), model.nv);
   if (a) check_size("a", a->size(), model.nv);
@@ -43,14 +44,14 @@ const Vector<Scalar>& rnea(const Model& model, Data<Scalar>& data, const Vector<
   for (int i = model.nb() - 1; i >= 0; --i) {
     const JointModel& joint = model.bodies[i].joint;
     // tau_i = S^T f_i; f_parent += X f_i
-    for (int k = 0; k < joint.nv; ++k) data.tau[joint.idx_v + k] = dot(data.S[i][k], data.f[i]);
+    for (int k = 0; k < joint.nv; ++k) tau[joint.idx_v + k] = dot(data.S[i][k], data.f[i]);
     const int parent = model.bodies[i].parent;
     if (parent >= 0) data.f[parent] += data.X_parent_body[i].act(data.f[i]);
   }
   // + Ia a: the armature's torque, as its M + Ia (crba)
   for (std::size_t k = 0; a && k < data.armature.size(); ++k)
-    data.tau[k] = data.tau[k] + data.armature[k] * (*a)[k];
-  return data.tau;
+    tau[k] = tau[k] + data.armature[k] * (*a)[k];
+  return tau;
 }
 
 }  // namespace detail
@@ -59,18 +60,19 @@ template <class Scalar>
 const Vector<Scalar>& rnea(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
                            const Vector<Scalar>& v, const Vector<Scalar>& a,
                            const Vector<Scalar>* f_ext) {
-  return detail::rnea(model, data, q, &v, &a, f_ext, data.a_gravity);
+  return detail::rnea(model, data, q, &v, &a, f_ext, data.a_gravity, data.tau);
 }
 
 template <class Scalar>
 const Vector<Scalar>& coriolis(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q,
                                const Vector<Scalar>& v) {
-  return detail::rnea<Scalar>(model, data, q, &v, nullptr, nullptr, Motion<Scalar>());
+  return detail::rnea<Scalar>(model, data, q, &v, nullptr, nullptr, Motion<Scalar>(), data.Cv);
 }
 
 // g(q) from the subtrees' composite mass and first moment (m, h): RNEA with v = a = 0 has
 // body forces f_i = I_i a_i with a_i = X^-1 a_parent purely linear (the rotated -g), so
-// f = [m a; h x a] and only m and h need to travel up the tree. About half of RNEA's work.
+// f = [m a; h x a] and only m and h need to travel up the tree (data.subtree_mass,
+// data.subtree_first_moment). About half of RNEA's work.
 template <class Scalar>
 const Vector<Scalar>& gravity(const Model& model, Data<Scalar>& data, const Vector<Scalar>& q) {
   detail::check_size("q", q.size(), model.nq);
@@ -79,28 +81,31 @@ const Vector<Scalar>& gravity(const Model& model, Data<Scalar>& data, const Vect
     const int parent = model.bodies[i].parent;
     const Transform<Scalar>& X = data.X_parent_body[i] =
         data.X_parent_joint[i] * jcalc(model.bodies[i].joint, q);
-    // a_i = R^T a_parent, the base's -g in body i's axes
+    // a_i = [R^T a_parent; 0], the base's -g in body i's axes
     const Vec3<Scalar>& a_parent = parent < 0 ? data.a_gravity.lin : data.a[parent].lin;
-    data.a[i].lin = X.R.transpose_times(a_parent);
-    data.Ic[i] = data.I[i];
+    data.a[i] = {X.R.transpose_times(a_parent), Vec3<Scalar>()};
+    data.subtree_mass[i] = data.I[i].mass;
+    data.subtree_first_moment[i] = data.I[i].h;
   }
   for (int i = nb - 1; i >= 0; --i) {
     const JointModel& joint = model.bodies[i].joint;
-    const Inertia<Scalar>& Y = data.Ic[i];
+    const Scalar& m = data.subtree_mass[i];
+    const Vec3<Scalar>& h = data.subtree_first_moment[i];
     const Vec3<Scalar>& a = data.a[i].lin;
-    // tau_i = S^T [m a; h x a]
+    // g_i = S^T [m a; h x a]
     for (int k = 0; k < joint.nv; ++k) {
       const Motion<Scalar>& S = data.S[i][k];
-      data.tau[joint.idx_v + k] = Y.mass * dot(S.lin, a) + dot(S.ang, cross(Y.h, a));
+      data.g[joint.idx_v + k] = m * dot(S.lin, a) + dot(S.ang, cross(h, a));
     }
     const int parent = model.bodies[i].parent;
-    if (parent >= 0) {  // h_parent += R h + m p (the rotational inertia is not needed)
+    // m_parent += m; h_parent += R h + m p (the rotational inertia is not needed)
+    if (parent >= 0) {
       const Transform<Scalar>& X = data.X_parent_body[i];
-      data.Ic[parent].mass = data.Ic[parent].mass + Y.mass;
-      data.Ic[parent].h += X.R * Y.h + Y.mass * X.p;
+      data.subtree_mass[parent] = data.subtree_mass[parent] + m;
+      data.subtree_first_moment[parent] += X.R * h + m * X.p;
     }
   }
-  return data.tau;
+  return data.g;
 }
 
 }  // namespace casadyn

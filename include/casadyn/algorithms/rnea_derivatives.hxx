@@ -88,25 +88,26 @@ void rnea_derivatives(const Model& model, Data<Scalar>& data, const Vector<Scala
   bool single_root = nb > 0;
   for (int i = 1; i < nb && single_root; ++i) single_root = model.bodies[i].parent >= 0;
   // Forward: placements, velocities and accelerations in o (gravity as the base's), the
-  // axes J in o and what a change of each dof does to its subtree's motion.
+  // axes J in o and what a change of each dof does to its subtree's motion (data.X_o_body,
+  // ov, oa, oJ, dVdq, dAdq, dAdv).
   Motion<Scalar> a_root = a_base;
   for (int i = 0; i < nb; ++i) {
     const JointModel& joint = model.bodies[i].joint;
     const int parent = model.bodies[i].parent;
     data.X_parent_body[i] = data.X_parent_joint[i] * jcalc(joint, q);
     if (parent < 0 && single_root) {
-      data.X_world_body[i] = Transform<Scalar>();
+      data.X_o_body[i] = Transform<Scalar>();
       a_root = data.X_parent_body[i].act_inv(a_base);
     } else {
-      data.X_world_body[i] =
-          parent < 0 ? data.X_parent_body[i] : data.X_world_body[parent] * data.X_parent_body[i];
+      data.X_o_body[i] =
+          parent < 0 ? data.X_parent_body[i] : data.X_o_body[parent] * data.X_parent_body[i];
     }
     const Motion<Scalar> ov_parent = parent < 0 ? Motion<Scalar>() : data.ov[parent];
     const Motion<Scalar>& oa_parent = parent < 0 ? a_root : data.oa[parent];
     Motion<Scalar>& ov = data.ov[i] = ov_parent;
     for (int k = 0; k < joint.nv; ++k) {
       const int c = joint.idx_v + k;
-      data.oJ[c] = data.X_world_body[i].act(data.S[i][k]);
+      data.oJ[c] = data.X_o_body[i].act(data.S[i][k]);
       ov += v[c] * data.oJ[c];
     }
     Motion<Scalar>& oa = data.oa[i] = oa_parent;
@@ -120,12 +121,12 @@ void rnea_derivatives(const Model& model, Data<Scalar>& data, const Vector<Scala
       data.dAdq[c] = cross_motion(oa_parent, data.oJ[c]) + cross_motion(ov_parent, data.dVdq[c]);
       data.dAdv[c] = dJ + data.dVdq[c];
     }
-    // body force f = I a + v x* I v - f_ext, all in the world
-    const Inertia<Scalar> oI = data.X_world_body[i].act(data.I[i]);
+    // body force f = I a + v x* I v - f_ext, all in o
+    const Inertia<Scalar> oI = data.X_o_body[i].act(data.I[i]);
     data.oF[i] = oI * oa + cross_force(ov, oI * ov);
     if (f_ext) {
       const Scalar* w = f_ext->data() + 6 * i;
-      data.oF[i] -= data.X_world_body[i].act(Force<Scalar>{{w[0], w[1], w[2]}, {w[3], w[4], w[5]}});
+      data.oF[i] -= data.X_o_body[i].act(Force<Scalar>{{w[0], w[1], w[2]}, {w[3], w[4], w[5]}});
     }
     data.oYcrb[i] = oI;
     data.doYcrb[i] = detail::inertia_variation(oI, ov);

@@ -30,7 +30,7 @@ void torque_by_wrench(const Model& model, const Data<Scalar>& data, Vector<Scala
       e[k] = Scalar(-1.0);
       if (!own)
         e = Transform<Scalar>::cast(model.public_bodies[std::size_t(b)].X_body_public).act(e);
-      const Force<Scalar> f = data.X_world_body[j].act(e);
+      const Force<Scalar> f = data.X_o_body[j].act(e);
       Scalar* column = out.data() + std::size_t(6 * b + k) * nv;
       for (int r = joint.idx_v + joint.nv - 1; r >= 0; r = data.parent_dof[r])
         column[r] = dot(data.oJ[r], f);
@@ -122,7 +122,7 @@ void forward_dynamics_derivatives_numeric(const Model& model, Data<Scalar>& data
   crba(model, data, q);
   ltdl_factor(model, data);
   Vector<Scalar>& acc = data.ddq;
-  acc = detail::rnea<Scalar>(model, data, q, &v, nullptr, f_ext, data.a_gravity);
+  detail::rnea<Scalar>(model, data, q, &v, nullptr, f_ext, data.a_gravity, acc);
   for (std::size_t i = 0; i < nv; ++i) acc[i] = tau[i] - acc[i];
   ltdl_solve(model, data, acc.data());
   detail::rnea_derivatives(model, data, q, v, acc, f_ext, data.a_gravity);
@@ -176,7 +176,8 @@ void forward_dynamics_derivative_columns(const Model& model, Data<Scalar>& data,
   // (the same function): fewer operations than ABA's articulated inertias beside them
   crba(model, data, q);
   ltdl_factor(model, data);
-  Vector<Scalar> acc = detail::rnea<Scalar>(model, data, q, &v, nullptr, f_ext, data.a_gravity);
+  Vector<Scalar> acc(std::size_t(model.nv), Scalar(0.0));
+  detail::rnea<Scalar>(model, data, q, &v, nullptr, f_ext, data.a_gravity, acc);
   for (int i = 0; i < model.nv; ++i)
     acc[std::size_t(i)] = tau[std::size_t(i)] - acc[std::size_t(i)];
   ltdl_solve(model, data, acc.data());
