@@ -519,6 +519,8 @@ class PinocchioRobot:
             return self.parameter_cols(pin.computeKineticEnergyRegressor(m, d, q, v))
         if function == "potential_energy_regressor":
             return self.parameter_cols(pin.computePotentialEnergyRegressor(m, d, q))
+        if function == "nonlinear_effects":
+            return self.vec(pin.nonLinearEffects(m, d, q, v))
         if function == "passive_forces":  # Pinocchio's model.damping is the URDF's <dynamics>
             return self.vec(-np.asarray(m.damping) * v)
         raise KeyError(function)

@@ -1,4 +1,4 @@
-// The function catalogue (docs/design.md "Function catalogue"), in one place: each function's
+// The function catalogue (docs/catalogue.md), in one place: each function's
 // name, inputs and outputs with their shapes, what it needs of the model, and one templated
 // evaluation that serves the numeric path (double: eval, the bench, Python) and the symbolic
 // one (casadi::SX: SymbolicDynamics). Every user of function names goes through this header and
@@ -62,23 +62,14 @@ enum class FunctionKind {
   pseudo_inertia,
   inertial_parameters_from_log_cholesky,
   passive_forces,
+  nonlinear_effects,
 };
 
 // A size in terms of the model: a constant, nq, nv, nb, the number of fext frames, the
 // contact rows, value x nb (per_body), the length of pi (parameter_count), or the number of
 // base parameters (0 where the model is too large for them, base_parameters.hpp).
 struct Dim {
-  enum Of {
-    constant,
-    nq,
-    nv,
-    nb,
-    frames,
-    contact_rows,
-    per_body,
-    parameters,
-    base
-  } of = constant;
+  enum Of { constant, nq, nv, nb, frames, contact_rows, per_body, parameters, base } of = constant;
   int value = 1;  // for constant and per_body
   int resolve(const Model& model, const FunctionOptions& options = {}) const;
 };

@@ -7,6 +7,7 @@
 // src/symbolic/instantiate_sx.cpp.
 #pragma once
 
+#include "casadyn/algorithms/nonlinear_effects.hxx"
 #include "casadyn/catalogue/evaluate.hxx"
 
 namespace casadyn {
@@ -14,9 +15,9 @@ namespace casadyn {
 namespace table {
 
 constexpr Dim k1{Dim::constant, 1}, k3{Dim::constant, 3}, k4{Dim::constant, 4},
-    k6{Dim::constant, 6}, kNq{Dim::nq, 0}, kNv{Dim::nv, 0}, kNb{Dim::nb, 0},
-    kNf{Dim::frames, 0}, kNc{Dim::contact_rows, 0}, k4Nb{Dim::per_body, 4},
-    k10Nb{Dim::per_body, 10}, kPi{Dim::parameters, 0}, kBase{Dim::base, 0};
+    k6{Dim::constant, 6}, kNq{Dim::nq, 0}, kNv{Dim::nv, 0}, kNb{Dim::nb, 0}, kNf{Dim::frames, 0},
+    kNc{Dim::contact_rows, 0}, k4Nb{Dim::per_body, 4}, k10Nb{Dim::per_body, 10},
+    kPi{Dim::parameters, 0}, kBase{Dim::base, 0};
 
 // The arguments that several functions share (a and tau are inputs of some, outputs of others).
 constexpr ArgumentSpec q{"q", kNq, k1, true}, v{"v", kNv, k1}, a{"a", kNv, k1}, tau{"tau", kNv, k1},
@@ -53,11 +54,11 @@ inline FunctionSpec spec(FunctionKind kind, const char* name, std::vector<Argume
           analytical};
 }
 
-// The estimates' shared terms, fitted on UR5, Panda, a 60-DOF chain and Talos (docs/generate.md
-// "Resource limits"): inverse dynamics, 140 instructions per dof. The analytical derivatives
-// (catalogue/derivatives.hxx), fitted on the 30- and 60-DOF chains: RNEA's derivatives cost about
-// 1120 nv + 59 mass_entries, f_ext's columns 72 sum_depth, forward dynamics' -M^-1 solves 4
-// sum_depth per column of q, v, tau (and f_ext), one column's with a solve kernel.
+// The estimates' shared terms, coefficients fitted on UR5, Panda, chains and Talos
+// (docs/generate.md "Resource limits"): inverse dynamics; forward dynamics; CRBA with its
+// factor; the analytical derivatives (catalogue/derivatives.hxx, fitted on the 30- and 60-DOF
+// chains): RNEA's derivatives, f_ext's columns, and forward dynamics' -M^-1 solves, per column
+// of q, v, tau (and f_ext), one column's with a solve kernel.
 inline double id_cost(const TreeSize& t) { return 140 * t.nv; }
 inline double fd_cost(const TreeSize& t) { return 220 * t.nv + 6.3 * t.sum_depth; }
 inline double crba_cost(const TreeSize& t) { return id_cost(t) + 20 * t.sum_depth + t.sum_depth2; }
@@ -308,8 +309,7 @@ const std::vector<CatalogueEntry<Scalar>>& catalogue_entries() {
        }},
       // System identification (algorithms/regressor.hxx, inertial_parameters.hxx,
       // base_parameters.hpp). The regressors: 10 forces carried from each body to each
-      // ancestor, fitted on the 30-DOF chain (128 k instructions; UR5 2.1 k, Talos floating
-      // 31.5 k: there 3x over).
+      // ancestor, fitted on the 30-DOF chain (over on the robots with short limbs).
       {spec(K::regressor, "regressor", {q, v, a}, {{"Y", kNv, kPi}}, kGravity,
             [](T t, F) {
               return EstimateTerms{50 * t.nv + 280 * t.sum_depth, 3 * t.coupling(), 0.5};
@@ -347,6 +347,13 @@ const std::vector<CatalogueEntry<Scalar>>& catalogue_entries() {
       {spec(K::passive_forces, "passive_forces", {q, v}, {{"tau_passive", kNv, k1}}, kNone,
             [](T t, F) { return EstimateTerms{4 * t.nv + 150 * t.ball_joints, 1, 1}; }),
        [](C& c) { c.y() = passive_forces(c.model, c.data, c.in[0], c.in[1]); }},
+      {spec(K::nonlinear_effects, "nonlinear_effects", {q, v}, {{"nle", kNv, k1}},
+            kInertia | kGravity,
+            [](T t, F) { return EstimateTerms{id_cost(t), 2 * t.coupling(), 0.65}; }),
+       [](C& c) {
+         nonlinear_effects(c.model, c.data, c.in[0], c.in[1], c.y());
+         c.add_friction();
+       }},
   };
   return rows;
 }
