@@ -139,9 +139,9 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/casadynConfig.cmake
 endif()
 
 if(CASADYN_BUILD_TESTS)
-  # The generated mixed-axis chains of the tests and benchmarks (not kept in git).
+  # The generated mixed-axis chains and trees of the tests and benchmarks (not kept in git).
   execute_process(COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/tools/generate_chains.py"
-    --out "${PROJECT_BINARY_DIR}/models/chains" COMMAND_ERROR_IS_FATAL ANY)
+    --out "${PROJECT_BINARY_DIR}/models/chains" --trees COMMAND_ERROR_IS_FATAL ANY)
   enable_testing()
   add_subdirectory(tests)
 endif()
