@@ -1,6 +1,6 @@
 // The subcommands of the `casadyn` program. Each one adds itself to the application and
 // returns itself with the function that runs it once the command line has been parsed; the
-// run function returns the exit status (docs/design.md "Command line": 0 success, 1 bad input,
+// run function returns the exit status (docs/cli.md: 0 success, 1 bad input,
 // 2 bad usage). A later subcommand (generate) adds one declaration here and one line in
 // main.cpp.
 #pragma once
@@ -32,7 +32,7 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The model options of info, eval and generate (docs/design.md "Reduced models").
+// The model options of info, eval and generate (docs/reduced_models.md).
 struct ModelCliOptions {
   std::string lock;  // --lock JOINT=VALUE,...
   bool mimic = false;

@@ -3,7 +3,7 @@
 // FLAGS] [--march ARCH]
 // [--prefix P] [the function options of catalogue/options.hpp]
 // [--max-instructions N] [--lock JOINT=VALUE,...]`: manifest.json, <robot>.c,
-// <robot>.h, lib<robot>.so and <function>.casadi in DIR (docs/design.md "Command line").
+// <robot>.h, lib<robot>.so and <function>.casadi in DIR (docs/cli.md).
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -151,9 +151,8 @@ Command add_generate(CLI::App& app) {
                   "C compiler flags for every function (default: -O3, -O1/-O0 for large ones)")
       ->allow_extra_args(false);
   cmd->add_option("--march", o->march,
-                  "Add -march=ARCH to every function's flags, e.g. x86-64-v3 (AVX2 and FMA: "
-                  "7-35 % fewer instructions) or native; the library then runs only on such "
-                  "CPUs (default: none, any x86-64)")
+                  "Add -march=ARCH to every function's flags, e.g. x86-64-v3 (AVX2 and FMA) or "
+                  "native; the library then runs only on such CPUs (default: none, any x86-64)")
       ->allow_extra_args(false);
   cmd->add_option("--prefix", o->prefix, "Prefix for every exported C symbol");
   cmd->add_option("--max-instructions", o->max_instructions,

@@ -1,4 +1,4 @@
-// casadyn: the command-line tool (docs/design.md "Command line").
+// casadyn: the command-line tool (docs/cli.md).
 #include <algorithm>
 #include <exception>
 #include <iostream>

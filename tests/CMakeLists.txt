@@ -72,6 +72,7 @@ if(NOT CASADYN_SANITIZE)
   casadyn_add_pytest(python_urdf2casadi ${CMAKE_CURRENT_SOURCE_DIR}/python/test_urdf2casadi.py
     TIMEOUT 120)
   add_subdirectory(examples)  # examples/ on short horizons, the installed package
+  add_subdirectory(docs)  # the snippets of README.md and docs/, run as written
 endif()
 if(CASADYN_BUILD_PEER_TESTS)
   add_subdirectory(peers)

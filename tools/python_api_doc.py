@@ -62,7 +62,7 @@ def render() -> str:
         lines += [f"### `{signature(name, value)}`", "", doc(target) or "(no docstring)", ""]
     lines += ["## `casadyn.FunctionOptions` (the keywords `**options`)", "",
               doc(casadyn.FunctionOptions), ""]
-    lines += ["## `casadyn._robot.GeneratedFunctions` (what `Robot.generate` returns)", "",
+    lines += ["## `casadyn.GeneratedFunctions` (what `Robot.generate` returns)", "",
               doc(GeneratedFunctions), ""]
     for name, value in members(GeneratedFunctions):
         target = value.__func__ if isinstance(value, classmethod) else value

@@ -324,7 +324,7 @@ def render(results: dict) -> str:
     rows = results["rows"]
     v = m["versions"]
     lines = [
-        "# Batches: every core, and past one machine on Dask (issue 26)", "",
+        "# Batches: every core, and past one machine on Dask", "",
         "Written by `bench/batch/bench_batches.py` (`--out docs/benchmarks/results/batches.json "
         "--render docs/benchmarks/batches.md`); the raw results are in "
         "[results/batches.json](results/batches.json). A benchmark, not a test.", "",

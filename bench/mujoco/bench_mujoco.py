@@ -294,7 +294,7 @@ def share_range(rs):
 
 
 def render(result, path):
-    md = ["# casadyn beside MuJoCo, both from C++ (issue 23, item 6)\n"]
+    md = ["# casadyn beside MuJoCo, both from C++\n"]
     md.append("Written by `%s` on %s; the raw results are in [results/mujoco.json]"
               "(results/mujoco.json). A benchmark, not a test: ctest runs only the smoke test "
               "`bench_smoke_mujoco` (a few samples of inverted_pendulum.xml).\n"

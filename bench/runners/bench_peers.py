@@ -38,9 +38,6 @@ PEERS = ["pinocchio-cppadcg", "pinocchio-cppadcg-ofast", "pinocchio-casadi", "ad
 CASADI_PEERS = ["pinocchio-casadi", "adam"]  # the ones with n_nodes
 EQUAL_FLAGS = ["pinocchio-cppadcg", "pinocchio-casadi", "adam"]  # compiled with casadyn's flags
 SWEEP = [6, 12, 24, 36, 48, 60]
-# The commit of the rows measured before bench_callgrind.py recorded casadyn_commit (2026-12-21,
-# the worktree of branch peers at 518c004: docs/benchmarks/peers.md).
-OLD_COMMIT = "518c004"
 ROBOTS = [  # tag, label, URDF, floating
     ("ur5", "UR5", lambda: str(robot_data("ur_description/urdf/ur5_robot.urdf")), False),
     ("panda", "Panda", lambda: str(robot_data("panda_description/urdf/panda.urdf")), False),
@@ -119,7 +116,7 @@ def peer_cell(row, peer):
 
 def fastest_peer(row):
     """(name, count) of the peer compiled at casadyn's flags with the fewest instructions
-    (issue 12's target: at equal flags; Pinocchio numeric and cppadcg -Ofast not counted)."""
+    (the target: at equal flags; Pinocchio numeric and cppadcg -Ofast not counted)."""
     best = None
     for peer in EQUAL_FLAGS:
         p = row["peers"].get(peer) or {}
@@ -135,15 +132,10 @@ def render(args):
     notes = []
     for tag, doc in docs.items():
         rows = rows_of(doc)
-        commits = {}
-        for f in FUNCTIONS:
-            if f in rows:
-                commits.setdefault(rows[f].get("casadyn_commit") or OLD_COMMIT, []).append(SHORT[f])
-        md.append("**%s** (`%s`%s; %d samples, 1 and 1 + %d passes; casadyn at %s)\n"
+        # the commit of each row is in the JSON (casadyn_commit), not on the page (docs/design.md "Docs")
+        md.append("**%s** (`%s`%s; %d samples, 1 and 1 + %d passes)\n"
                   % (label[tag], os.path.basename(doc["urdf"]), ", free flyer" if doc["floating"]
-                     else "", doc["samples"], doc["extra"],
-                     "; ".join("`%s` (%s)" % (c, ", ".join(fs)) if len(commits) > 1 else "`%s`" % c
-                               for c, fs in commits.items())))
+                     else "", doc["samples"], doc["extra"]))
         md.append("| function | casadyn compiled (flags) | Pinocchio | cppadcg | cppadcg -Ofast | "
                   "pinocchio-casadi | adam | fastest peer at equal flags / casadyn |")
         md.append("|---|---:|---:|---:|---:|---:|---:|---:|")
@@ -171,7 +163,7 @@ def render(args):
                 if best[1] < r["casadyn"] else "%.3f (%s)" % (best[1] / r["casadyn"], best[0])))
         md.append("")
     md.append("Instructions per call (callgrind); in brackets the ratio to casadyn's count "
-              "(> 1: casadyn needs fewer); bold: under 1, issue 12's target missed. `–`: the peer "
+              "(> 1: casadyn needs fewer); bold: under 1, the target missed. `–`: the peer "
               "does not offer the function here or failed its check against Pinocchio; "
               "`timeout`: its generation and compile ran past the limit, or it was stopped by hand before "
               "it finished (the notes below say which, and after how long).\n")
@@ -233,7 +225,7 @@ def render(args):
                     "**" if n < r["n_nodes"] else ""))
             md.append("| %s | %s | %s | %s |" % (label[tag], SHORT[f], num(r["n_nodes"]),
                                                  " | ".join(cells)))
-    md.append("\nBold: the peer's expression is smaller than casadyn's (issue 12's n_nodes "
+    md.append("\nBold: the peer's expression is smaller than casadyn's (the n_nodes "
               "target missed).\n")
 
     # physical limit

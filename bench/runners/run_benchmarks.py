@@ -413,8 +413,9 @@ def render(out, command):
               "`rnea`, `aba`, `crba` (upper triangle), `computeGeneralizedGravity`, "
               "`nonLinearEffects` as `coriolis` (C v + g: one RNEA pass, as casadyn's C v), "
               "`computeCoriolisMatrix`, `computeRNEADerivatives`, `computeABADerivatives`. "
-              "Pinocchio's derivatives are with respect to the tangent space (nv columns); casadyn's "
-              "with respect to the raw q (nq columns: one more per quaternion).")
+              "Pinocchio's derivatives are with respect to the tangent space (nv columns), and so "
+              "are casadyn's `_derivatives` (analytical where smaller: "
+              "[derivatives.md](derivatives.md)).")
     md.append("- `kdl` (worker `casadyn-bench-kdl`): `ChainIdSolver_RNE`, `ChainDynParam` (M, "
               "C v, g); serial chains only, no floating base.")
     md.append("- `pybullet` and `casadyn-compiled-python`: PyBullet's `calculateInverseDynamics` "
@@ -450,7 +451,7 @@ def render(out, command):
     md.append("Accuracy against the peers (the paper's Table I) is in "
               "[../accuracy.md](../accuracy.md); operation counts beside urdf2casadi (Tables II "
               "and IV) in [../expression_size.md](../expression_size.md).\n")
-    md.append("## Targets (issue 4), ratios from this run\n")
+    md.append("## Targets, ratios from this run\n")
     md.append("Pinocchio time / casadyn compiled time from the medians (✓: at least the goal: 3× "
               "for the dynamics, 2× for the derivatives); in brackets the same ratio from the "
               "fastest pass of each, less sensitive to the load of the machine:\n")
@@ -491,7 +492,7 @@ def render(out, command):
         md.append("![scaling](scaling.png)\n")
         md.append(sweep_section(data) + "\n")
         md.append("M has N² entries (CRBA is O(N²) on a chain): it is not expected to be "
-                  "linear. A linear fit with R² near 1 for ID, FD (ABA), G and C is the issue's "
+                  "linear. A linear fit with R² near 1 for ID, FD (ABA), G and C is the "
                   "linear-growth target; [analysis.md](analysis.md) says why casadyn compiled "
                   "falls short of it (code size past the instruction cache, and the optimisation "
                   "level dropping to -O1 above 10 000 instructions).\n")
@@ -502,15 +503,15 @@ def render(out, command):
 
 
 # The pages measured after the last full run, by topic (kept in the page when it is rewritten).
-NEWER = ("Measured since, on their own pages: the tangent-space analytical derivatives "
+NEWER = ("Measured on their own pages: the tangent-space analytical derivatives "
          "([derivatives.md](derivatives.md)) and the solve kernels "
          "([derivatives-kernel.md](derivatives-kernel.md)); the peers Pinocchio on CasADi, "
          "Pinocchio's CppADCodeGen and adam ([peers.md](peers.md)); the C compilers "
          "([compilers.md](compilers.md)); the cost per node from 1 to 60 DOF "
          "([large_models.md](large_models.md)); optimal control through IPOPT on every "
          "route ([ocp.md](ocp.md)) and the sizes of the derivative symbols "
-         "([derivative_symbols.md](derivative_symbols.md)). Where this page's tables (casadyn 0.1.0) "
-         "disagree with those, the newer page holds.\n")
+         "([derivative_symbols.md](derivative_symbols.md)). Where this page's tables (the casadyn "
+         "version under Machine) disagree with those, those pages hold.\n")
 
 
 def main():

@@ -13,7 +13,7 @@ Batches: robot.evaluate, its convenience methods and GeneratedFunctions.evaluate
 dask[distributed]) maps compiled functions over Dask arrays, Zarr and Parquet files and solves
 many OCPs at once, on every core or on a cluster.
 
-Function names are those of the catalogue (docs/design.md "Function catalogue" and "Names"):
+Function names are those of the catalogue (docs/catalogue.md and "Names"):
 `inverse_dynamics`, `forward_dynamics`, `mass_matrix`, ..., `pose_<frame>`, `jacobian_<frame>`,
 `jacobian_local_<frame>`, each optionally with `_derivatives` (q in the tangent space) or
 `_derivatives_raw`, and the spelling `KIND:FRAME[:derivatives]` with the raw link name.
@@ -46,10 +46,11 @@ from ._casadyn import (  # noqa: E402  (after the version check, on purpose)
     NumericError,
     URDFError,
 )
-from ._robot import FunctionOptions, Robot  # noqa: E402
+from ._robot import FunctionOptions, GeneratedFunctions, Robot  # noqa: E402
 
 __version__ = _build_info.casadyn_version
 casadi_version = _build_info.casadi_version
 
-__all__ = ["Robot", "FunctionOptions", "Error", "URDFError", "ModelError", "NumericError",
-           "CodegenError", "InstructionLimitError", "__version__", "casadi_version"]
+__all__ = ["Robot", "FunctionOptions", "GeneratedFunctions", "Error", "URDFError", "ModelError",
+           "NumericError", "CodegenError", "InstructionLimitError", "__version__",
+           "casadi_version"]

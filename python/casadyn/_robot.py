@@ -1,4 +1,4 @@
-"""casadyn.Robot: one robot model and its catalogue of functions (docs/design.md "Python")."""
+"""casadyn.Robot: one robot model and its catalogue of functions (docs/python.md)."""
 from __future__ import annotations
 
 import json

@@ -95,7 +95,6 @@ std::vector<Argument> inputs(const Model& model, const FunctionName& f,
   return args;
 }
 
-
 std::vector<Argument> outputs(const Model& model, const FunctionName& f,
                               const FunctionOptions& options) {
   std::vector<Argument> outs;

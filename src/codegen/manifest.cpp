@@ -44,7 +44,7 @@ Json io_json(const casadi::Function& f, bool inputs) {
     Json entry = {{"name", inputs ? f.name_in(i) : f.name_out(i)},
                   {"rows", sp.size1()},
                   {"cols", sp.size2()}};
-    if (!inputs) {  // the stored entries, compressed column storage (docs/design.md "Sparsity")
+    if (!inputs) {  // the stored entries, compressed column storage (docs/catalogue.md "Sparsity")
       entry["nnz"] = sp.nnz();
       entry["colind"] = sp.get_colind();
       entry["row"] = sp.get_row();

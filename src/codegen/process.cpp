@@ -40,12 +40,9 @@ int run_command(const std::string& command, const fs::path& log, std::string* ou
 
 namespace casadyn {
 
-// "cc", not clang where installed (DESIGN.md's default): measured here (docs/benchmarks/
-// compilers.md), GCC 12 at its levels compiles the large functions several times faster than
-// clang 14 at -O2 (Talos inverse_dynamics_derivatives 6.9 s against 29.8 s; the Talos
-// --derivatives build did not finish in 21 min with clang) and its code runs 15-20 % fewer
-// instructions on the small ID, FD and C; clang is faster only between ~10k and ~25k
-// instructions. `--cc clang` chooses it.
+// "cc", not clang where installed (DESIGN.md's default): GCC at its levels compiles the large
+// functions faster than clang at -O2 and its code runs fewer instructions on the small ones
+// (docs/benchmarks/compilers.md). `--cc clang` chooses it.
 std::string default_c_compiler() { return "cc"; }
 
 }  // namespace casadyn

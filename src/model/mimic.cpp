@@ -1,4 +1,4 @@
-// --mimic (docs/design.md "Reduced models"): a model whose q and v are the independent joints',
+// --mimic (docs/reduced_models.md): a model whose q and v are the independent joints',
 // over the full model in which every mimic joint is an independent joint. The algorithms run
 // on the full model at q_full = G q + o, v_full = G v (catalogue/mimic.hxx).
 #include <unordered_map>

@@ -1,4 +1,4 @@
-// The derivative symbols of a generated function (docs/design.md "Derivative symbols"): the
+// The derivative symbols of a generated function (docs/derivative_symbols.md): the
 // functions CasADi's External looks up in a library, by name, to differentiate a function it
 // loaded from there:
 //

@@ -189,7 +189,7 @@ SymbolicDynamics::Expressions SymbolicDynamics::analytical_derivatives(
 }
 
 // Forward-dynamics derivatives with M^-1 applied by one solve kernel, called once per column
-// (docs/design.md "Symbolic choices"): an SX function of the inputs gives M's L^T D L factor
+// (docs/catalogue.md "Symbolic choices"): an SX function of the inputs gives M's L^T D L factor
 // (its entries on the tree's paths) and the columns B = dID/dx at a = FD; an SX kernel
 // x = M^-1 b of the factor and one column (one kernel per pattern of the columns' rows), called
 // for each column of [-B_q, -B_v, I, -B_f]; each output stores the kernels' structural
@@ -448,7 +448,7 @@ casadi::Function SymbolicDynamics::function_as(const FunctionName& f,
   return derivative_function(f, name).first;
 }
 
-// The outputs as stored (docs/design.md "Sparsity"): a matrix output (Argument::matrix, which
+// The outputs as stored (docs/catalogue.md "Sparsity"): a matrix output (Argument::matrix, which
 // every derivative output is) keeps only its structural nonzeros, dropping every entry that is
 // the constant 0 (CasADi's SX folds 0 * x, x - x and the like into it, so that is zero for
 // every input); vectors and scalars, and every output with SymbolicOptions::dense, are dense.

@@ -1,4 +1,4 @@
-"""The `casadyn` command line: `info` and `eval` (docs/design.md "Command line").
+"""The `casadyn` command line: `info` and `eval` (docs/cli.md).
 
 Run with the project's Python: .venv/bin/python -m pytest tests/cli
 The binary is $CASADYN_BIN (tests/conftest.py's `casadyn` fixture; default build/casadyn).

@@ -1,4 +1,4 @@
-"""Function names (docs/design.md "Names"): one parser for `eval` and `generate`.
+"""Function names (docs/catalogue.md "Names"): one parser for `eval` and `generate`.
 
 On tests/models/names.urdf: links foo and local_foo make `jacobian_local_foo` read two ways;
 both commands refuse it (exit 2) listing both KIND:FRAME readings, and both accept the two

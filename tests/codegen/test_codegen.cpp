@@ -301,7 +301,7 @@ TEST(Codegen, FloatingMixedJointTreeEqualsTheNumericPath) {
   check_against_numeric(g, 5);
 }
 
-// Derivative symbols (docs/design.md "Derivative symbols"): casadi::external on the library,
+// Derivative symbols (docs/derivative_symbols.md): casadi::external on the library,
 // differentiated by CasADi in C++ (jacobian, the Hessian of a weighted sum), against CasADi's AD
 // of the SX function of the same name, on the UR5 on a floating base (the analytical derivatives
 // chained to raw q), at a unit and a non-unit quaternion.

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Links whose function names read more than one way (docs/design.md "Names"):
+<!-- Links whose function names read more than one way (docs/catalogue.md "Names"):
      foo and local_foo (jacobian_local_foo), tool and tool_derivatives (pose_tool_derivatives),
      a-b and a_b (one C identifier, a_b and a_b_2), foo and dot_foo (jacobian_dot_foo). -->
 <robot name="names">

@@ -96,6 +96,8 @@ def write_markdown(results: list[peers.Result], out: Path, samples: int, elapsed
     bad = [r for r in results if not r.ok()]
     L = []
     L.append("# casadyn accuracy against Pinocchio, PyBullet and KDL\n")
+    L.append(f"Measured {datetime.date.today().isoformat()}, casadyn {v.pop('casadyn commit')}, "
+             f"{v.pop('machine')}.\n")
     L.append(f"Written by `tests/oracles/validate.py` (the long validation outside CI; CI runs the same "
              f"checks on 20 samples in `tests/peers/`). {samples} samples per robot and "
              f"function (fixed seeds; the KDL tree mass matrix on {max(1, samples // 10)}), "
@@ -111,10 +113,10 @@ def write_markdown(results: list[peers.Result], out: Path, samples: int, elapsed
              "the joint limits (±π without), unit quaternions, v ∈ [−2, 2], a ∈ [−3, 3], "
              "f_ext ∈ [−5, 5] per entry; for forward dynamics τ = Pinocchio's ID(q, v, a) "
              "(KDL: its own ID).\n")
-    L.append("## Machine and versions\n")
+    L.append("## Versions\n")
     for k, val in v.items():
         L.append(f"- {k}: {val}")
-    L.append(f"- date: {datetime.date.today().isoformat()}\n")
+    L.append("")
 
     L.append("## Summary: worst over all robots, per peer and function\n")
     L.append("| peer | function | worst max abs | worst rel | worst robot |")
@@ -181,7 +183,7 @@ def write_markdown(results: list[peers.Result], out: Path, samples: int, elapsed
     out.write_text("\n".join(L) + "\n")
 
 
-NOTES = """## What each peer can represent, and what was compared instead
+NOTES = """## What each peer can represent, and what is compared instead
 
 - **Pinocchio** (every catalogue function). Joints mapped by name (Pinocchio orders siblings
   differently, e.g. mixed_joints). Continuous joints: Pinocchio's q is (cos, sin); casadyn's
@@ -193,10 +195,10 @@ NOTES = """## What each peer can represent, and what was compared instead
   both cover the moving bodies only (checked on the UR5: data.mass[0] = 16.9939 kg, without
   base_link's 4 kg).
 - **Planar joints** (mixed_joints): Pinocchio's URDF reader ignores the planar axis (its plane
-  is always the joint frame's x-y plane). The Pinocchio model is re-expressed in docs/design.md's
-  plane basis R0 = [e1 e2 n] (joint placement · R0, everything the joint carries · R0ᵀ, f_ext
-  · R0ᵀ); with that, casadyn and Pinocchio agree to ~1e-13, which confirms docs/design.md's planar
-  convention (q = [x, y, θ] with the translation along e1, e2, v in the child frame). For an
+  is always the joint frame's x-y plane). The Pinocchio model is re-expressed in the plane
+  basis R0 = [e1 e2 n] of docs/conventions.md (joint placement · R0, everything the joint
+  carries · R0ᵀ, f_ext · R0ᵀ); with that, casadyn and Pinocchio agree to ~1e-13, which confirms
+  the planar convention (q = [x, y, θ] with the translation along e1, e2, v in the child frame). For an
   axis equal to z the two conventions are identical without any change.
 - **PyBullet** (`calculateInverseDynamics`, `calculateMassMatrix`; gravity = ID at v = a = 0):
   fixed-base bodies only (`useFixedBase=True`); the floating-base robots (talos_floating,
@@ -221,24 +223,20 @@ NOTES = """## What each peer can represent, and what was compared instead
   mixed_joints is compared with those joints held at q = 0 in casadyn (the same mechanism).
   KDL drops the root link's inertia (irrelevant with a fixed base).
 
-## casadyn differs from the URDF as written by up to ~1e-11 (snapped rotations)
+## Rotations written to a few digits
 
-casadyn's `rotation_of_rpy` (src/model/model.cpp, `kSnap = 1e-11`) snaps rotation entries
-within 1e-11 of 0 or ±1 to exactly 0 or ±1 (so that they fold away in symbolic expressions).
-URDFs that write π/2 as `1.57079632679` (UR5, ur5_mod, Baxter, ...) leave cos = 4.9e-12 there;
-casadyn drops it, Pinocchio, KDL and PyBullet keep it. This is the ~1e-12 … 1e-11 relative
-floor on those robots (e.g. the UR5's centre of mass at q = 0 differs from an independent
-numpy evaluation of the URDF by 1.7e-12 m, Pinocchio's by 5e-17 m). It is far inside 1e-9 for
-everything but forward dynamics, where M⁻¹ amplifies it: **Baxter's `forward_dynamics` and
-`forward_dynamics_crba` differ from Pinocchio by up to 4.7e-9 (1.2e-9 relative, over the 1e-9
-criterion) on 1000 samples**, while the residual ID(FD(τ)) − τ stays at 2.7e-11. The snap is
-the whole cause: applying the same snap to the Pinocchio model's joint and frame placements
-brings the difference to 1.5e-13 (4.2e-14 relative) on the same 1000 samples. Minimal
-reproduction: `.venv/bin/python` with `tests` on the path, `from oracles import crosscheck`,
+casadyn's `rotation_of_rpy` (`src/model/model.cpp`, `kSnap = 1e-15`) snaps rotation entries
+within 1e-15 of 0 or ±1 to exactly 0 or ±1, the rounding noise of a full-precision π/2, so that
+they fold away in symbolic expressions. URDFs that write π/2 as `1.57079632679` (UR5, ur5_mod,
+Baxter, ...) leave cos = 4.9e-12 there, and casadyn keeps it as Pinocchio, KDL and PyBullet do.
+A snap at 1e-11 would drop it: the UR5's centre of mass at q = 0 would move by 1.7e-12 m, and
+Baxter's `forward_dynamics` and `forward_dynamics_crba`, where M⁻¹ amplifies it, would differ
+from Pinocchio by up to 4.7e-9 (1.2e-9 relative, over the 1e-9 criterion) on 1000 samples, while
+the residual ID(FD(τ)) − τ stays at 2.7e-11; the same snap applied to the Pinocchio model's
+joint and frame placements brings the difference to 1.5e-13 (4.2e-14 relative). Reproduction:
+`python` with `tests` on the path, `from oracles import crosscheck`,
 `crosscheck.pinocchio_results(crosscheck.robot_by_name("baxter"), 1000,
-functions=["forward_dynamics"])`. Whether to keep the snap (it helps the symbolic
-expressions) or to snap only in the symbolic path is casadyn's call; this table reports it as
-a failure rather than loosening the criterion.
+functions=["forward_dynamics"])`.
 """
 
 

@@ -1,4 +1,4 @@
-"""The derivative symbols of generated libraries (docs/design.md "Derivative symbols"):
+"""The derivative symbols of generated libraries (docs/derivative_symbols.md):
 casadi.external objects from robot.generate() differentiated by CasADi (jacobian, jtimes both
 ways, hessian, IPOPT's exact Hessian through Opti and nlpsol) against CasADi's own AD of the SX
 function robot.function(name) with the same options, on a fixed-base arm (the paper's UR5) and a

@@ -1,5 +1,5 @@
 // Forward dynamics' analytical derivatives with M^-1 applied by a solve kernel called per column
-// (docs/design.md "Symbolic choices"; the default on large robots, forced here on small ones
+// (docs/catalogue.md "Symbolic choices"; the default on large robots, forced here on small ones
 // with SymbolicOptions::solve_kernel_above = 0): equal to CasADi's AD through the function to
 // 1e-10 (1 + |value|), every sparse output equal to its dense counterpart bit for bit, and
 // storing every entry the written-out form stores; the code size (codegen's code_size) counts

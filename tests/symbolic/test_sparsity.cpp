@@ -1,4 +1,4 @@
-// Sparse outputs (docs/design.md "Sparsity"): every sparse output equals its dense counterpart
+// Sparse outputs (docs/catalogue.md "Sparsity"): every sparse output equals its dense counterpart
 // (SymbolicOptions::dense) at random points, vectors and scalars stay dense, and the mass
 // matrix of a branched tree stores exactly the entries of joints on one branch.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Derivatives in the tangent space (docs/design.md "Function catalogue", derivatives): q's
+// Derivatives in the tangent space (docs/catalogue.md, derivatives): q's
 // columns of <name>_derivatives equal central differences along integrate, a configuration
 // output's rows those of difference; <name>_derivatives_raw equals CasADi's Jacobian of the
 // function; and integrate/difference derivatives are finite at the identity, the closed forms

@@ -10,10 +10,10 @@
 
 namespace casadyn {
 
-// What the identified parameters pi hold besides the bodies' 10 nb (docs/design.md "Inertial
-// parameters"): pi = [bodies (10 nb); payloads (10 each); fv; fc; Ia (one per 1-dof joint
-// each, friction)]. any_gravity: base parameters valid for every gravity vector (symbolic
-// gravity), not only the model's.
+// What the identified parameters pi hold besides the bodies' 10 nb (docs/identification.md): pi =
+// [bodies (10 nb); payloads (10 each); fv; fc; Ia (one per 1-dof joint each, friction)].
+// any_gravity: base parameters valid for every gravity vector (symbolic gravity), not only the
+// model's.
 struct ParameterOptions {
   std::vector<int> payloads;  // frames (indices in Model::frames) of a payload's 10-block
   bool friction = false;      // viscous fv, Coulomb fc and armature Ia per 1-dof joint

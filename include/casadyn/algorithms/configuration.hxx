@@ -1,4 +1,4 @@
-// Integrate and difference on the configuration space (docs/design.md "Configuration space"),
+// Integrate and difference on the configuration space (docs/conventions.md),
 // joint by joint (model/jcalc.hxx).
 #pragma once
 

@@ -1,4 +1,4 @@
-// The identified parameters beyond the bodies' (docs/design.md "Inertial parameters"):
+// The identified parameters beyond the bodies' (docs/identification.md):
 // payloads (a rigid body's 10 parameters at a frame) and joint friction (viscous fv, Coulomb
 // fc, armature Ia), with pi = [bodies; payloads; fv; fc; Ia] (base_parameters.hpp), in the
 // dynamics and in the regressors, so that tau = Y pi still holds exactly.

@@ -1,4 +1,4 @@
-// The catalogue's evaluation under --mimic (docs/design.md "Reduced models"): each function of
+// The catalogue's evaluation under --mimic (docs/reduced_models.md): each function of
 // the model with mimic joints resolved, composed from the full model's (every mimic joint an
 // independent joint; Model::mimic) at q_full = G q + o, v_full = G v, a_full = G a:
 //   tau = G^T tau_full, M = G^T M_full G, C = G^T C_full G, Y = G^T Y_full; J = J_full G (every

@@ -1,4 +1,4 @@
-// Function names (docs/design.md "Names"): the one parser of catalogue names, used by eval,
+// Function names (docs/catalogue.md "Names"): the one parser of catalogue names, used by eval,
 // generate, the bench, the tests and the Python package, and the C identifiers of frames.
 //
 // A plain name is KIND, KIND_<identifier> for frame kinds, then "_derivatives" or

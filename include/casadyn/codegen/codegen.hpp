@@ -1,5 +1,5 @@
 // Layer 7: C code from the symbolic functions, compiled into a shared library, loaded back and
-// checked, with manifest.json (docs/design.md "Command line", generate, and "manifest.json").
+// checked, with manifest.json (docs/cli.md, generate, and "manifest.json").
 //
 //   casadyn::Model model = casadyn::Model::from_file("ur5.urdf");
 //   casadyn::GenerateOptions options;
@@ -37,8 +37,8 @@ struct GenerateOptions {
   CallOptions call;
   bool derivatives = false;  // also <name>_derivatives for every function
   // jac_<f>, adj1_<f>, jac_adj1_<f> beside every function f but the *_derivatives ones, so
-  // that casadi::external(f) is differentiable to second order (docs/design.md "Derivative
-  // symbols"; --no-derivative-symbols leaves them out)
+  // that casadi::external(f) is differentiable to second order (docs/derivative_symbols.md);
+  // --no-derivative-symbols leaves them out
   bool derivative_symbols = true;
   // A jac_adj1_ symbol over this many nodes (an estimate before building it, then its count)
   // is left out, with a message (left_out), the other two kept; IPOPT then needs
@@ -49,7 +49,7 @@ struct GenerateOptions {
   bool compile = true;  // lib<robot>.so, loaded back and checked
   bool cse = true;      // CasADi's common subexpression elimination on every function
   // Every output dense; otherwise matrix outputs store their structural nonzeros in CCS order
-  // (SymbolicOptions::dense, docs/design.md "Sparsity").
+  // (SymbolicOptions::dense, docs/catalogue.md "Sparsity").
   bool dense = false;
   // analytical derivatives where a function has them (manifest functions[].method)
   DerivativesMethod derivatives_method = DerivativesMethod::analytical;

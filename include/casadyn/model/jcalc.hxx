@@ -100,7 +100,7 @@ Transform<Scalar> jcalc(const JointModel& joint, const std::vector<Scalar>& q) {
 }
 
 // d integrate(q, dv) / d dv at dv = 0 for one joint: its nq x nv block, column-major into
-// `block` (docs/design.md "Configuration space"): the identity for additive joints; for a
+// `block` (docs/conventions.md): the identity for additive joints; for a
 // floating joint dp/dv_lin = R(quat) and dquat/domega = 1/2 (w E + [xyz]x; -xyz^T) (quat (x)
 // [omega/2; 1] to first order); for a planar joint d[x y]/d[vx vy] = R2(theta).
 template <class Scalar>

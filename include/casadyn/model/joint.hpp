@@ -23,7 +23,7 @@ struct JointModel {
   // The point a revolute or spherical joint turns about, in the child frame (MJCF's joint pos;
   // 0 for URDF, whose joint frame is the child frame): X_J = T(anchor) R T(-anchor).
   Vec3<double> anchor{0.0, 0.0, 0.0};
-  Vec3<double> e1, e2;  // planar: in-plane basis (docs/design.md "Conventions")
+  Vec3<double> e1, e2;  // planar: in-plane basis (docs/conventions.md)
   int idx_q = 0, nq = 1, idx_v = 0, nv = 1;
   // Motion subspace S (6 x nv) in the child frame; constant for every joint kind here.
   Motion<double> S[6];

@@ -63,7 +63,7 @@ struct ModelOptions {
   // in the world frame; absent: MJCF's <option gravity>, or (0, 0, -9.81)
   std::optional<Vec3<double>> gravity;
   bool strict = false;  // model warnings become errors
-  // Reduced model (docs/design.md "Reduced models"): revolute, continuous and prismatic
+  // Reduced model (docs/reduced_models.md): revolute, continuous and prismatic
   // joints of the URDF held at these values, each named once.
   std::vector<LockedJoint> lock;
   // Mimic joints resolved (q_mimic = multiplier · q_target + offset); otherwise independent
@@ -78,7 +78,7 @@ struct MimicJoint {
   double multiplier = 1, offset = 0;
 };
 
-// --mimic (docs/design.md "Reduced models"): the model's q and v are those of the independent
+// --mimic (docs/reduced_models.md): the model's q and v are those of the independent
 // joints; the algorithms run on `full`, where every mimic joint is an independent joint, at
 // q_full = G q + o, v_full = G v (catalogue/mimic.hxx). Per entry of the full q (v): the entry
 // of the model's q (v) it follows, and its multiplier and offset (1 and 0 where it is the

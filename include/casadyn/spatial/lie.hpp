@@ -1,5 +1,5 @@
 // The exponential and logarithm of SO(3) (unit quaternions) and SE(3), and of SE(2), for
-// integrate and difference (docs/design.md "Configuration space"). Near the identity every
+// integrate and difference (docs/conventions.md). Near the identity every
 // coefficient switches to its Taylor series through ScalarTraits::if_less, so that neither the
 // value nor its derivative (AD on symbols) is NaN at zero rotation (Pinocchio #1655, #2662).
 #pragma once

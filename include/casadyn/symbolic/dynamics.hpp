@@ -44,7 +44,7 @@ struct SymbolicOptions {
 };
 
 // Whether forward dynamics' analytical derivatives (f their tangent or raw form) apply M^-1 by
-// one solve kernel called per column, a casadi::Function with calls (docs/design.md "Symbolic
+// one solve kernel called per column, a casadi::Function with calls (docs/catalogue.md "Symbolic
 // choices"), rather than written out: where the solves written out would be over `above`
 // instructions (about 4 per entry of M's L^T D L factor and column).
 bool solves_by_kernel(const Model& model, const FunctionName& f,
@@ -72,7 +72,7 @@ class SymbolicDynamics {
                                                                const std::string& name) const;
 
   // The functions casadi::external looks up in a library to differentiate the generated
-  // function f, named `name` there (docs/design.md "Derivative symbols"): jac_<name>,
+  // function f, named `name` there (docs/derivative_symbols.md): jac_<name>,
   // adj1_<name> and jac_adj1_<name>, in CasADi's calling conventions (those of f.jacobian(),
   // f.reverse(1) and its jacobian()), with respect to f's own inputs (q raw), their sparsity
   // CasADi's structural one. Each is the smaller (n_nodes) of the ways built: jac_ from the
