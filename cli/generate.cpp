@@ -27,7 +27,7 @@ struct GenerateCliOptions {
   long long max_second_order_nodes = GenerateOptions().max_second_order_nodes;
   std::string derivatives_method = "analytical";
   bool floating = false, derivatives = false, no_compile = false, no_cse = false, dense = false;
-  bool no_derivative_symbols = false;
+  bool no_derivative_symbols = false, no_target_clones = false;
   CallOptions call;
   ModelCliOptions model;
 };
@@ -84,6 +84,7 @@ int run_generate(const GenerateCliOptions& o) {
       o.derivatives_method == "ad" ? DerivativesMethod::ad : DerivativesMethod::analytical;
   if (!o.cflags.empty()) options.policy = CompilePolicy::exactly(o.cflags);
   options.policy.march = o.march;
+  if (o.no_target_clones) options.policy.target_clones.clear();
   options.prefix = o.prefix;
   options.max_instructions = o.max_instructions;
   options.urdf_path = o.urdf;
@@ -154,6 +155,9 @@ Command add_generate(CLI::App& app) {
                   "Add -march=ARCH to every function's flags, e.g. x86-64-v3 (AVX2 and FMA) or "
                   "native; the library then runs only on such CPUs (default: none, any x86-64)")
       ->allow_extra_args(false);
+  cmd->add_flag("--no-target-clones", o->no_target_clones,
+                "One generic x86-64 body per function (default: GCC also compiles each for "
+                "x86-64-v3, AVX2 and FMA, the CPU choosing at load time)");
   cmd->add_option("--prefix", o->prefix, "Prefix for every exported C symbol");
   cmd->add_option("--max-instructions", o->max_instructions,
                   "Refuse where the functions would total more instructions than this "

@@ -108,6 +108,6 @@ class Robot:
                  frames: Optional[Sequence[str]] = ..., derivatives: bool = ...,
                  compile: bool = ..., cflags: Optional[str] = ..., prefix: Optional[str] = ...,
                  derivatives_method: str = ..., cse: bool = ..., max_instructions: int = ...,
-                 jobs: int = ..., *, march: Optional[str] = ...,
+                 jobs: int = ..., *, march: Optional[str] = ..., target_clones: bool = ...,
                  derivative_symbols: bool = ..., max_second_order_nodes: int = ...,
                  **options: Unpack[FunctionOptions]) -> GeneratedFunctions: ...

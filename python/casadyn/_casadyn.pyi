@@ -54,5 +54,6 @@ class Robot:
                  threads: int = ...) -> list[npt.NDArray[np.float64]]: ...
     def generate(self, out_dir: str, functions: Sequence[str], frames: Sequence[str],
                  derivatives: bool, derivatives_method: str, compile: bool, cflags: str,
-                 cflags_given: bool, march: str, prefix: str, cse: bool, max_instructions: int,
+                 cflags_given: bool, march: str, target_clones: bool, prefix: str, cse: bool,
+                 max_instructions: int,
                  jobs: int, options: CallOptions) -> dict[str, Any]: ...

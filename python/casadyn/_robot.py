@@ -604,7 +604,7 @@ class Robot:
                  compile: bool = True, cflags: Optional[str] = None,
                  prefix: Optional[str] = None, derivatives_method: str = "analytical",
                  cse: bool = True, max_instructions: int = 5_000_000,
-                 jobs: int = 0, *, march: Optional[str] = None,
+                 jobs: int = 0, *, march: Optional[str] = None, target_clones: bool = True,
                  derivative_symbols: bool = True,
                  max_second_order_nodes: int = 1_000_000, **options: Any) -> GeneratedFunctions:
         """`casadyn generate` in-process (the library's casadyn::generate, not the CLI):
@@ -614,7 +614,9 @@ class Robot:
         where functions is None), derivatives (add <name>_derivatives after each),
         compile, cflags (exactly these flags for every function; None: the compile policy),
         march (-march=MARCH on every function, e.g. "x86-64-v3" or "native": faster code that
-        runs only on such CPUs; None: any x86-64),
+        runs only on such CPUs; None: any x86-64), target_clones (default True, without march:
+        GCC compiles each function for x86-64-v3, AVX2 and FMA, and for any x86-64, the CPU
+        choosing at load time; False, the CLI's --no-target-clones: the generic body only),
         prefix (of every C symbol), derivatives_method ('analytical' or 'ad'), cse,
         max_instructions (0: no limit), jobs (compiler processes; 0: the hardware threads);
         **options, the function options (the class's text; those a function named in
@@ -636,7 +638,8 @@ class Robot:
         result = self._core.generate(
             os.fspath(out), list(functions or []), list(frames or []), bool(derivatives),
             bool(derivative_symbols), int(max_second_order_nodes), derivatives_method,
-            bool(compile), cflags or "", cflags is not None, march or "", prefix or "",
+            bool(compile), cflags or "", cflags is not None, march or "", bool(target_clones),
+            prefix or "",
             bool(cse), int(max_instructions), int(jobs), _core_options(key))
         generated = GeneratedFunctions.load(out)
         generated.cached = bool(result["cached"])

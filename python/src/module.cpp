@@ -177,8 +177,9 @@ nb::dict generate(const Robot& robot, const std::string& out_dir,
                   const std::vector<std::string>& functions, const std::vector<std::string>& frames,
                   bool derivatives, bool derivative_symbols, long long max_second_order_nodes,
                   const std::string& derivatives_method, bool compile, const std::string& cflags,
-                  bool cflags_given, const std::string& march, const std::string& prefix, bool cse,
-                  long long max_instructions, int jobs, const CallOptions& call) {
+                  bool cflags_given, const std::string& march, bool target_clones,
+                  const std::string& prefix, bool cse, long long max_instructions, int jobs,
+                  const CallOptions& call) {
   GenerateOptions options;
   options.call = call;
   options.out_dir = out_dir;
@@ -196,6 +197,7 @@ nb::dict generate(const Robot& robot, const std::string& out_dir,
   options.compile = compile;
   if (cflags_given) options.policy = CompilePolicy::exactly(cflags);
   options.policy.march = march;
+  if (!target_clones) options.policy.target_clones.clear();
   options.prefix = prefix;
   options.cse = cse;
   options.max_instructions = max_instructions;
@@ -331,8 +333,8 @@ NB_MODULE(_casadyn, m) {
       .def("generate", &generate, nb::arg("out_dir"), nb::arg("functions"), nb::arg("frames"),
            nb::arg("derivatives"), nb::arg("derivative_symbols"), nb::arg("max_second_order_nodes"),
            nb::arg("derivatives_method"), nb::arg("compile"), nb::arg("cflags"),
-           nb::arg("cflags_given"), nb::arg("march"), nb::arg("prefix"), nb::arg("cse"),
-           nb::arg("max_instructions"), nb::arg("jobs"), nb::arg("options"));
+           nb::arg("cflags_given"), nb::arg("march"), nb::arg("target_clones"), nb::arg("prefix"),
+           nb::arg("cse"), nb::arg("max_instructions"), nb::arg("jobs"), nb::arg("options"));
   m.def("evaluate_batch", &evaluate_batch, nb::arg("library"), nb::arg("symbol"), nb::arg("inputs"),
         nb::arg("threads"), nb::arg("out").noconvert() = nb::none());
 }

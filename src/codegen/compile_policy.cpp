@@ -13,6 +13,47 @@ std::string with_optimisation(const std::string& cflags, const std::string& leve
   return out + level;
 }
 
+bool uses_target_clones(const std::string& cflags, const CompilePolicy& policy) {
+  return !policy.target_clones.empty() && policy.march.empty() && !policy.clang &&
+         cflags.find("-O0") == std::string::npos;
+}
+
+std::string with_target_clones(const std::string& c_source, const std::string& clones) {
+  std::string targets;  // "arch=x86-64-v3", "default"
+  std::istringstream list(clones);
+  for (std::string t; std::getline(list, t, ',');)
+    if (!t.empty()) targets += (targets.empty() ? "\"" : ", \"") + t + "\"";
+  const std::string preamble =
+      "/* casadyn: each function body compiled for " + clones +
+      ", the CPU choosing at load time (GCC's target_clones) */\n"
+      "#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && __GNUC__ >= 11\n"
+      "#define CASADYN_TARGET_CLONES __attribute__((target_clones(" +
+      targets +
+      ")))\n"
+      "#else\n"
+      "#define CASADYN_TARGET_CLONES\n"
+      "#endif\n";
+  // CasADi's function bodies start a line "static int casadi_f<N>(" (its helpers are
+  // casadi_<name>, without a number). A scan, not std::regex: the sources of the large
+  // derivatives are tens of megabytes.
+  const std::string start = "static int casadi_f";
+  std::string out = preamble;
+  out.reserve(preamble.size() + c_source.size() + 4096);
+  std::size_t line = 0;
+  while (line < c_source.size()) {
+    std::size_t end = c_source.find('\n', line);
+    end = end == std::string::npos ? c_source.size() : end + 1;
+    if (c_source.compare(line, start.size(), start) == 0) {
+      std::size_t k = line + start.size();
+      while (k < end && c_source[k] >= '0' && c_source[k] <= '9') ++k;
+      if (k > line + start.size() && k < end && c_source[k] == '(') out += "CASADYN_TARGET_CLONES ";
+    }
+    out.append(c_source, line, end - line);
+    line = end;
+  }
+  return out;
+}
+
 bool is_clang(const std::string& compiler_version) {
   return compiler_version.find("clang") != std::string::npos;
 }

@@ -276,6 +276,11 @@ class Generator {
     casadi::CodeGenerator part(f.name(), casadi::Dict{{"with_header", false}});
     part.add(f);
     part.generate((scratch_.path / "").string());
+    if (uses_target_clones(cflags, policy_)) {
+      const path c = scratch_.path / (f.name() + ".c");
+      codegen::write_atomically(scratch_.path, f.name() + ".c",
+                                with_target_clones(codegen::read_file(c), policy_.target_clones));
+    }
     report("generating C for " + name, seconds_since(t));
     if (built_.empty()) t_compile_ = Clock::now();
     compile(name, f.name(), cflags);
@@ -301,6 +306,12 @@ class Generator {
     const path sources = scratch_.path / "sources";
     codegen::fs::create_directories(sources);
     all.generate((sources / "").string());
+    if (!options_.policy.target_clones.empty() && options_.policy.march.empty()) {
+      const std::string c = options_.prefix + robot_ + ".c";
+      codegen::write_atomically(
+          sources, c,
+          with_target_clones(codegen::read_file(sources / c), options_.policy.target_clones));
+    }
     report("generating " + robot_ + ".c", seconds_since(t));
   }
 
@@ -386,7 +397,10 @@ class Generator {
       f["spelling"] = b.spelling;
       if (!b.method.empty()) f["method"] = b.method;
       f["n_instructions_estimate"] = static_cast<long long>(b.estimate);
-      if (options_.compile) f["cflags"] = b.cflags;
+      if (options_.compile) {
+        f["cflags"] = b.cflags;
+        f["target_clones"] = uses_target_clones(b.cflags, policy_) ? policy_.target_clones : "";
+      }
       f["file"] = b.f.name() + ".casadi";
       std::vector<std::string> symbols;
       Json details = Json::array();
@@ -397,7 +411,10 @@ class Generator {
                   {"method", s.method},
                   {"n_nodes", size.n_nodes},
                   {"n_instructions", size.n_instructions}};
-        if (options_.compile) d["cflags"] = s.cflags;
+        if (options_.compile) {
+          d["cflags"] = s.cflags;
+          d["target_clones"] = uses_target_clones(s.cflags, policy_) ? policy_.target_clones : "";
+        }
         details.push_back(std::move(d));
       }
       if (b.method.empty()) {  // not a *_derivatives function

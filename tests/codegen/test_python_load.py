@@ -117,3 +117,37 @@ def test_exit_statuses(tmp_path, casadyn, ur5):
     assert r.returncode == 1 and "error:" in r.stderr
     assert casadyn("generate", tmp_path / "missing.urdf", "--out", tmp_path / "o").returncode == 1
     assert not (tmp_path / "o").exists() or not any((tmp_path / "o").iterdir())
+
+
+def test_target_clones(tmp_path, casadyn, ur5):
+    """GCC's target clones (docs/generate.md "Target clones"): by default each function's body
+    is compiled for x86-64-v3 and for any x86-64 (an ifunc in the library; the manifest says
+    so), with --no-target-clones the generic body only; <robot>.c carries the attribute behind
+    its GCC test. Both libraries give Pinocchio's values."""
+    import subprocess
+    libs = {}
+    for flag in ([], ["--no-target-clones"]):
+        out = tmp_path / ("generic" if flag else "clones")
+        r = casadyn("generate", "--no-derivative-symbols", ur5, "--out", out, "--functions",
+                    "inverse_dynamics,mass_matrix", *flag)
+        assert r.returncode == 0, r.stderr
+        manifest = json.loads((out / "manifest.json").read_text())
+        want = "" if flag else "arch=x86-64-v3,default"
+        assert [f["target_clones"] for f in manifest["functions"]] == [want, want]
+        symbols = subprocess.run(["nm", str(out / "libur5.so")], capture_output=True,
+                                 text=True, check=True).stdout
+        assert (".arch_x86_64_v3" in symbols) == (not flag)
+        source = (out / "ur5.c").read_text()
+        assert ("CASADYN_TARGET_CLONES static int casadi_f0(" in source) == (not flag)
+        libs[out.name] = out / "libur5.so"
+    pr = peers.PinocchioRobot(peers.robot_by_name("ur5_mod"))
+    rng = np.random.default_rng(7)
+    for _ in range(3):
+        s = {"q": rng.uniform(-2, 2, 6), "v": rng.uniform(-2, 2, 6), "a": rng.uniform(-3, 3, 6)}
+        tau_pin = pr.evaluate("inverse_dynamics", s)
+        M_pin = pr.evaluate("mass_matrix", s)
+        for lib in libs.values():
+            tau = np.array(casadi.external("inverse_dynamics", str(lib))(s["q"], s["v"], s["a"]))
+            assert np.max(np.abs(tau.ravel() - tau_pin)) <= 1e-9 * (1 + np.max(np.abs(tau_pin)))
+            M = np.array(casadi.external("mass_matrix", str(lib))(s["q"]))
+            assert np.max(np.abs(M - M_pin)) <= 1e-10 * (1 + np.max(np.abs(M_pin)))

@@ -42,6 +42,13 @@ struct CompilePolicy {
   // docs/benchmarks/compilers.md "-march"). Empty by default: a generated library then runs on
   // any x86-64.
   std::string march;
+  // GCC's function multiversioning, where not empty and march is: each generated function's
+  // body is compiled once per target of this list (GCC's target_clones: x86-64-v3, with AVX2 and
+  // FMA, and the generic x86-64), and the CPU picks at load time (an ifunc), so that the library
+  // runs on any x86-64 and uses FMA and three-operand instructions where the CPU has them
+  // (docs/generate.md "Target clones"). Not for functions compiled at -O0 (no gain, and the
+  // largest ones), nor under clang; the <robot>.c file carries it behind a GCC >= 11 test.
+  std::string target_clones = "arch=x86-64-v3,default";
 
   // Exactly these flags for every function (the CLI's --cflags).
   static CompilePolicy exactly(const std::string& flags) {
@@ -60,5 +67,14 @@ std::string function_cflags(const casadi::Function& f, const CompilePolicy& poli
 
 // cflags with its -O options replaced by `level` ("-O1").
 std::string with_optimisation(const std::string& cflags, const std::string& level);
+
+// Whether a function compiled with `cflags` gets policy.target_clones' bodies: clones asked
+// for, no march, not clang, and cflags above -O0.
+bool uses_target_clones(const std::string& cflags, const CompilePolicy& policy);
+
+// CasADi's generated C with GCC's target_clones(clones) on every function body CasADi writes
+// (its static casadi_f<N>), behind a preprocessor test for GCC >= 11 on x86-64 (other compilers
+// compile one body). `clones`: comma-separated targets ("arch=x86-64-v3,default").
+std::string with_target_clones(const std::string& c_source, const std::string& clones);
 
 }  // namespace casadyn
