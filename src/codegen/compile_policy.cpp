@@ -54,6 +54,39 @@ std::string with_target_clones(const std::string& c_source, const std::string& c
   return out;
 }
 
+std::string with_inline_trigonometry(const std::string& c_source) {
+  // Our own, not libm's (see compile_policy.hpp): GCC does not inline libm's sin and cos, and
+  // the call costs more than the polynomial, mostly in the registers it spills.
+  static const char* const kTrigonometry =
+      R"(/* casadyn: sin and cos inline (docs/generate.md "Trigonometry") */
+static inline double casadyn_sin_cos(double x, int cosine) {
+  if (!(x > -1e5 && x < 1e5)) return cosine ? cos(x) : sin(x);
+  const long k = (long)(x * 0.6366197723675814 + (x < 0 ? -0.5 : 0.5));
+  const double kd = (double)k;
+  const double r = ((x - kd * 1.5707963267341256) - kd * 6.077100506303966e-11) -
+                   kd * 2.0222662487959506e-21;
+  const double z = r * r;
+  const double s = r + r * z * (-1.0 / 6 + z * (1.0 / 120 + z * (-1.0 / 5040 +
+      z * (1.0 / 362880 + z * (-1.0 / 39916800 + z * (1.0 / 6227020800.0 +
+      z * (-1.0 / 1307674368000.0)))))));
+  const double c = 1.0 + z * (-0.5 + z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 +
+      z * (-1.0 / 3628800 + z * (1.0 / 479001600.0 + z * (-1.0 / 87178291200.0 +
+      z * (1.0 / 20922789888000.0))))))));
+  const long quadrant = k + cosine;
+  const double value = (quadrant & 1) ? c : s;
+  return (quadrant & 2) ? -value : value;
+}
+#define sin(x) casadyn_sin_cos((x), 0)
+#define cos(x) casadyn_sin_cos((x), 1)
+)";
+  const std::string include = "#include <math.h>\n";
+  const std::size_t at = c_source.find(include);
+  if (at == std::string::npos) return c_source;
+  std::string out = c_source;
+  out.insert(at + include.size(), kTrigonometry);
+  return out;
+}
+
 bool is_clang(const std::string& compiler_version) {
   return compiler_version.find("clang") != std::string::npos;
 }

@@ -276,10 +276,12 @@ class Generator {
     casadi::CodeGenerator part(f.name(), casadi::Dict{{"with_header", false}});
     part.add(f);
     part.generate((scratch_.path / "").string());
-    if (uses_target_clones(cflags, policy_)) {
-      const path c = scratch_.path / (f.name() + ".c");
-      codegen::write_atomically(scratch_.path, f.name() + ".c",
-                                with_target_clones(codegen::read_file(c), policy_.target_clones));
+    const bool clones = uses_target_clones(cflags, policy_);
+    if (clones || policy_.inline_trigonometry) {
+      std::string c = codegen::read_file(scratch_.path / (f.name() + ".c"));
+      if (policy_.inline_trigonometry) c = with_inline_trigonometry(c);
+      if (clones) c = with_target_clones(c, policy_.target_clones);
+      codegen::write_atomically(scratch_.path, f.name() + ".c", c);
     }
     report("generating C for " + name, seconds_since(t));
     if (built_.empty()) t_compile_ = Clock::now();
@@ -306,11 +308,13 @@ class Generator {
     const path sources = scratch_.path / "sources";
     codegen::fs::create_directories(sources);
     all.generate((sources / "").string());
-    if (!options_.policy.target_clones.empty() && options_.policy.march.empty()) {
-      const std::string c = options_.prefix + robot_ + ".c";
-      codegen::write_atomically(
-          sources, c,
-          with_target_clones(codegen::read_file(sources / c), options_.policy.target_clones));
+    const bool clones = !options_.policy.target_clones.empty() && options_.policy.march.empty();
+    if (clones || options_.policy.inline_trigonometry) {
+      const std::string name = options_.prefix + robot_ + ".c";
+      std::string c = codegen::read_file(sources / name);
+      if (options_.policy.inline_trigonometry) c = with_inline_trigonometry(c);
+      if (clones) c = with_target_clones(c, options_.policy.target_clones);
+      codegen::write_atomically(sources, name, c);
     }
     report("generating " + robot_ + ".c", seconds_since(t));
   }

@@ -2,7 +2,14 @@
 // SX functions built to sit on either side of each threshold.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
+
+#include <unistd.h>
 
 #include <casadi/casadi.hpp>
 
@@ -66,6 +73,31 @@ TEST(CompilePolicy, MarchFollowsEveryLevelAndExactFlags) {
   CompilePolicy exact = CompilePolicy::exactly("-O2");
   exact.march = "native";
   EXPECT_EQ(function_cflags(sized(100, 10), exact), "-O2 -march=native");
+}
+
+TEST(CompilePolicy, InlineTrigonometryMatchesLibm) {
+  // tests/codegen/trigonometry_main.c with the generated code's inline sin and cos, compiled
+  // generic and for x86-64-v3 (the two target clones), against libm (the program checks)
+  std::ifstream in(std::string(CASADYN_SOURCE_DIR) + "/tests/codegen/trigonometry_main.c");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string program = with_inline_trigonometry(text.str());
+  ASSERT_NE(program.find("casadyn_sin_cos"), std::string::npos);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("casadyn_trig_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "trig.c") << program;
+  for (const std::string flags : {"-O2", "-O3 -march=x86-64-v3"}) {
+    const std::string exe = (dir / "trig").string();
+    const std::string build =
+        "cc " + flags + " -o " + exe + " " + (dir / "trig.c").string() + " -lm 2>&1";
+    ASSERT_EQ(std::system(build.c_str()), 0) << build;
+    if (flags.find("x86-64-v3") != std::string::npos &&
+        (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma")))
+      continue;
+    EXPECT_EQ(std::system(exe.c_str()), 0) << flags;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

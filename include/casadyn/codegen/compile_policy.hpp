@@ -49,6 +49,11 @@ struct CompilePolicy {
   // (docs/generate.md "Target clones"). Not for functions compiled at -O0 (no gain, and the
   // largest ones), nor under clang; the <robot>.c file carries it behind a GCC >= 11 test.
   std::string target_clones = "arch=x86-64-v3,default";
+  // The generated code's sin and cos as one inline function (with_inline_trigonometry) rather
+  // than libm calls: each call spills every live floating-point register (the x86-64 ABI saves
+  // none of them), and the inline form lets a joint's sin(q) and cos(q) share one range
+  // reduction (docs/generate.md "Trigonometry").
+  bool inline_trigonometry = true;
 
   // Exactly these flags for every function (the CLI's --cflags).
   static CompilePolicy exactly(const std::string& flags) {
@@ -67,6 +72,14 @@ std::string function_cflags(const casadi::Function& f, const CompilePolicy& poli
 
 // cflags with its -O options replaced by `level` ("-O1").
 std::string with_optimisation(const std::string& cflags, const std::string& level);
+
+// CasADi's generated C with sin(x) and cos(x) computed inline after its #include <math.h>:
+// x reduced by k pi/2 (Cody and Waite's three-part constant, exact for |k| < 2^20), the Taylor
+// polynomials of sin and cos on [-pi/4, pi/4] to degree 15 and 16, the quadrant's choice; libm's
+// sin and cos for |x| >= 1e5, infinities and NaN. Within 1 ulp of glibc's for |x| < 100 and
+// 2 ulp below 1e5 (tests/codegen/trigonometry_main.c). Unchanged where the text has no
+// #include <math.h>.
+std::string with_inline_trigonometry(const std::string& c_source);
 
 // Whether a function compiled with `cflags` gets policy.target_clones' bodies: clones asked
 // for, no march, not clang, and cflags above -O0.
