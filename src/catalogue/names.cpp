@@ -81,20 +81,6 @@ int FunctionNames::frame(const std::string& link) const {
   return index;
 }
 
-std::vector<Contact> FunctionNames::contacts(const std::vector<std::string>& specs) const {
-  std::vector<Contact> out;
-  if (model_->mimic && !specs.empty())
-    throw FunctionNameError("--contacts is not available with --mimic");
-  for (const std::string& spec : specs) {
-    const std::size_t colon = spec.rfind(':');
-    const std::string dim = colon == std::string::npos ? "" : spec.substr(colon + 1);
-    if (dim != "3d" && dim != "6d")
-      throw FunctionNameError("contact '" + spec + "': expected LINK:3d or LINK:6d");
-    out.push_back({frame(spec.substr(0, colon)), dim == "3d" ? 3 : 6});
-  }
-  return out;
-}
-
 std::string FunctionNames::plain(const FunctionName& f) const {
   std::string name = f.spec().name;
   if (f.spec().per_frame) name += "_" + identifiers_.at(std::size_t(f.frame));

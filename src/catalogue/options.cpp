@@ -63,6 +63,27 @@ void check_options(const FunctionName& f, const FunctionOptions& options) {
                                   " needs contacts (--contacts FRAME:3d,FRAME:6d,...)");
 }
 
+namespace {
+
+// Contacts spelled LINK:3d or LINK:6d (the link name may hold ':'; the dimension is read from
+// the end). Throws FunctionNameError for an unknown link or dimension.
+std::vector<Contact> parse_contacts(const Model& model, const FunctionNames& names,
+                                    const std::vector<std::string>& specs) {
+  std::vector<Contact> out;
+  if (model.mimic && !specs.empty())
+    throw FunctionNameError("--contacts is not available with --mimic");
+  for (const std::string& spec : specs) {
+    const std::size_t colon = spec.rfind(':');
+    const std::string dim = colon == std::string::npos ? "" : spec.substr(colon + 1);
+    if (dim != "3d" && dim != "6d")
+      throw FunctionNameError("contact '" + spec + "': expected LINK:3d or LINK:6d");
+    out.push_back({names.frame(spec.substr(0, colon)), dim == "3d" ? 3 : 6});
+  }
+  return out;
+}
+
+}  // namespace
+
 FunctionOptions CallOptions::resolve(const Model& model) const {
   const FunctionNames names(model);
   FunctionOptions out;
@@ -81,7 +102,7 @@ FunctionOptions CallOptions::resolve(const Model& model) const {
   out.parameters.any_gravity = symbolic_gravity;
   out.symbolic_parameters = symbolic_parameters;
   out.symbolic_gravity = symbolic_gravity;
-  out.contacts = names.contacts(contacts);
+  out.contacts = parse_contacts(model, names, contacts);
   try {
     check_contacts(model, out.contacts);
   } catch (const std::invalid_argument& e) {

@@ -60,9 +60,6 @@ class FunctionNames {
   std::vector<FunctionName> frame_functions(const std::vector<std::string>& links) const;
   // The frame index of a link name; throws FunctionNameError where there is none.
   int frame(const std::string& link) const;
-  // Contacts spelled LINK:3d or LINK:6d (the link name may hold ':'; the dimension is read
-  // from the end); throws FunctionNameError for an unknown link or dimension.
-  std::vector<Contact> contacts(const std::vector<std::string>& specs) const;
 
  private:
   FunctionName parse_any(const std::string& text) const;  // parse, any kind

@@ -32,8 +32,7 @@ struct GenerateOptions {
   // Link names whose pose_/jacobian_/jacobian_local_ functions are added. Empty: the leaf
   // links where `functions` is empty, none otherwise.
   std::vector<std::string> frames;
-  // The function options of every function (catalogue/options.hpp: --fext-frames, --contacts,
-  // --payload, --friction-parameters, --symbolic-parameters, --symbolic-gravity).
+  // The function options of every function (catalogue/options.hpp, their CLI flags).
   CallOptions call;
   bool derivatives = false;  // also <name>_derivatives for every function
   // jac_<f>, adj1_<f>, jac_adj1_<f> beside every function f but the *_derivatives ones, so
