@@ -13,9 +13,11 @@ std::string with_optimisation(const std::string& cflags, const std::string& leve
   return out + level;
 }
 
-bool uses_target_clones(const std::string& cflags, const CompilePolicy& policy) {
+bool uses_target_clones(const casadi::Function& f, const std::string& cflags,
+                        const CompilePolicy& policy) {
   return !policy.target_clones.empty() && policy.march.empty() && !policy.clang &&
-         cflags.find("-O0") == std::string::npos;
+         cflags.find("-O0") == std::string::npos &&
+         code_size(f).largest_instructions <= policy.target_clones_up_to;
 }
 
 std::string with_target_clones(const std::string& c_source, const std::string& clones) {

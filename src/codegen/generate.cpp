@@ -276,7 +276,7 @@ class Generator {
     casadi::CodeGenerator part(f.name(), casadi::Dict{{"with_header", false}});
     part.add(f);
     part.generate((scratch_.path / "").string());
-    const bool clones = uses_target_clones(cflags, policy_);
+    const bool clones = uses_target_clones(f, cflags, policy_);
     if (clones || policy_.inline_trigonometry) {
       std::string c = codegen::read_file(scratch_.path / (f.name() + ".c"));
       if (policy_.inline_trigonometry) c = with_inline_trigonometry(c);
@@ -403,7 +403,8 @@ class Generator {
       f["n_instructions_estimate"] = static_cast<long long>(b.estimate);
       if (options_.compile) {
         f["cflags"] = b.cflags;
-        f["target_clones"] = uses_target_clones(b.cflags, policy_) ? policy_.target_clones : "";
+        f["target_clones"] =
+            uses_target_clones(b.f, b.cflags, policy_) ? policy_.target_clones : "";
       }
       f["file"] = b.f.name() + ".casadi";
       std::vector<std::string> symbols;
@@ -417,7 +418,8 @@ class Generator {
                   {"n_instructions", size.n_instructions}};
         if (options_.compile) {
           d["cflags"] = s.cflags;
-          d["target_clones"] = uses_target_clones(s.cflags, policy_) ? policy_.target_clones : "";
+          d["target_clones"] =
+              uses_target_clones(s.f, s.cflags, policy_) ? policy_.target_clones : "";
         }
         details.push_back(std::move(d));
       }

@@ -49,6 +49,9 @@ struct CompilePolicy {
   // (docs/generate.md "Target clones"). Not for functions compiled at -O0 (no gain, and the
   // largest ones), nor under clang; the <robot>.c file carries it behind a GCC >= 11 test.
   std::string target_clones = "arch=x86-64-v3,default";
+  // ... and only up to this many instructions (the largest SX function in it): the compile time
+  // of the largest functions, doubled, would be most of a big robot's build.
+  long target_clones_up_to = 150000;
   // The generated code's sin and cos as one inline function (with_inline_trigonometry) rather
   // than libm calls: each call spills every live floating-point register (the x86-64 ABI saves
   // none of them), and the inline form lets a joint's sin(q) and cos(q) share one range
@@ -81,9 +84,10 @@ std::string with_optimisation(const std::string& cflags, const std::string& leve
 // #include <math.h>.
 std::string with_inline_trigonometry(const std::string& c_source);
 
-// Whether a function compiled with `cflags` gets policy.target_clones' bodies: clones asked
-// for, no march, not clang, and cflags above -O0.
-bool uses_target_clones(const std::string& cflags, const CompilePolicy& policy);
+// Whether f, compiled with `cflags`, gets policy.target_clones' bodies: clones asked for, no
+// march, not clang, cflags above -O0, and f within target_clones_up_to instructions.
+bool uses_target_clones(const casadi::Function& f, const std::string& cflags,
+                        const CompilePolicy& policy);
 
 // CasADi's generated C with GCC's target_clones(clones) on every function body CasADi writes
 // (its static casadi_f<N>), behind a preprocessor test for GCC >= 11 on x86-64 (other compilers
