@@ -511,7 +511,11 @@ NEWER = ("Measured on their own pages: the tangent-space analytical derivatives 
          "([large_models.md](large_models.md)); optimal control through IPOPT on every "
          "route ([ocp.md](ocp.md)) and the sizes of the derivative symbols "
          "([derivative_symbols.md](derivative_symbols.md)). Where this page's tables (the casadyn "
-         "version under Machine) disagree with those, those pages hold.\n")
+         "version under Machine) disagree with those, those pages hold.\n\n"
+         "The dynamics and derivatives against Pinocchio by instructions per call on 28 robots "
+         "of example-robot-data and on the sweep's trees and chains ([robots.md](robots.md), "
+         "`bench/runners/bench_robots.py`), and the generated code's target clones against its "
+         "generic body ([target_clones.md](target_clones.md)).\n")
 
 
 def main():
