@@ -71,6 +71,35 @@ inline double frame_depth(const TreeSize& t, const FunctionName& f) {
   return t.frame_depth.at(std::size_t(f.frame));
 }
 
+// The frame kinds of the two axes (world for the unsuffixed kind, named in `World`, the frame's
+// for the _local one): one estimate and one evaluation for both rows of each pair. Forward
+// kinematics to the frame's body and, for J-dot, a few times a Jacobian (not fitted).
+inline EstimateTerms frame_motion_estimate(const TreeSize& t, const FunctionName& f) {
+  return {20 + 90 * frame_depth(t, f), 2 * frame_depth(t, f), 1.3};
+}
+inline EstimateTerms jacobian_dot_estimate(const TreeSize& t, const FunctionName& f) {
+  return {20 + 200 * frame_depth(t, f), 2 * frame_depth(t, f), 1.3};
+}
+
+template <class Scalar, FunctionKind World>
+void frame_velocity_row(Call<Scalar>& c) {
+  forward_kinematics(c.model, c.data, c.in[0], c.in[1]);
+  detail::assign_motion(frame_velocity(c.model, c.data, c.f.frame, c.axes(World)), c.y());
+}
+
+template <class Scalar, FunctionKind World>
+void frame_acceleration_row(Call<Scalar>& c) {
+  forward_kinematics(c.model, c.data, c.in[0], c.in[1], c.in[2]);
+  detail::assign_motion(frame_classical_acceleration(c.model, c.data, c.f.frame, c.axes(World)),
+                        c.y());
+}
+
+template <class Scalar, FunctionKind World>
+void jacobian_dot_row(Call<Scalar>& c) {
+  c.y() =
+      frame_jacobian_time_variation(c.model, c.data, c.in[0], c.in[1], c.f.frame, c.axes(World));
+}
+
 }  // namespace table
 
 template <class Scalar>
@@ -183,62 +212,23 @@ const std::vector<CatalogueEntry<Scalar>>& catalogue_entries() {
        [](C& c) {
          c.y() = frame_jacobian(c.model, c.data, c.in[0], c.f.frame, JacobianFrame::local);
        }},
-      // Generated only when named (not fitted): forward kinematics to the frame's body and,
-      // for J-dot, a few times a Jacobian; the centroidal functions walk the whole tree.
-      {spec(K::velocity, "velocity", {q, v}, {twist}, kFrame,
-            [](T t, F f) {
-              return EstimateTerms{20 + 90 * frame_depth(t, f), 2 * frame_depth(t, f), 1.3};
-            }),
-       [](C& c) {
-         forward_kinematics(c.model, c.data, c.in[0], c.in[1]);
-         detail::assign_motion(frame_velocity(c.model, c.data, c.f.frame, c.axes(K::velocity)),
-                               c.y());
-       }},
-      {spec(K::velocity_local, "velocity_local", {q, v}, {twist}, kFrame,
-            [](T t, F f) {
-              return EstimateTerms{20 + 90 * frame_depth(t, f), 2 * frame_depth(t, f), 1.3};
-            }),
-       [](C& c) {
-         forward_kinematics(c.model, c.data, c.in[0], c.in[1]);
-         detail::assign_motion(frame_velocity(c.model, c.data, c.f.frame, c.axes(K::velocity)),
-                               c.y());
-       }},
+      // Generated only when named (not fitted); the centroidal functions walk the whole tree.
+      {spec(K::velocity, "velocity", {q, v}, {twist}, kFrame, frame_motion_estimate),
+       frame_velocity_row<Scalar, K::velocity>},
+      {spec(K::velocity_local, "velocity_local", {q, v}, {twist}, kFrame, frame_motion_estimate),
+       frame_velocity_row<Scalar, K::velocity>},
       {spec(K::acceleration, "acceleration", {q, v, a}, {acceleration}, kFrame,
-            [](T t, F f) {
-              return EstimateTerms{20 + 90 * frame_depth(t, f), 2 * frame_depth(t, f), 1.3};
-            }),
-       [](C& c) {
-         forward_kinematics(c.model, c.data, c.in[0], c.in[1], c.in[2]);
-         detail::assign_motion(frame_classical_acceleration(c.model, c.data, c.f.frame,
-                                                            c.axes(K::acceleration)),
-                               c.y());
-       }},
+            frame_motion_estimate),
+       frame_acceleration_row<Scalar, K::acceleration>},
       {spec(K::acceleration_local, "acceleration_local", {q, v, a}, {acceleration}, kFrame,
-            [](T t, F f) {
-              return EstimateTerms{20 + 90 * frame_depth(t, f), 2 * frame_depth(t, f), 1.3};
-            }),
-       [](C& c) {
-         forward_kinematics(c.model, c.data, c.in[0], c.in[1], c.in[2]);
-         detail::assign_motion(frame_classical_acceleration(c.model, c.data, c.f.frame,
-                                                            c.axes(K::acceleration)),
-                               c.y());
-       }},
+            frame_motion_estimate),
+       frame_acceleration_row<Scalar, K::acceleration>},
       {spec(K::jacobian_dot, "jacobian_dot", {q, v}, {{"dJ", k6, kNv}}, kFrame,
-            [](T t, F f) {
-              return EstimateTerms{20 + 200 * frame_depth(t, f), 2 * frame_depth(t, f), 1.3};
-            }),
-       [](C& c) {
-         c.y() = frame_jacobian_time_variation(c.model, c.data, c.in[0], c.in[1], c.f.frame,
-                                               c.axes(K::jacobian_dot));
-       }},
+            jacobian_dot_estimate),
+       jacobian_dot_row<Scalar, K::jacobian_dot>},
       {spec(K::jacobian_dot_local, "jacobian_dot_local", {q, v}, {{"dJ", k6, kNv}}, kFrame,
-            [](T t, F f) {
-              return EstimateTerms{20 + 200 * frame_depth(t, f), 2 * frame_depth(t, f), 1.3};
-            }),
-       [](C& c) {
-         c.y() = frame_jacobian_time_variation(c.model, c.data, c.in[0], c.in[1], c.f.frame,
-                                               c.axes(K::jacobian_dot));
-       }},
+            jacobian_dot_estimate),
+       jacobian_dot_row<Scalar, K::jacobian_dot>},
       {spec(K::center_of_mass_velocity, "center_of_mass_velocity", {q, v}, {{"vcom", k3, k1}},
             kInertia, [](T t, F) { return EstimateTerms{80 * t.nv, 2, 1}; }),
        [](C& c) {
