@@ -110,7 +110,7 @@ std::string leveled_cflags(const casadi::Function& f, const CompilePolicy& polic
                                  : policy.cflags + " " + policy.gcc_flags;
   if (n > policy.o0_above || size.largest_output_entries > policy.o0_outputs_above)
     return with_optimisation(cflags, "-O0");
-  if (n > policy.o1_above) return with_optimisation(cflags, "-O1");
+  if (n > policy.o1_above) return with_optimisation(cflags, policy.o1_level);
   return cflags;
 }
 

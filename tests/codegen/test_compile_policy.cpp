@@ -37,18 +37,18 @@ TEST(CompilePolicy, LevelsByInstructionsAndOutputEntries) {
   EXPECT_EQ(function_cflags(small, gcc), "-O3 -fno-thread-jumps");
   const casadi::Function large = sized(int(gcc.o1_above) + 10, 10);
   ASSERT_GT(large.n_instructions(), gcc.o1_above);
-  EXPECT_EQ(function_cflags(large, gcc), "-fno-thread-jumps -O1");
+  EXPECT_EQ(function_cflags(large, gcc), "-fno-thread-jumps -O1 -fexpensive-optimizations");
   // output entries: at the threshold -O1 (by the instructions the entries cost), over it -O0
   const casadi::Function at = sized(10, int(gcc.o0_outputs_above));
   ASSERT_LT(at.n_instructions(), gcc.o0_above);
-  EXPECT_EQ(function_cflags(at, gcc), "-fno-thread-jumps -O1");
+  EXPECT_EQ(function_cflags(at, gcc), "-fno-thread-jumps -O1 -fexpensive-optimizations");
   EXPECT_EQ(function_cflags(sized(10, int(gcc.o0_outputs_above) + 1), gcc),
             "-fno-thread-jumps -O0");
   // a function calling others (the solve kernels' MX): its levels by its largest SX function,
   // without the flag meant for straight-line code
   const casadi::MX x = casadi::MX::sym("x");
   const casadi::Function calls("g", {x}, {large(std::vector<casadi::MX>{x}).at(0)});
-  EXPECT_EQ(function_cflags(calls, gcc), "-O1");
+  EXPECT_EQ(function_cflags(calls, gcc), "-O1 -fexpensive-optimizations");
 }
 
 TEST(CompilePolicy, ClangLevelsAndExactFlags) {
@@ -69,7 +69,7 @@ TEST(CompilePolicy, MarchFollowsEveryLevelAndExactFlags) {
   gcc.march = "x86-64-v3";
   EXPECT_EQ(function_cflags(sized(100, 10), gcc), "-O3 -fno-thread-jumps -march=x86-64-v3");
   EXPECT_EQ(function_cflags(sized(int(gcc.o1_above) + 10, 10), gcc),
-            "-fno-thread-jumps -O1 -march=x86-64-v3");
+            "-fno-thread-jumps -O1 -fexpensive-optimizations -march=x86-64-v3");
   CompilePolicy exact = CompilePolicy::exactly("-O2");
   exact.march = "native";
   EXPECT_EQ(function_cflags(sized(100, 10), exact), "-O2 -march=native");

@@ -23,6 +23,10 @@ struct CompilePolicy {
   // GCC's -O1 takes minutes on tens of thousands of them; below that -O1 pays for its compile
   // time. The thresholds and their measurements: docs/benchmarks/compilers.md.
   long o1_above = 10000, o0_above = 400000, o0_outputs_above = 12000;
+  // The -O1 step's flags: with -fexpensive-optimizations, which costs no measurable compile
+  // time on these functions and forms the FMAs of the x86-64-v3 clone (-O1 alone forms none;
+  // docs/benchmarks/compilers.md).
+  std::string o1_level = "-O1 -fexpensive-optimizations";
   // GCC: added to the flags of every SX function (straight-line code). Jump threading duplicates
   // the `arg[i] ? arg[i][k] : 0` tests CasADi writes on each input, after which sin(q) and cos(q)
   // of one joint read two different values and GCC's sincos pass cannot merge them; without it
