@@ -38,18 +38,12 @@ const std::vector<CallOption>& call_option_table() {
   return table;
 }
 
-bool operator==(const CallOptions& a, const CallOptions& b) {
-  for (const CallOption& o : call_option_table())
-    if (o.list ? a.*o.list != b.*o.list : a.*o.on != b.*o.on) return false;
-  return true;
-}
-
 bool FunctionOptions::takes_pi(FunctionKind kind) const {
   return symbolic_parameters && depends_on_inertia(kind);
 }
 
 bool FunctionOptions::takes_gravity_vector(FunctionKind kind) const {
-  return symbolic_gravity && depends_on_gravity(kind);
+  return parameters.any_gravity && depends_on_gravity(kind);
 }
 
 void check_options(const FunctionName& f, const FunctionOptions& options) {
@@ -101,7 +95,6 @@ FunctionOptions CallOptions::resolve(const Model& model) const {
   out.parameters.friction = friction_parameters;
   out.parameters.any_gravity = symbolic_gravity;
   out.symbolic_parameters = symbolic_parameters;
-  out.symbolic_gravity = symbolic_gravity;
   out.contacts = parse_contacts(model, names, contacts);
   try {
     check_contacts(model, out.contacts);

@@ -29,10 +29,10 @@ struct FunctionOptions {
   // --symbolic-gravity): the regressors' columns, the base parameters, and with friction
   // the joint friction and armature in the dynamics (algorithms/identification.hxx).
   ParameterOptions parameters;
-  // pi (10 per body, then the payloads and friction parameters) and the gravity vector as the
-  // last inputs of every function they enter (FunctionSpec::depends_on_inertia and
-  // depends_on_gravity; SymbolicDynamics)
-  bool symbolic_parameters = false, symbolic_gravity = false;
+  // pi (10 per body, then the payloads and friction parameters) as the last input of every
+  // function that depends on inertia (FunctionSpec::depends_on_inertia; SymbolicDynamics); the
+  // gravity vector after it where parameters.any_gravity (--symbolic-gravity)
+  bool symbolic_parameters = false;
   // Whether a kind takes pi, gravity_vector, either as inputs beyond its row's.
   bool takes_pi(FunctionKind kind) const;
   bool takes_gravity_vector(FunctionKind kind) const;
@@ -50,7 +50,6 @@ struct CallOptions {
   // rank-deficient contacts, a payload on a link fixed to the world, or friction parameters
   // under --mimic.
   FunctionOptions resolve(const Model& model) const;
-  friend bool operator==(const CallOptions& a, const CallOptions& b);
 };
 
 // One option: its name (the Python keyword, the manifest's and the cache key's field), its
